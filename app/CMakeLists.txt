@@ -5,13 +5,16 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 add_library(cellguard_sim
   sim/scene.cpp
   sim/stl.cpp
+  sim/robot_meshes.cpp
   sim/renderer.cpp
   sim/depth_noise.cpp
+  sim/fast_random.cpp
   sim/ik.cpp
   sim/robot_motion.cpp
   sim/person.cpp
   sim/person_script.cpp
   sim/truth.cpp
+  sim/scripted_trajectory.cpp
   sim/simulator.cpp
   sim/standin_controller.cpp
   dataset/dataset_writer.cpp

@@ -25,6 +25,7 @@ struct SimulateOptions {
   bool pcd = false;
   bool open_loop = false;
   bool force = false;
+  std::string robot_meshes;
 };
 
 bool nonEmptyDir(const fs::path& dir) {
@@ -36,7 +37,9 @@ void runSimulation(const SimulateOptions& o) {
   if (o.seed) scenario.seed = *o.seed;
   if (o.duration) scenario.duration = *o.duration;
   if (o.open_loop) scenario.mode = "open_loop";
-  sim::Simulator simulator(scenario);
+  sim::SimOptions options;
+  options.robot_meshes = o.robot_meshes;
+  sim::Simulator simulator(scenario, options);
   dataset::DatasetWriter writer(o.out, scenario.cell, simulator.camera(), {o.pcd, 1});
   sim::StandInController controller(scenario.cell);
   const bool closed = scenario.mode == "closed_loop";
@@ -84,9 +87,9 @@ void addSimulateCommand(CLI::App& app) {
       "Simulate a workcell scenario (a ceiling Kinect V2 watching a UR5 and a person) and write "
       "it as a dataset: depth/NNNNNN.png (16-bit mm), frames.csv, joints.csv, truth.csv, truth "
       "masks, cell.yaml and dataset.yaml (docs/simulator.md). In closed-loop mode the robot obeys "
-      "a truth-based stand-in for the monitor: it stops while the person is truly in the danger "
-      "zone (and resumes by itself once they leave, which the real monitor never does) and after "
-      "STOP until ENABLE+GO; the real monitor closes the loop in 'cellguard demo'.");
+      "a truth-based stand-in for the monitor: it stops when the person is truly in the danger "
+      "zone or presses STOP, and moves again only after ENABLE+GO with the danger zone clear, as "
+      "the real monitor does; the real monitor closes the loop in 'cellguard demo'.");
   cmd->add_option("SCENARIO", opts->scenario, "scenario YAML, e.g. datasets/scenarios/buttons.yaml")
       ->required()
       ->check(CLI::ExistingFile);
@@ -98,6 +101,11 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_flag("--pcd", opts->pcd, "also write organized clouds/NNNNNN.pcd (camera frame, m)");
   cmd->add_flag("--open-loop", opts->open_loop, "play the robot trajectory without stopping");
   cmd->add_flag("--force", opts->force, "write into a non-empty --out folder (replaces a dataset)");
+  cmd->add_option("--robot-meshes", opts->robot_meshes,
+                  "draw the arm from UR's collision meshes in this folder (base.stl ... "
+                  "wrist3.stl, directly or in collision/; UR5 only), e.g. "
+                  "../shared/data/ur5_description/meshes; default: the monitor's capsules")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([opts]() {
     if (nonEmptyDir(opts->out) && !opts->force) {
       std::cerr << "error: " << opts->out << " is not empty; use --force to replace it\n";
@@ -108,7 +116,7 @@ void addSimulateCommand(CLI::App& app) {
     } catch (const config::ConfigError& e) {
       std::cerr << "error: " << e.what() << "\n";
       throw CLI::RuntimeError(1);
-    } catch (const std::runtime_error& e) {
+    } catch (const std::exception& e) {  // unreadable mesh, bad image folder, wrong model
       std::cerr << "error: " << e.what() << "\n";
       throw CLI::RuntimeError(1);
     }

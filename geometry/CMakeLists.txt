@@ -6,6 +6,7 @@ add_library(cellguard_geometry
   kinematics.cpp
   robot_body.cpp
   robot_hull.cpp
+  ur_link_frames.cpp
   zones.cpp
 )
 target_include_directories(cellguard_geometry PUBLIC ${PROJECT_SOURCE_DIR})

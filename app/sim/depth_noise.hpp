@@ -35,14 +35,23 @@ struct DepthNoiseConfig {
 /// Turns an exact render into a Kinect-V2-like uint16 depth image: flying pixels at depth edges,
 /// axial Gaussian noise σ_z(z, θ), dropouts on dark and steep surfaces and outside
 /// [min_range, max_range], and quantisation to whole millimetres (0 = no measurement). All
-/// randomness comes from the caller's generator, in a fixed pixel order: the same generator
-/// state and input give the same image.
+/// randomness comes from the caller's generator: one draw per frame seeds a Xoshiro256 whose
+/// fully specified draws (uniform01, NormalSampler) serve the pixels in a fixed order, so the
+/// same generator state and input give the same image, with any standard library. Pixels
+/// without a surface cost no draws.
+///
+/// Not thread-safe: apply() reuses scratch buffers held by the object; use one DepthNoise per
+/// thread.
 class DepthNoise {
  public:
   DepthNoise(const DepthNoiseConfig& config, double min_range_m, double max_range_m);
 
   /// σ_z [m] at depth z [m] and incidence angle θ [rad] (clamped below 89°).
   double axialSigma(double z_m, double incidence_rad) const;
+  /// σ_z [m] at depth z [m] from cos θ, as apply() evaluates it per pixel: the angle term is
+  /// tabulated over cos θ (linear interpolation, within 1e-6 relative of axialSigma) for
+  /// θ ≤ 75.5° (cos θ ≥ 0.25), and exact beyond.
+  double axialSigmaFromCos(double z_m, double cos_incidence) const;
 
   /// Applies the model. `scene` gives each id's material. `out` is resized to width * height.
   void apply(const RenderImage& image, const Scene& scene, std::mt19937_64& rng,
@@ -51,13 +60,20 @@ class DepthNoise {
   const DepthNoiseConfig& config() const { return config_; }
 
  private:
-  /// Per pixel: nearest and farthest true depth within the flying band (0 where none).
-  void neighbourhoodRange(const RenderImage& image, std::vector<float>& lo,
-                          std::vector<float>& hi) const;
+  /// Per pixel: nearest and farthest true depth within the flying band into lo_ and hi_ (+inf
+  /// and 0 where the band holds no surface).
+  void neighbourhoodRange(const RenderImage& image) const;
+  /// Per pixel: σ_z [m] of its true depth and incidence into sigma_ (0 without a surface).
+  void pixelSigmas(const RenderImage& image) const;
 
   DepthNoiseConfig config_;
   double min_range_;
   double max_range_;
+  /// θ²/(π/2 − θ)² at cos θ = 0.25 + k / angle_scale_, k = 0 .. size - 1 (θ up to 75.5°).
+  std::vector<double> angle_term_;
+  double angle_scale_ = 0.0;
+  // Scratch of apply(), kept between calls so a frame allocates nothing.
+  mutable std::vector<float> lo_, hi_, row_lo_, row_hi_, sigma_;
 };
 
 }  // namespace cellguard::sim

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "app/sim/ik.hpp"
+#include "app/sim/scripted_trajectory.hpp"
 #include "app/sim/stl.hpp"
 #include "config/config_error.hpp"
 
@@ -16,16 +16,6 @@ constexpr double kHistory = 2.0;  // joint history kept for delayed readings [s]
 
 Material materialOf(const std::string& name) {
   return name == "dark" ? Material::kDark : Material::kMatte;
-}
-
-std::string key(size_t i, const char* field) {
-  return "robot.trajectory[" + std::to_string(i) + "]." + field;
-}
-
-double largestDelta(const geometry::JointVector& a, const geometry::JointVector& b) {
-  double m = 0.0;
-  for (size_t j = 0; j < 6; ++j) m = std::max(m, std::abs(a[j] - b[j]));
-  return m;
 }
 
 }  // namespace
@@ -46,9 +36,13 @@ Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& o
   frame_count_ = std::max<std::uint64_t>(
       1,
       static_cast<std::uint64_t>(std::floor(scenario_.duration * camera_config_.rate_hz + 1e-9)));
-  motion_ = std::make_unique<RobotMotion>(resolveTrajectory());
+  motion_ = std::make_unique<RobotMotion>(resolveTrajectory(scenario_, model_));
   buildStaticScene();
   initObjects();
+  if (!options_.robot_meshes.empty()) {
+    robot_meshes_ = std::make_unique<RobotMeshes>(options_.robot_meshes, model_.model(),
+                                                  model_.dimensions().dh);
+  }
   if (scenario_.person.present) {
     person_ = std::make_unique<PersonScript>(scenario_.person, scenario_.cell, options_.body,
                                              scenario_.table.floor_z,
@@ -67,53 +61,6 @@ const geometry::ObjectConfig* Simulator::cellObject(const std::string& name) con
   for (const auto& o : scenario_.cell.objects)
     if (o.name == name) return &o;
   return nullptr;
-}
-
-RobotMotionConfig Simulator::resolveTrajectory() const {
-  const auto& script = scenario_.robot;
-  const std::string file = scenario_.source.string();
-  RobotMotionConfig m;
-  m.start = script.start;
-  m.repeat = script.repeat;
-  m.stop_time = script.stop_time;
-  m.resume_time = script.resume_time;
-  const double vmax = model_.dimensions().max_joint_speed;
-  geometry::JointVector prev = script.start;
-  for (size_t i = 0; i < script.trajectory.size(); ++i) {
-    const auto& w = script.trajectory[i];
-    Waypoint wp;
-    if (w.has_q) {
-      wp.q = w.q;
-    } else {
-      const auto q = solveToolDown(model_, w.tool, w.tool_yaw, prev);
-      if (!q) throw config::ConfigError(file, key(i, "tool"), "out of reach of the arm");
-      wp.q = *q;
-    }
-    double delta = largestDelta(prev, wp.q);
-    if (w.speed > 0.0) {
-      if (w.speed > vmax)
-        throw config::ConfigError(file, key(i, "speed"),
-                                  "above the arm's joint speed limit of " + std::to_string(vmax));
-      wp.duration = std::max(delta / (w.speed * (1.0 - m.accel_fraction)), 0.05);
-    } else {
-      wp.duration = w.duration;
-      const double peak = peakJointSpeed(prev, wp.q, wp.duration, m.accel_fraction);
-      if (peak > vmax)
-        throw config::ConfigError(file, key(i, "duration"),
-                                  "too short: peak joint speed " + std::to_string(peak) +
-                                      " rad/s exceeds the limit of " + std::to_string(vmax));
-    }
-    wp.dwell = w.dwell;
-    wp.attach = w.attach;
-    wp.release = w.release;
-    m.waypoints.push_back(wp);
-    prev = wp.q;
-  }
-  if (m.repeat && !m.waypoints.empty() &&
-      peakJointSpeed(prev, m.waypoints[0].q, m.waypoints[0].duration, m.accel_fraction) > vmax)
-    throw config::ConfigError(file, key(0, "duration"),
-                              "too short for the repeat segment from the last waypoint");
-  return m;
 }
 
 void Simulator::buildStaticScene() {
@@ -252,9 +199,9 @@ void Simulator::buildScene(std::vector<bool>& person_ids) {
   const auto robot = scene_.addObject("robot", ObjectKind::kRobot, Material::kMatte);
   const geometry::ObjectConfig* held = carried ? cellObject(carried->name) : nullptr;
   const geometry::RobotBody body = model_.bodyAt(motion_->q(), held);
-  if (options_.robot_drawer) {
-    options_.robot_drawer(scene_, robot, motion_->q());
-    if (!body.links.empty()) scene_.addCapsule(robot, body.links.back());  // the gripper
+  if (robot_meshes_) {
+    robot_meshes_->draw(scene_, robot, motion_->q());
+    scene_.addCapsule(robot, body.links.back());  // the gripper
   } else {
     for (const auto& c : body.links) scene_.addCapsule(robot, c);
   }

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <deque>
-#include <functional>
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
@@ -10,6 +10,7 @@
 #include "app/sim/depth_noise.hpp"
 #include "app/sim/person_script.hpp"
 #include "app/sim/renderer.hpp"
+#include "app/sim/robot_meshes.hpp"
 #include "app/sim/robot_motion.hpp"
 #include "app/sim/scene.hpp"
 #include "app/sim/truth.hpp"
@@ -44,9 +45,12 @@ struct SimOptions {
   /// False: truth and joint readings only, no depth image (fast scripted-event checks);
   /// person_visible_cells is then 0.
   bool render = true;
-  /// Draws the robot instead of its capsules (tests draw UR's meshes); receives the scene, the
-  /// object id to use and the joint state.
-  std::function<void(Scene&, std::uint16_t, const geometry::JointVector&)> robot_drawer;
+  /// Empty: the arm is drawn as the monitor's capsules (geometry::RobotModel::bodyAt), which
+  /// needs nothing outside the project. Otherwise a folder with UR's collision meshes
+  /// (RobotMeshes: base.stl ... wrist3.stl, directly or in collision/), e.g.
+  /// ../shared/data/ur5_description/meshes: the arm is drawn from them; gripper, carried object
+  /// and all truth stay as with capsules (the truth uses the capsule model, as the monitor does).
+  std::filesystem::path robot_meshes;
 };
 
 /// The workcell simulator: steps a scenario frame by frame at the camera's rate, rendering the
@@ -56,7 +60,9 @@ class Simulator {
  public:
   /// Resolves the scenario (tool waypoints by inverse kinematics, segment timing, meshes).
   /// Throws config::ConfigError naming the scenario file and key when a waypoint is out of
-  /// reach or too fast for the arm, or std::runtime_error when a mesh cannot be read.
+  /// reach or too fast for the arm, std::runtime_error naming the file when a scene or robot
+  /// mesh cannot be read, and std::invalid_argument when robot_meshes is set for an arm without
+  /// mesh placements (all but the UR5).
   explicit Simulator(const config::ScenarioConfig& scenario, const SimOptions& options = {});
   ~Simulator();
 
@@ -88,7 +94,6 @@ class Simulator {
     std::string carried;
   };
   void buildStaticScene();
-  RobotMotionConfig resolveTrajectory() const;
   void initObjects();
   void advanceWorld(double t_end, const RobotCommand& command, SimFrame& frame);
   void handleGripper();
@@ -112,6 +117,7 @@ class Simulator {
   geometry::RobotModel model_;
   std::unique_ptr<RobotMotion> motion_;
   std::unique_ptr<PersonScript> person_;
+  std::unique_ptr<RobotMeshes> robot_meshes_;  ///< null: capsules
   DepthNoise noise_;
   std::mt19937_64 rng_;
   int capability_cells_ = 25;

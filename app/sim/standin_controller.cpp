@@ -2,7 +2,8 @@
 
 namespace cellguard::sim {
 
-StandInController::StandInController(const config::CellConfig& cell) : cell_(cell) {}
+StandInController::StandInController(const config::CellConfig& cell, Restart restart)
+    : cell_(cell), restart_(restart) {}
 
 double StandInController::heldFor(perception::ButtonKind kind, const FrameTruth& truth,
                                   double& since) const {
@@ -27,10 +28,11 @@ double StandInController::heldFor(perception::ButtonKind kind, const FrameTruth&
 RobotCommand StandInController::decide(const FrameTruth& truth) {
   using perception::ButtonKind;
   if (heldFor(ButtonKind::kStop, truth, stop_since_) >= 0.0) stopped_ = true;
+  if (truth.person_in_danger && restart_ == Restart::kManual) halted_ = true;
   const double go = heldFor(ButtonKind::kGo, truth, go_since_);
   const double enable = heldFor(ButtonKind::kEnable, truth, enable_since_);
-  if (stopped_ && go >= 0.0 && enable >= 0.0) stopped_ = false;
-  return {!stopped_ && !truth.person_in_danger};
+  if (go >= 0.0 && enable >= 0.0 && !truth.person_in_danger) stopped_ = halted_ = false;
+  return {!stopped_ && !halted_ && !truth.person_in_danger};
 }
 
 }  // namespace cellguard::sim

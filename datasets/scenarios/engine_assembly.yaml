@@ -3,9 +3,15 @@
 # frame (R); Task 3 the operator inserts 4 frame screws (H); Task 4 the robot brings the rocker
 # shaft and holds it while the operator positions it (R+H, both hands in the danger zone while
 # the arm holds still); Task 5 the operator inserts the nuts (H). The operator's hands work near
-# the danger zone most of the time; there are real intrusions: an early reach towards the engine
-# while the robot carries the frame over it (t ≈ 37 s, walking in at 1.6 m/s and reaching at 2.0 m/s), the shaft positioning (Task 4) and a
-# reach across the robot's path on its way back (t ≈ 86 s).
+# the danger zone most of the time; there are real intrusions: a walk-in at 1.6 m/s and a reach
+# at 2.0 m/s over the engine as the robot lowers the frame onto it (t ≈ 43 s), the shaft
+# positioning (Task 4, t ≈ 81 s) and a reach across the robot's way back (t ≈ 92 s).
+#
+# Each halt needs a manual restart (DESIGN.md rule 4): after every intrusion the operator steps
+# back, walks to the buttons and presses ENABLE+GO with both hands, and the robot goes on where it
+# stopped. The later `at` times assume the halts of the truth-based stand-in controller (the robot
+# stopped from the first frame a person is in the danger zone until that restart): the robot then
+# finishes its path at t ≈ 99.5 s, idle 12.9 % of the run (tests/app/scenarios_test.cpp).
 name: engine_assembly
 cell: ../../config/cells/engine_assembly.yaml
 seed: 11
@@ -52,7 +58,7 @@ robot:
     - {tool: [-0.20, -0.40, 0.065], duration: 1.5, attach: rocker_shaft, dwell: 0.5}
     - {tool: [-0.20, -0.40, 0.40], duration: 1.5}
     - {tool: [0.50, 0.42, 0.45], duration: 3.0}
-    - {tool: [0.50, 0.42, 0.36], duration: 1.5, dwell: 7.0}
+    - {tool: [0.50, 0.42, 0.36], duration: 1.5, dwell: 3.0}
     - {tool: [0.50, 0.42, 0.36], duration: 0.5, release: true}
     - {tool: [0.45, 0.35, 0.44], duration: 1.0}
     - {tool: [0.10, -0.10, 0.50], duration: 2.0}
@@ -107,49 +113,63 @@ person:
     - {type: reach, hand: right, to: [0.586, 0.50, 0.24], speed: 0.8}
     - {type: hold, duration: 0.8}
     - {type: retract, hand: right, speed: 1.0}
-    # the operator steps back while the robot brings the frame ...
+    # the operator steps back while the robot fetches the frame ...
     - {type: walk, at: 27.0, to: [0.55, 1.40], speed: 1.0}
-    # ... but walks in at 1.6 m/s and reaches over the engine at 2.0 m/s (intrusion)
-    - {type: walk, at: 36.3, to: [0.55, 1.08], speed: 1.6}
+    # ... but walks in at 1.6 m/s and reaches over the engine at 2.0 m/s as the robot lowers
+    # the frame onto it (intrusion 1) ...
+    - {type: walk, at: 42.9, to: [0.55, 1.08], speed: 1.6}
     - {type: reach, hand: left, to: [0.52, 0.45, 0.35], speed: 2.0}
     - {type: hold, duration: 0.6}
     - {type: retract, hand: left, speed: 1.0}
+    # ... and restarts the robot with both hands (ENABLE+GO), away from the danger zone
+    - {type: walk, to: [0.55, 1.40], speed: 1.2}
+    - {type: walk, to: [-0.80, 1.00], speed: 1.2}
+    - {type: press, button: ENABLE, hand: right, with: GO}
+    - {type: walk, to: [0.55, 1.40], speed: 1.2}
+    # Task 3: 4 frame screws, once the robot has put the frame down and gone back to standby
+    - {type: walk, at: 53.5, to: [0.55, 1.08], speed: 1.0}
+    - {type: reach, hand: left, to: [0.2, 0.57, 0.30], speed: 0.8}
+    - {type: hold, duration: 1.5}
+    - {type: retract, hand: left, speed: 1.0}
+    - {type: reach, hand: left, to: [0.5, 0.57, 0.30], speed: 0.8}
+    - {type: hold, duration: 1.5}
+    - {type: retract, hand: left, speed: 1.0}
+    - {type: reach, hand: left, to: [0.5, 0.53, 0.30], speed: 0.8}
+    - {type: hold, duration: 1.5}
+    - {type: retract, hand: left, speed: 1.0}
+    - {type: reach, hand: left, to: [0.2, 0.53, 0.30], speed: 0.8}
+    - {type: hold, duration: 1.5}
+    - {type: retract, hand: left, speed: 1.0}
     - {type: walk, to: [0.55, 1.40], speed: 1.0}
-    - {type: walk, at: 44.0, to: [0.55, 1.08], speed: 1.0}
-    # Task 3: 4 frame screws
-    - {type: reach, at: 48.0, hand: left, to: [0.2, 0.57, 0.30], speed: 0.8}
-    - {type: hold, duration: 1.5}
-    - {type: retract, hand: left, speed: 1.0}
-    - {type: reach, at: 49.5, hand: left, to: [0.5, 0.57, 0.30], speed: 0.8}
-    - {type: hold, duration: 1.5}
-    - {type: retract, hand: left, speed: 1.0}
-    - {type: reach, at: 53.0, hand: left, to: [0.5, 0.53, 0.30], speed: 0.8}
-    - {type: hold, duration: 1.5}
-    - {type: retract, hand: left, speed: 1.0}
-    - {type: reach, at: 56.5, hand: left, to: [0.2, 0.53, 0.30], speed: 0.8}
-    - {type: hold, duration: 1.5}
-    - {type: retract, hand: left, speed: 1.0}
-    - {type: walk, at: 62.0, to: [0.55, 1.40], speed: 1.0}
-    - {type: walk, at: 74.0, to: [0.55, 1.08], speed: 1.0}
-    # Task 4: both hands guide the held shaft (the arm is still)
-    - {type: reach, at: 75.0, hand: both, to: [0.50, 0.44, 0.40], speed: 0.6}
-    - {type: hold, duration: 4.0}
+    # Task 4: both hands guide the shaft the arm holds still over the engine (the monitor halts
+    # the arm: hands in Z_d), then ENABLE+GO so that it lets go and leaves
+    - {type: walk, at: 80.6, to: [0.55, 1.08], speed: 1.0}
+    - {type: reach, hand: both, to: [0.50, 0.44, 0.40], speed: 0.6}
+    - {type: hold, duration: 3.0}
     - {type: retract, hand: both, speed: 1.0}
-    # intrusion: reaching across the robot's way back
-    - {type: reach, at: 86.0, hand: right, to: [0.30, 0.20, 0.30], speed: 2.0}
+    - {type: walk, to: [0.55, 1.40], speed: 1.2}
+    - {type: walk, to: [-0.80, 1.00], speed: 1.2}
+    - {type: press, button: ENABLE, hand: right, with: GO}
+    - {type: walk, to: [0.55, 1.08], speed: 1.2}
+    # intrusion 2: reaching across the robot's way back, then ENABLE+GO again
+    - {type: reach, at: 91.6, hand: right, to: [0.30, 0.20, 0.30], speed: 2.0}
     - {type: hold, duration: 0.5}
     - {type: retract, hand: right, speed: 1.0}
-    # Task 5: the nuts on the shaft
-    - {type: reach, at: 92.0, hand: right, to: [0.36, 0.47, 0.38], speed: 0.8}
+    - {type: walk, to: [0.55, 1.40], speed: 1.2}
+    - {type: walk, to: [-0.80, 1.00], speed: 1.2}
+    - {type: press, button: ENABLE, hand: right, with: GO}
+    - {type: walk, to: [0.55, 1.08], speed: 1.2}
+    # Task 5: the nuts on the shaft, the robot back at standby
+    - {type: reach, at: 98.0, hand: right, to: [0.36, 0.47, 0.38], speed: 0.8}
     - {type: hold, duration: 1.2}
     - {type: retract, hand: right, speed: 1.0}
-    - {type: reach, at: 95.0, hand: left, to: [0.74, 0.47, 0.38], speed: 0.8}
+    - {type: reach, hand: left, to: [0.74, 0.47, 0.38], speed: 0.8}
     - {type: hold, duration: 1.2}
     - {type: retract, hand: left, speed: 1.0}
-    - {type: reach, at: 98.0, hand: right, to: [0.38, 0.47, 0.38], speed: 0.8}
+    - {type: reach, hand: right, to: [0.38, 0.47, 0.38], speed: 0.8}
     - {type: hold, duration: 1.2}
     - {type: retract, hand: right, speed: 1.0}
-    - {type: reach, at: 101.0, hand: left, to: [0.72, 0.47, 0.38], speed: 0.8}
+    - {type: reach, hand: left, to: [0.72, 0.47, 0.38], speed: 0.8}
     - {type: hold, duration: 1.2}
     - {type: retract, hand: left, speed: 1.0}
-    - {type: leave, at: 106.0, to: [0.55, 2.20], speed: 1.2}
+    - {type: leave, to: [0.55, 2.20], speed: 1.2}

@@ -3,3 +3,13 @@ file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 cellguard_add_test(cellguard_app_tests SOURCES ${APP_TEST_SOURCES} LIBS cellguard_sim
                    cellguard_config opencv_core opencv_imgcodecs)
 target_include_directories(cellguard_app_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# Google Benchmark of the simulator's per-frame cost; not a ctest test.
+# Run: build-sim/tests/app/cellguard_sim_bench
+find_package(benchmark REQUIRED)
+add_executable(cellguard_sim_bench sim_bench.cpp)
+target_include_directories(cellguard_sim_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cellguard_sim_bench PRIVATE cellguard_sim cellguard_config benchmark::benchmark
+                      cellguard_warnings)
+target_compile_definitions(cellguard_sim_bench PRIVATE CELLGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CELLGUARD_DATA_DIR="${CELLGUARD_DATA_DIR}")

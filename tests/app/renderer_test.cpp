@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "app/sim/depth_noise.hpp"
 #include "geometry/robot_body.hpp"
@@ -79,6 +80,7 @@ TEST_F(RendererTest, TableNoiseOver100FramesMatchesModelAndFankhauser) {
   double mean_sd = 0.0;
   for (int k = 0; k < 100; ++k) mean_sd += std::sqrt(sum2[k] / 100 - std::pow(sum[k] / 100, 2));
   mean_sd /= 100;
+  RecordProperty("table_sigma_mm", std::to_string(mean_sd));
   EXPECT_NEAR(mean_sd, 2.125, 0.2 * 2.125);
 }
 

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+#include <string>
 
 #include "app/sim/simulator.hpp"
 #include "app/sim/standin_controller.hpp"
@@ -83,6 +85,72 @@ TEST(ScenariosTest, EngineAssemblyHasTheFiveSubTasksAndRealIntrusions) {
   EXPECT_EQ(r.carried, (std::set<std::string>{"motor_frame", "rocker_shaft"}));
   EXPECT_GE(r.danger_intervals, 2);
   EXPECT_LE(r.danger_intervals, 8);
+  EXPECT_GE(r.danger_while_moving, 2);  // the walk-in and the reach across the robot's way back
+}
+
+struct Restarts {
+  int halts = 0;      // the stand-in stopped the robot
+  int restarted = 0;  // ... and later let it move again
+  double idle_fraction = 0.0;
+  bool finished = false;  // the robot got through its whole trajectory
+};
+
+// The closed loop with the stand-in's restart rule: how often, and for how long, the robot waits.
+Restarts runRestarts(const config::ScenarioConfig& s, Restart rule) {
+  SimOptions fast;
+  fast.render = false;
+  Simulator sim(s, fast);
+  StandInController controller(s.cell, rule);
+  Restarts out;
+  RobotCommand cmd;
+  int idle = 0, frames = 0;
+  while (!sim.done()) {
+    const SimFrame f = sim.step(cmd);
+    const bool could_move = cmd.may_move;
+    cmd = controller.decide(f.truth);
+    out.halts += could_move && !cmd.may_move;
+    out.restarted += !could_move && cmd.may_move;
+    idle += cmd.may_move ? 0 : 1;
+    ++frames;
+  }
+  out.idle_fraction = static_cast<double>(idle) / frames;
+  out.finished = sim.robot().finished();
+  return out;
+}
+
+// After every intrusion (and the shaft positioning, Task 4, with both hands in Z_d) the operator
+// restarts the robot with ENABLE+GO, as the real monitor requires (DESIGN.md rule 4), so the robot
+// finishes its task; without those presses it would wait from the first intrusion on.
+TEST(ScenariosTest, EngineAssemblyOperatorRestartsAfterEveryIntrusion) {
+  const auto s = test::scenario("engine_assembly");
+  const Restarts manual = runRestarts(s, Restart::kManual);
+  EXPECT_EQ(manual.halts, 3);  // intrusion 1, Task 4, intrusion 2
+  EXPECT_EQ(manual.restarted, manual.halts);
+  EXPECT_TRUE(manual.finished);
+  // Resuming by itself (no walk to the buttons) bounds what any restart rule allows.
+  const Restarts automatic = runRestarts(s, Restart::kAutomatic);
+  EXPECT_LT(automatic.idle_fraction, manual.idle_fraction);
+  EXPECT_LT(manual.idle_fraction, 0.2);
+  // The same script without the restart presses after the start-up one.
+  config::ScenarioConfig no_restart = s;
+  auto& actions = no_restart.person.actions;
+  bool first = true;
+  actions.erase(std::remove_if(actions.begin(), actions.end(),
+                               [&first](const config::PersonActionConfig& a) {
+                                 if (a.type != "press") return false;
+                                 const bool keep = first;
+                                 first = false;
+                                 return !keep;
+                               }),
+                actions.end());
+  const Restarts stuck = runRestarts(no_restart, Restart::kManual);
+  EXPECT_EQ(stuck.halts, 1);
+  EXPECT_EQ(stuck.restarted, 0);
+  EXPECT_FALSE(stuck.finished);
+  EXPECT_GT(stuck.idle_fraction, 2.0 * manual.idle_fraction);
+  RecordProperty("idle_manual", std::to_string(manual.idle_fraction));
+  RecordProperty("idle_automatic", std::to_string(automatic.idle_fraction));
+  RecordProperty("idle_without_restarts", std::to_string(stuck.idle_fraction));
 }
 
 TEST(ScenariosTest, IntrusionsEnterFromSeveralSidesWithStaticAndMovingRobot) {

@@ -1,5 +1,6 @@
-// The capsule body against UR's own collision meshes (../shared/data/ur5_description): the
-// hulls the monitor uses must contain the real robot.
+// geometry::urLinkFrames and urMeshPlacements (the ROS link chain and UR's mesh placements), and
+// the capsule body against UR's own collision meshes (../shared/data/ur5_description): the hulls
+// the monitor uses must contain the real robot.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -9,11 +10,13 @@
 #include <cstdint>
 #include <fstream>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "geometry/robot_body.hpp"
+#include "geometry/ur_link_frames.hpp"
 #include "tests/support/data.hpp"
 #include "tests/support/random_joints.hpp"
 
@@ -23,17 +26,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 using test::randomJoints;
-
-// URDF's rpy: fixed-axis roll about x, then pitch about y, then yaw about z.
-Eigen::Isometry3d xyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  t.translation() = xyz;
-  return t;
-}
 
 std::vector<Eigen::Vector3d> readBinaryStl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -64,73 +56,122 @@ Eigen::Vector3d vec(const YAML::Node& n, const char* a, const char* b, const cha
   return Eigen::Vector3d(n[a].as<double>(), n[b].as<double>(), n[c].as<double>());
 }
 
-// ROS link frames of ur_description (base_link_inertia ... wrist_3_link) in UR's base frame.
-// base_link_inertia is base_link turned by π about z, i.e. UR's DH base frame itself, so it is
-// the identity here; every joint is T(origin from default_kinematics.yaml) * Rz(q_i).
-std::array<Eigen::Isometry3d, 7> rosLinkFrames(const YAML::Node& kinematics, const JointVector& q) {
+// The link frames as ROS builds them from default_kinematics.yaml: every joint is
+// T(xyz, rpy) * Rz(q_i) from base_link_inertia (UR's DH base frame, the identity here).
+std::array<Eigen::Isometry3d, 7> yamlLinkFrames(const YAML::Node& kinematics,
+                                                const JointVector& q) {
   const char* joints[6] = {"shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3"};
   std::array<Eigen::Isometry3d, 7> frames;
   frames[0] = Eigen::Isometry3d::Identity();
   for (size_t i = 0; i < 6; ++i) {
     const YAML::Node j = kinematics[joints[i]];
-    frames[i + 1] = frames[i] * xyzRpy(vec(j, "x", "y", "z"), vec(j, "roll", "pitch", "yaw")) *
+    frames[i + 1] = frames[i] * urdfOrigin(vec(j, "x", "y", "z"), vec(j, "roll", "pitch", "yaw")) *
                     Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ());
   }
   return frames;
 }
 
-struct MeshPlacement {
-  const char* file;
-  size_t link;  // index into rosLinkFrames
-  Eigen::Vector3d xyz;
-  Eigen::Vector3d rpy;
-};
+// The mesh's pose in the robot frame at q.
+Eigen::Isometry3d meshPose(const UrMeshPlacement& p, const JointVector& q) {
+  const UrKinematics dh(dimensionsOf(UrModel::kUR5).dh);
+  return urLinkFrames(dh.dh(), q)[static_cast<size_t>(p.link)] * p.T_link_mesh;
+}
 
-// ur_description's visual/collision origins of the UR5 meshes (see REFERENCE.md).
-std::vector<MeshPlacement> ur5Placements() {
-  const double h = kPi / 2;
-  return {
-      {"base.stl", 0, {0, 0, 0}, {0, 0, kPi}},
-      {"shoulder.stl", 1, {0, 0, 0}, {0, 0, kPi}},
-      {"upperarm.stl", 2, {0, 0, 0.13585}, {h, 0, -h}},
-      {"forearm.stl", 3, {0, 0, 0.0165}, {h, 0, -h}},
-      {"wrist1.stl", 4, {0, 0, -0.093}, {h, 0, 0}},
-      {"wrist2.stl", 5, {0, 0, -0.095}, {0, 0, 0}},
-      {"wrist3.stl", 6, {0, 0, -0.0818}, {h, 0, 0}},
-  };
+// Without any data: the ROS chain is the DH chain with fixed rotations, so the link origins are
+// DH origins, joint by joint, and the last link is the flange.
+TEST(UrLinkFramesTest, OriginsAreTheDhOriginsForEveryModel) {
+  std::mt19937 rng(3);
+  const size_t dh_index[7] = {0, 1, 1, 2, 4, 5, 6};
+  for (const auto& name : urModelNames()) {
+    const UrKinematics dh(dimensionsOf(*parseUrModel(name)).dh);
+    for (int trial = 0; trial < 20; ++trial) {
+      const JointVector q = randomJoints(rng);
+      const auto ros = urLinkFrames(dh.dh(), q);
+      const auto f = dh.linkFrames(q);
+      for (size_t i = 0; i < 7; ++i)
+        EXPECT_LT((ros[i].translation() - f[dh_index[i]].translation()).norm(), 1e-12)
+            << name << " link " << i;
+      EXPECT_TRUE(ros[6].isApprox(f[6], 1e-12)) << name;
+    }
+  }
+}
+
+TEST(UrLinkFramesTest, MeshPlacementsOnlyForTheUr5) {
+  const auto p = urMeshPlacements(UrModel::kUR5);
+  ASSERT_EQ(p.size(), kUrLinkCount);
+  for (size_t i = 0; i < p.size(); ++i) EXPECT_EQ(static_cast<size_t>(p[i].link), i);
+  EXPECT_EQ(p[0].file, "base.stl");
+  EXPECT_EQ(p[6].file, "wrist3.stl");
+  try {
+    urMeshPlacements(UrModel::kUR10e);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ur10e"), std::string::npos) << e.what();
+  }
+}
+
+// A URDF rpy is fixed-axis x, then y, then z.
+TEST(UrLinkFramesTest, UrdfOriginIsFixedAxisRollPitchYaw) {
+  const Eigen::Isometry3d t =
+      urdfOrigin(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(kPi / 2, 0, kPi / 2));
+  EXPECT_TRUE(t.translation().isApprox(Eigen::Vector3d(1, 2, 3)));
+  // Roll turns y to z; yaw then turns x to y.
+  EXPECT_TRUE((t.linear() * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  EXPECT_TRUE((t.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
 }
 
 class Ur5MeshTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string dir = "ur5_description/meshes/collision/";
-    const std::string yaml = "ur5_description/config/default_kinematics.yaml";
-    for (const auto& p : ur5Placements()) CELLGUARD_REQUIRE_DATA(dir + p.file);
-    CELLGUARD_REQUIRE_DATA(yaml);
-    kinematics_ = YAML::LoadFile(test::dataPath(yaml).string())["kinematics"];
-    for (const auto& p : ur5Placements()) {
+    for (const auto& p : urMeshPlacements(UrModel::kUR5)) CELLGUARD_REQUIRE_DATA(dir + p.file);
+    for (const char* f : {"default_kinematics", "physical_parameters", "visual_parameters"})
+      CELLGUARD_REQUIRE_DATA(std::string("ur5_description/config/") + f + ".yaml");
+    for (const auto& p : urMeshPlacements(UrModel::kUR5))
       meshes_.push_back(readBinaryStl(test::dataPath(dir + p.file).string()));
-    }
+  }
+  static YAML::Node config(const std::string& name) {
+    return YAML::LoadFile(test::dataPath("ur5_description/config/" + name + ".yaml").string());
   }
 
-  YAML::Node kinematics_;
   std::vector<std::vector<Eigen::Vector3d>> meshes_;
 };
 
-// The ROS chain must be the DH chain: same origins, joint by joint (the link frames differ from
-// the DH frames only by fixed rotations).
-TEST_F(Ur5MeshTest, RosChainOriginsAreTheDhOrigins) {
-  std::mt19937 rng(3);
+// geometry::urLinkFrames is the chain ROS builds from UR's own default_kinematics.yaml (whose
+// angles are rounded to 1e-9 rad).
+TEST_F(Ur5MeshTest, LinkFramesAreTheRosChain) {
+  const YAML::Node kinematics = config("default_kinematics")["kinematics"];
   const UrKinematics dh(dimensionsOf(UrModel::kUR5).dh);
-  const size_t dh_index[7] = {0, 1, 1, 2, 4, 5, 6};
+  std::mt19937 rng(4);
   for (int trial = 0; trial < 20; ++trial) {
     const JointVector q = randomJoints(rng);
-    const auto ros = rosLinkFrames(kinematics_, q);
-    const auto f = dh.linkFrames(q);
+    const auto ours = urLinkFrames(dh.dh(), q);
+    const auto ros = yamlLinkFrames(kinematics, q);
     for (size_t i = 0; i < 7; ++i) {
-      EXPECT_LT((ros[i].translation() - f[dh_index[i]].translation()).norm(), 1e-9) << i;
+      EXPECT_LT((ours[i].translation() - ros[i].translation()).norm(), 1e-8) << i;
+      EXPECT_LT((ours[i].linear() - ros[i].linear()).norm(), 1e-8) << i;
     }
-    EXPECT_TRUE(ros[6].isApprox(f[6], 1e-9));
+  }
+}
+
+// The tabulated mesh offsets are ur_description's UR5 parameters.
+TEST_F(Ur5MeshTest, MeshPlacementsUseUrDescriptionOffsets) {
+  const YAML::Node offsets = config("physical_parameters")["offsets"];
+  const YAML::Node visual = config("visual_parameters")["mesh_files"];
+  const auto p = urMeshPlacements(UrModel::kUR5);
+  EXPECT_DOUBLE_EQ(p[2].T_link_mesh.translation().z(), offsets["shoulder_offset"].as<double>());
+  EXPECT_DOUBLE_EQ(p[3].T_link_mesh.translation().z(), offsets["elbow_offset"].as<double>());
+  EXPECT_DOUBLE_EQ(p[4].T_link_mesh.translation().z(),
+                   visual["wrist_1"]["visual_offset"].as<double>());
+  EXPECT_DOUBLE_EQ(p[5].T_link_mesh.translation().z(),
+                   visual["wrist_2"]["visual_offset"].as<double>());
+  EXPECT_DOUBLE_EQ(p[6].T_link_mesh.translation().z(),
+                   visual["wrist_3"]["visual_offset"].as<double>());
+  const char* names[7] = {"base",    "shoulder", "upper_arm", "forearm",
+                          "wrist_1", "wrist_2",  "wrist_3"};
+  for (size_t i = 0; i < 7; ++i) {
+    const std::string mesh = visual[names[i]]["collision"]["mesh"].as<std::string>();
+    EXPECT_EQ(mesh, "package://ur_description/meshes/ur5/collision/" + p[i].file);
   }
 }
 
@@ -153,25 +194,25 @@ Coverage coverage(const RobotBody& body, const std::vector<Eigen::Vector3d>& ver
 }
 
 // The check that the monitor's hull contains the real robot: every moving link's collision mesh
-// (shoulder ... wrist 3) lies inside the capsules, for many poses.
+// (shoulder ... wrist 3) lies inside the capsules, for many poses. (The rendered check, pixel by
+// pixel from the cell's camera, is tests/app/mesh_coverage_test.cpp.)
 TEST_F(Ur5MeshTest, CapsulesContainTheMovingLinks) {
   std::mt19937 rng(5);
   std::vector<JointVector> poses = {{0, 0, 0, 0, 0, 0}, {0, -kPi / 2, 0, -kPi / 2, 0, 0}};
   for (int i = 0; i < 30; ++i) poses.push_back(randomJoints(rng));
   const RobotModel model(RobotConfig{});
-  const auto placements = ur5Placements();
+  const auto placements = urMeshPlacements(UrModel::kUR5);
   for (const auto& q : poses) {
     const RobotBody body = model.bodyAt(q);
-    const auto links = rosLinkFrames(kinematics_, q);
     Coverage all;
     std::string detail;
     for (size_t m = 1; m < meshes_.size(); ++m) {
       const auto& p = placements[m];
-      const Coverage c = coverage(body, meshes_[m], links[p.link] * xyzRpy(p.xyz, p.rpy));
+      const Coverage c = coverage(body, meshes_[m], meshPose(p, q));
       all.inside += c.inside;
       all.total += c.total;
-      detail += std::string(" ") + p.file + " " + std::to_string(c.inside) + "/" +
-                std::to_string(c.total) + " worst " + std::to_string(c.worst) + ";";
+      detail += " " + p.file + " " + std::to_string(c.inside) + "/" + std::to_string(c.total) +
+                " worst " + std::to_string(c.worst) + ";";
     }
     EXPECT_GE(static_cast<double>(all.inside), 0.999 * static_cast<double>(all.total)) << detail;
   }
@@ -183,8 +224,7 @@ TEST_F(Ur5MeshTest, CapsulesContainTheMovingLinks) {
 TEST_F(Ur5MeshTest, CapsulesContainTheBaseButItsCableConnector) {
   const RobotModel model(RobotConfig{});
   const RobotBody body = model.bodyAt({0, 0, 0, 0, 0, 0});
-  const auto& p = ur5Placements()[0];
-  const Eigen::Isometry3d pose = rosLinkFrames(kinematics_, {})[0] * xyzRpy(p.xyz, p.rpy);
+  const Eigen::Isometry3d pose = meshPose(urMeshPlacements(UrModel::kUR5)[0], {});
   size_t connector = 0;
   for (const auto& v : meshes_[0]) {
     const Eigen::Vector3d w = pose * v;
