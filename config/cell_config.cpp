@@ -98,6 +98,8 @@ void describeZones(V& v, geometry::ZoneConfig& z, perception::ChangeDetectionCon
   v.field("cluster_tolerance", d.cluster_tolerance, greaterThan(0),
           "m, largest 3-D gap within one change cluster");
   v.field("min_cluster_size", d.min_cluster_size, atLeastInt(1), "cells; smaller is noise");
+  v.field("min_change_width", d.min_change_width, between(0, 0.2),
+          "m, changes holding no square this wide (edge flicker) are dropped; 0 keeps all");
 }
 
 template <class V>
@@ -127,6 +129,11 @@ void describeObject(V& v, geometry::ObjectConfig& o) {
 
 template <class V>
 void describeMonitor(V& v, perception::MonitorConfig& m) {
+  v.section("depth", [&](V& s) {
+    s.field("mixed_pixel_gap", m.depth.mixed_pixel_gap, between(0, 1),
+            "m, a pixel this far from both the nearest and farthest depth within 2 px along its "
+            "row or column is a mixed pixel at an edge and dropped; 0 keeps all");
+  });
   v.section("self_filter", [&](V& s) {
     s.field("base_padding", m.self_filter.base_padding, atLeast(0),
             "m, sensor noise and calibration error at the robot's surface");

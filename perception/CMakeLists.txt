@@ -12,6 +12,7 @@ add_library(cellguard_perception
   fail_safe.cpp
   height_raster.cpp
   joint_history.cpp
+  mixed_pixels.cpp
   monitor.cpp
   monitor_decide.cpp
   safety_state.cpp

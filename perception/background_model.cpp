@@ -24,7 +24,8 @@ BackgroundModel::BackgroundModel(const geometry::WorkspaceGrid& grid, double tab
       z_lo_(table_height - kBelowTableMargin),
       z_hi_(table_height + max_height),
       tree_(std::make_unique<Tree>(grid.cellSize())),
-      heights_(static_cast<size_t>(grid.size()), kNaN) {}
+      heights_(static_cast<size_t>(grid.size()), kNaN),
+      observed_(static_cast<size_t>(grid.size()), 1) {}
 
 BackgroundModel::~BackgroundModel() = default;
 BackgroundModel::BackgroundModel(BackgroundModel&&) noexcept = default;
@@ -32,10 +33,17 @@ BackgroundModel& BackgroundModel::operator=(BackgroundModel&&) noexcept = defaul
 
 BackgroundModel BackgroundModel::fromHeights(const geometry::WorkspaceGrid& grid,
                                              double table_height, double max_height,
-                                             const std::vector<float>& heights) {
+                                             const std::vector<float>& heights,
+                                             const std::vector<std::uint8_t>& observed) {
+  const size_t cells = static_cast<size_t>(grid.size());
+  if (heights.size() != cells || !(observed.empty() || observed.size() == cells)) {
+    throw std::invalid_argument("BackgroundModel::fromHeights: one height (and flag) per cell");
+  }
   BackgroundModel model(grid, table_height, max_height);
-  for (int c = 0; c < grid.size(); ++c) model.writeColumn(c, heights[static_cast<size_t>(c)]);
-  model.heights_ = model.renderAll();
+  for (size_t c = 0; c < cells; ++c) {
+    model.writeColumn(static_cast<int>(c), heights[c], observed.empty() || observed[c] != 0);
+  }
+  model.heights_ = model.renderAll(&model.observed_);
   return model;
 }
 
@@ -52,7 +60,7 @@ BackgroundModel BackgroundModel::load(const std::filesystem::path& path,
                              " m differs from the grid's cell size " +
                              std::to_string(grid.cellSize()) + " m");
   }
-  model.heights_ = model.renderAll();
+  model.heights_ = model.renderAll(&model.observed_);
   return model;
 }
 
@@ -62,7 +70,7 @@ void BackgroundModel::save(const std::filesystem::path& path) const {
   }
 }
 
-void BackgroundModel::writeColumn(int cell, float height) {
+void BackgroundModel::writeColumn(int cell, float height, bool measured) {
   octomap::OcTree& tree = tree_->tree;
   const Eigen::Vector2d xy = grid_.center(grid_.cellAt(cell));
   const double res = tree.getResolution();
@@ -84,7 +92,8 @@ void BackgroundModel::writeColumn(int cell, float height) {
   for (const auto& key : occupied) tree.setNodeValue(key, free_log);
   octomap::OcTreeKey key;
   if (!std::isnan(height) && tree.coordToKeyChecked(xy.x(), xy.y(), height, key)) {
-    tree.setNodeValue(key, tree.getClampingThresMaxLog());
+    tree.setNodeValue(key, measured ? tree.getClampingThresMaxLog()
+                                    : octomap::logodds(static_cast<double>(kAssumedOccupancy)));
   }
   ++column_writes_;
 }
@@ -112,11 +121,18 @@ void BackgroundModel::acceptColumns(const std::vector<int>& cells,
     throw std::invalid_argument("acceptColumns: cells and heights differ in size");
   }
   for (size_t i = 0; i < cells.size(); ++i) writeColumn(cells[i], heights[i]);
-  for (const int c : cells) heights_[static_cast<size_t>(c)] = renderColumn(c);
+  for (const int c : cells) {
+    heights_[static_cast<size_t>(c)] = renderColumn(c);
+    observed_[static_cast<size_t>(c)] = 1;
+  }
 }
 
-std::vector<float> BackgroundModel::renderAll() const {
+std::vector<float> BackgroundModel::renderAll(std::vector<std::uint8_t>* observed) const {
   std::vector<float> out(static_cast<size_t>(grid_.size()), kNaN);
+  if (observed) observed->assign(out.size(), 1);
+  // Between the assumed and the measured occupancy: which of the two a voxel holds.
+  const float measured_log = 0.5f * (octomap::logodds(static_cast<double>(kAssumedOccupancy)) +
+                                     tree_->tree.getClampingThresMaxLog());
   const octomap::OcTree& tree = tree_->tree;
   const double res = tree.getResolution();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
@@ -133,8 +149,12 @@ std::vector<float> BackgroundModel::renderAll() const {
     const int iy1 = std::min(grid_.height() - 1, static_cast<int>(std::ceil(hi.y() - 0.5)) - 1);
     for (int iy = iy0; iy <= iy1; ++iy) {
       for (int ix = ix0; ix <= ix1; ++ix) {
-        float& h = out[static_cast<size_t>(grid_.index({ix, iy}))];
-        if (std::isnan(h) || z_top > h) h = static_cast<float>(z_top);
+        const size_t c = static_cast<size_t>(grid_.index({ix, iy}));
+        float& h = out[c];
+        if (std::isnan(h) || z_top > h) {
+          h = static_cast<float>(z_top);
+          if (observed) (*observed)[c] = it->getLogOdds() >= measured_log ? 1 : 0;
+        }
       }
     }
   }
@@ -142,16 +162,21 @@ std::vector<float> BackgroundModel::renderAll() const {
 }
 
 BackgroundBuilder::BackgroundBuilder(int cells, const BackgroundConfig& config, double table_height)
-    : cells_(cells), config_(config), table_height_(static_cast<float>(table_height)) {
+    : cells_(cells),
+      config_(config),
+      table_height_(static_cast<float>(table_height)),
+      hidden_(static_cast<size_t>(cells), 0) {
   samples_.reserve(static_cast<size_t>(cells) * static_cast<size_t>(std::max(1, config.frames)));
 }
 
-void BackgroundBuilder::add(const std::vector<float>& heights) {
+void BackgroundBuilder::add(const std::vector<float>& heights,
+                            const std::vector<std::uint8_t>& hidden) {
   if (complete()) return;
   const size_t offset = static_cast<size_t>(frames_) * static_cast<size_t>(cells_);
   samples_.resize(offset + static_cast<size_t>(cells_));
   std::copy(heights.begin(), heights.begin() + cells_,
             samples_.begin() + static_cast<long>(offset));
+  for (size_t c = 0; c < hidden.size() && c < hidden_.size(); ++c) hidden_[c] += hidden[c] ? 1 : 0;
   ++frames_;
 }
 
@@ -159,18 +184,33 @@ int BackgroundBuilder::neededFrames() const {
   return std::max(1, static_cast<int>(std::ceil(config_.min_valid_share * std::max(1, frames_))));
 }
 
+int BackgroundBuilder::seen(int c) const {
+  int n = 0;
+  for (int f = 0; f < frames_; ++f) {
+    n +=
+        std::isnan(
+            samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) + static_cast<size_t>(c)])
+            ? 0
+            : 1;
+  }
+  return n;
+}
+
 std::vector<std::uint8_t> BackgroundBuilder::observed() const {
   std::vector<std::uint8_t> out(static_cast<size_t>(cells_), 0);
   const int needed = neededFrames();
+  for (int c = 0; c < cells_; ++c) out[static_cast<size_t>(c)] = seen(c) >= needed ? 1 : 0;
+  return out;
+}
+
+std::vector<std::uint8_t> BackgroundBuilder::robotHidden() const {
+  std::vector<std::uint8_t> out(static_cast<size_t>(cells_), 0);
+  const int needed = neededFrames();
   for (int c = 0; c < cells_; ++c) {
-    int seen = 0;
-    for (int f = 0; f < frames_; ++f) {
-      seen += std::isnan(samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) +
-                                  static_cast<size_t>(c)])
-                  ? 0
-                  : 1;
-    }
-    out[static_cast<size_t>(c)] = seen >= needed ? 1 : 0;
+    const int seen_frames = seen(c);
+    const int hidden = hidden_[static_cast<size_t>(c)];
+    out[static_cast<size_t>(c)] =
+        seen_frames < needed && hidden > 0 && 2 * hidden >= frames_ - seen_frames ? 1 : 0;
   }
   return out;
 }

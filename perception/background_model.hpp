@@ -13,6 +13,10 @@ namespace cellguard::perception {
 /// The static background: an OctoMap (octomap::OcTree, resolution = cell size, robot frame) is
 /// the model of record; I_S, its top-down rendering (centre height of the highest occupied voxel
 /// per cell column, NaN where the column is empty), is what the per-frame path reads.
+/// A column's surface is either measured (occupancy at the tree's upper clamping bound) or
+/// assumed (kAssumedOccupancy): a cell the camera never saw while learning, modelled as the
+/// table, whose height is only an upper bound. The `.bt` file keeps the difference, so a loaded
+/// model knows which cells it never saw.
 /// Heights are quantised to the voxel size (±half a cell size). Accepting a change rewrites only
 /// the affected columns and re-renders only their cells; nothing here runs per frame unless the
 /// model accepts a change, and nothing ray-casts into the tree (DESIGN, "OctoMap").
@@ -27,8 +31,10 @@ class BackgroundModel {
   BackgroundModel& operator=(BackgroundModel&&) noexcept;
 
   /// A model whose column surfaces are `heights` (one per cell [m], NaN = leave unknown).
+  /// `observed` (empty = all, else one per cell): 0 marks an assumed surface (see above).
   static BackgroundModel fromHeights(const geometry::WorkspaceGrid& grid, double table_height,
-                                     double max_height, const std::vector<float>& heights);
+                                     double max_height, const std::vector<float>& heights,
+                                     const std::vector<std::uint8_t>& observed = {});
   /// Reads a `.bt` file written by save(). Throws std::runtime_error naming the file when it
   /// cannot be read or its resolution is not the grid's cell size.
   static BackgroundModel load(const std::filesystem::path& path,
@@ -39,24 +45,32 @@ class BackgroundModel {
 
   /// I_S: one height per cell [m], NaN = unknown.
   const std::vector<float>& heights() const { return heights_; }
+  /// Per cell: 1 = the surface was measured (or the column is empty), 0 = assumed, never seen.
+  const std::vector<std::uint8_t>& observed() const { return observed_; }
   /// Rewrites the columns of `cells` so that their only occupied voxel holds `heights[i]` [m]
-  /// (NaN empties the column), then re-renders those cells. Sizes must match.
+  /// (NaN empties the column), then re-renders those cells, which count as observed from then
+  /// on. Sizes must match.
   void acceptColumns(const std::vector<int>& cells, const std::vector<float>& heights);
-  /// Renders every column from the tree afresh (start-up and tests).
-  std::vector<float> renderAll() const;
+  /// Renders every column from the tree afresh (start-up and tests); `observed`, when given,
+  /// receives the observed mask.
+  std::vector<float> renderAll(std::vector<std::uint8_t>* observed = nullptr) const;
+
+  /// Occupancy probability of an assumed (never measured) surface voxel.
+  static constexpr float kAssumedOccupancy = 0.6f;
   /// Number of columns rewritten since construction.
   long columnWrites() const { return column_writes_; }
 
  private:
   struct Tree;
   float renderColumn(int cell) const;
-  void writeColumn(int cell, float height);
+  void writeColumn(int cell, float height, bool measured = true);
 
   geometry::WorkspaceGrid grid_;
   double z_lo_;
   double z_hi_;
   std::unique_ptr<Tree> tree_;
   std::vector<float> heights_;
+  std::vector<std::uint8_t> observed_;
   long column_writes_ = 0;
 };
 
@@ -69,8 +83,9 @@ class BackgroundBuilder {
  public:
   BackgroundBuilder(int cells, const BackgroundConfig& config, double table_height);
 
-  /// Adds one frame's current raster (heights [m], NaN = unknown).
-  void add(const std::vector<float>& heights);
+  /// Adds one frame's current raster (heights [m], NaN = unknown) and, optionally, its
+  /// robot-hidden flags (one per cell; empty = none hidden).
+  void add(const std::vector<float>& heights, const std::vector<std::uint8_t>& hidden = {});
   bool complete() const { return frames_ >= config_.frames; }
   int frames() const { return frames_; }
   void reset() { frames_ = 0; }
@@ -79,6 +94,9 @@ class BackgroundBuilder {
   /// Per cell: 1 = seen in at least min_valid_share of the frames so far (its height is a
   /// measured surface), 0 = structurally unobserved (its table height is only an upper bound).
   std::vector<std::uint8_t> observed() const;
+  /// Per cell: 1 = not observed, and the robot hid it in most of the frames it went unseen
+  /// (under or behind the resting arm): what the robot will reveal when it first moves.
+  std::vector<std::uint8_t> robotHidden() const;
 
  private:
   int neededFrames() const;
@@ -86,7 +104,10 @@ class BackgroundBuilder {
   BackgroundConfig config_;
   float table_height_;
   int frames_ = 0;
+  int seen(int cell) const;
+
   std::vector<float> samples_;  // frames × cells
+  std::vector<int> hidden_;     // per cell, frames in which the robot hid it
 };
 
 }  // namespace cellguard::perception

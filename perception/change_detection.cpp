@@ -23,6 +23,46 @@ int markChanges(const std::vector<float>& model, const std::vector<float>& curre
   return count;
 }
 
+namespace {
+
+// out = 1 where every cell of the k-long window starting at (x - lead) along the axis is set
+// (erode = true) or any is (erode = false); `stride` steps along the axis. Outside is unset.
+void window1d(const std::uint8_t* in, std::uint8_t* out, int width, int height, int k, int lead,
+              bool horizontal, bool erode) {
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const int along = horizontal ? x : y, extent = horizontal ? width : height;
+      int hits = 0;
+      for (int j = along - lead; j < along - lead + k; ++j) {
+        if (j < 0 || j >= extent) continue;
+        hits += horizontal ? in[y * width + j] : in[j * width + x];
+      }
+      out[y * width + x] = static_cast<std::uint8_t>(erode ? hits == k : hits > 0);
+    }
+  }
+}
+
+}  // namespace
+
+int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, int k,
+                    std::vector<std::uint8_t>& scratch) {
+  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+  if (k > 1 && changed.size() == n) {
+    scratch.resize(2 * n);
+    std::uint8_t *a = scratch.data(), *b = scratch.data() + n, *c = changed.data();
+    // Opening = erosion (the k × k squares' anchors) then dilation (their cells), each
+    // separable into a row and a column pass.
+    window1d(c, a, width, height, k, 0, true, true);
+    window1d(a, b, width, height, k, 0, false, true);
+    window1d(b, a, width, height, k, k - 1, true, false);
+    window1d(a, b, width, height, k, k - 1, false, false);
+    for (size_t i = 0; i < n; ++i) c[i] &= b[i];
+  }
+  int count = 0;
+  for (const std::uint8_t v : changed) count += v;
+  return count;
+}
+
 GridClusterer::GridClusterer(int width, int height, double cell_size,
                              const ChangeDetectionConfig& config)
     : width_(width),

@@ -12,6 +12,8 @@ struct ChangeDetectionConfig {
   double cluster_tolerance = 0.04;  ///< largest 3-D gap between neighbouring changed cells' points
                                     ///< that joins them into one cluster [m]
   int min_cluster_size = 15;        ///< clusters with fewer changed cells are noise [cells]
+  double min_change_width = 0.03;   ///< changes that hold no square this wide are dropped [m]
+                                    ///< (the flicker of single cells along an edge); 0 keeps all
 };
 
 /// Change clusters of one frame, in compressed form (no allocation once sized).
@@ -37,6 +39,14 @@ struct ChangeClusters {
 int markChanges(const std::vector<float>& model, const std::vector<float>& current, float tau,
                 std::vector<std::uint8_t>& changed,
                 const std::vector<std::uint8_t>* observed = nullptr);
+
+/// Step 4, second half: keeps only the changed cells that lie in some k × k square of changed
+/// cells (a morphological opening), so that lines one or two cells wide (an edge whose cells
+/// flicker between the two surfaces) are no change; anything holding a k-cell square (a hand,
+/// an arm) is kept whole. It only ever removes cells. `scratch` is reused between calls.
+/// k <= 1 changes nothing. Returns the number of changed cells left.
+int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, int k,
+                    std::vector<std::uint8_t>& scratch);
 
 /// Step 5: Euclidean clustering of the changed cells on the grid. Two changed cells join when
 /// the 3-D distance between their points is at most `tolerance`; every pair of cells that close

@@ -4,6 +4,7 @@
 #include <pcl/point_types.h>
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "geometry/camera.hpp"
@@ -14,17 +15,34 @@ namespace cellguard::perception {
 /// An organized cloud in the robot frame [m]: one point per pixel, NaN where the depth is invalid.
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
+/// Per image row, the pixels [first, last] that are looked at; {0, -1} for none.
+using RowSpans = std::vector<std::pair<int, int>>;
+
+/// What step 1 drops and which pixels it writes.
+struct DeprojectOptions {
+  /// Mixed-pixel gap [m] for flagMixedPixels (mixed_pixels.hpp); 0 keeps every pixel.
+  double mixed_pixel_gap = 0.0;
+  /// Only these pixels are deprojected (e.g. Rasteriser::rowSpans(): those whose ray can cross
+  /// the workspace); the others stay NaN. Empty = every pixel.
+  RowSpans spans;
+};
+
 /// Step 1: depth image → organized robot-frame cloud, from the camera's precomputed rays
 /// (p = origin + z · ray(i)). No allocation after the first frame of a given size.
 class Deprojector {
  public:
-  /// Copies the rays and the valid range [min_range, max_range] of the camera.
-  explicit Deprojector(const geometry::PinholeCamera& camera);
+  /// Copies the rays and the valid range [min_range, max_range] of the camera. Throws
+  /// std::invalid_argument when the spans do not fit the image or the gap is negative.
+  explicit Deprojector(const geometry::PinholeCamera& camera, DeprojectOptions options = {});
 
-  /// Fills `cloud` (width × height of the camera, is_dense = false). A depth of 0 or outside
-  /// the camera's valid range gives a NaN point. Precondition: frame.width/height equal the
-  /// camera's and depth_mm has width * height values (Monitor checks this before calling).
+  /// Fills `cloud` (width × height of the camera, is_dense = false). A depth of 0, outside the
+  /// camera's valid range, a mixed pixel, or outside the spans gives a NaN point.
+  /// Precondition: frame.width/height equal the camera's and depth_mm has width * height values
+  /// (Monitor checks this before calling).
   void deproject(const DepthFrame& frame, Cloud& cloud) const;
+  /// The same into a cloud of its own, valid until the next call. Pixels outside the spans are
+  /// written once, so only the spans cost time per frame.
+  const Cloud& deproject(const DepthFrame& frame);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -39,8 +57,15 @@ class Deprojector {
   int height_;
   Eigen::Vector3f origin_;
   std::vector<Eigen::Vector3f> rays_;
+  void deprojectRow(const std::uint16_t* depth, int v, int first, int last,
+                    pcl::PointXYZ* out) const;
+
   std::uint16_t min_mm_;
   std::uint16_t max_mm_;
+  std::uint16_t gap_mm_;
+  RowSpans spans_;
+  mutable std::vector<std::uint8_t> mixed_;  // one row of flags
+  Cloud own_;
 };
 
 }  // namespace cellguard::perception

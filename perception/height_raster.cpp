@@ -10,9 +10,8 @@ namespace {
 
 // Per image row, the first and last pixel whose ray crosses the grid's column at a height in
 // [z_min, z_max]; {0, -1} for a row that never does.
-std::vector<std::pair<int, int>> rowSpans(const geometry::WorkspaceGrid& grid,
-                                          const geometry::PinholeCamera& camera, double z_min,
-                                          double z_max) {
+RowSpans workspaceSpans(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
+                        double z_min, double z_max) {
   const auto& rays = camera.robotRays();
   const Eigen::Vector3d& o = camera.origin();
   std::vector<std::pair<int, int>> spans(static_cast<size_t>(camera.height()), {0, -1});
@@ -43,13 +42,19 @@ std::vector<std::pair<int, int>> rowSpans(const geometry::WorkspaceGrid& grid,
 Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
                        double table_height, double max_height)
     : grid_(grid),
+      camera_(camera),
+      table_height_(static_cast<float>(table_height)),
       z_min_(static_cast<float>(table_height - kBelowTableMargin)),
-      z_max_(static_cast<float>(table_height + max_height)) {
+      z_max_(static_cast<float>(table_height + max_height)),
+      min_mm_(
+          static_cast<std::uint16_t>(std::clamp(camera.config().min_range * 1000.0, 0.0, 65535.0))),
+      max_mm_(static_cast<std::uint16_t>(
+          std::clamp(camera.config().max_range * 1000.0, 0.0, 65535.0))) {
   const auto& rays = camera.robotRays();
   const Eigen::Vector3d& o = camera.origin();
   table_cell_.assign(rays.size(), -1);
   image_width_ = camera.width();
-  row_span_ = rowSpans(grid_, camera, z_min_, z_max_);
+  row_span_ = workspaceSpans(grid_, camera, z_min_, z_max_);
   for (size_t i = 0; i < rays.size(); ++i) {
     const double rz = rays[i].z();
     if (std::abs(rz) < 1e-12) continue;
@@ -57,6 +62,33 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
     if (!(t > 0.0)) continue;
     const auto cell = grid_.cellOf(o.x() + t * rays[i].x(), o.y() + t * rays[i].y());
     if (cell) table_cell_[i] = grid_.index(*cell);
+  }
+  robot_pixel_.assign(rays.size(), 0);
+  setBackground({});
+}
+
+int Rasteriser::surfacePixel(int cell, float height) const {
+  const Eigen::Vector2d xy = grid_.center(grid_.cellAt(cell));
+  const float z = std::isnan(height) ? table_height_ : height;
+  const auto uv = camera_.project({xy.x(), xy.y(), z});
+  if (!uv) return -1;
+  const long u = std::lround(uv->x()), v = std::lround(uv->y());
+  if (u < 0 || v < 0 || u >= camera_.width() || v >= camera_.height()) return -1;
+  return static_cast<int>(v * camera_.width() + u);
+}
+
+void Rasteriser::setBackground(const std::vector<float>& heights) {
+  surface_pixel_.resize(static_cast<size_t>(grid_.size()));
+  for (int c = 0; c < grid_.size(); ++c) {
+    const size_t i = static_cast<size_t>(c);
+    surface_pixel_[i] = surfacePixel(c, i < heights.size() ? heights[i] : table_height_);
+  }
+}
+
+void Rasteriser::updateBackground(const std::vector<int>& cells,
+                                  const std::vector<float>& heights) {
+  for (size_t k = 0; k < cells.size() && k < heights.size(); ++k) {
+    surface_pixel_[static_cast<size_t>(cells[k])] = surfacePixel(cells[k], heights[k]);
   }
 }
 
@@ -68,7 +100,8 @@ struct Rasteriser::Pass {
         table_cell(r.table_cell_.data()),
         best(out.height.data()),
         source(out.source.data()),
-        hidden(out.hidden.data()) {
+        hidden(out.hidden.data()),
+        robot_pixel(r.robot_pixel_.data()) {
     const auto& cfg = r.grid_.config();
     ox = static_cast<float>(cfg.origin_x);
     oy = static_cast<float>(cfg.origin_y);
@@ -89,6 +122,7 @@ struct Rasteriser::Pass {
     const int cell = static_cast<int>(gy) * width + static_cast<int>(gx);
     if (filter.isRobot(cell, p)) {
       ++robot;
+      robot_pixel[i] = 1;
       hidden[cell] = 1;
       const int shadow = table_cell[i];
       if (shadow >= 0) hidden[shadow] = 1;
@@ -107,6 +141,7 @@ struct Rasteriser::Pass {
   float* best;
   int* source;
   std::uint8_t* hidden;
+  std::uint8_t* robot_pixel;
   float ox, oy, inv, w, h, z_min, z_max;
   int width;
   int robot = 0;
@@ -118,15 +153,27 @@ void Rasteriser::begin(HeightRaster& out) const {
   out.point.resize(cells);
   out.source.resize(cells);
   out.hidden.assign(cells, 0);
+  out.occluded.assign(cells, 0);
+  std::fill(robot_pixel_.begin(), robot_pixel_.end(), 0);
 }
 
 template <class PointOf>
-void Rasteriser::finish(const PointOf& point_of, int robot, HeightRaster& out) const {
+void Rasteriser::finish(const PointOf& point_of, int robot, const DepthFrame* frame,
+                        HeightRaster& out) const {
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
   for (size_t c = 0; c < out.height.size(); ++c) {
     if (out.height[c] == -std::numeric_limits<float>::infinity()) {
       out.height[c] = kNaN;
       out.source[c] = -1;
+      const int pixel = surface_pixel_[c];
+      if (pixel < 0) continue;
+      if (robot_pixel_[static_cast<size_t>(pixel)]) {
+        out.hidden[c] = 1;
+      } else if (depth) {
+        const std::uint16_t d = depth[pixel];
+        out.occluded[c] = d != 0 && d >= min_mm_ && d <= max_mm_;
+      }
     } else {
       out.hidden[c] = 0;
       out.point[c] = point_of(out.source[c]);
@@ -135,7 +182,8 @@ void Rasteriser::finish(const PointOf& point_of, int robot, HeightRaster& out) c
   out.robot_points = robot;
 }
 
-void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out) const {
+void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,
+                           const DepthFrame* frame) const {
   begin(out);
   Pass pass(*this, filter, out);
   const pcl::PointXYZ* pts = cloud.points.data();
@@ -145,7 +193,8 @@ void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightR
       pass.add(i, Eigen::Vector3f(pts[i].x, pts[i].y, pts[i].z));
     }
   }
-  finish([pts](int i) { return Eigen::Vector3f(pts[i].x, pts[i].y, pts[i].z); }, pass.robot, out);
+  finish([pts](int i) { return Eigen::Vector3f(pts[i].x, pts[i].y, pts[i].z); }, pass.robot, frame,
+         out);
 }
 
 }  // namespace cellguard::perception

@@ -22,6 +22,9 @@ struct HeightRaster {
   std::vector<std::uint8_t> hidden;    ///< 1 = no valid point, and the robot is what the camera
                                        ///< sees there or blocks its view of the table
                                        ///< (robot-hidden)
+  std::vector<std::uint8_t> occluded;  ///< 1 = no valid point, but the pixel that would see the
+                                       ///< cell's background has a depth reading: something
+                                       ///< else is in the way (not a sensor dropout)
   int robot_points = 0;                ///< points the self-filter removed this frame
 
   bool known(int cell) const { return !std::isnan(height[static_cast<size_t>(cell)]); }
@@ -31,34 +34,55 @@ struct HeightRaster {
 
 /// Step 3 (with step 2 folded into the same pass): rasterises a robot-frame cloud into I.
 /// Points outside the grid, more than kBelowTableMargin below the table or above table_height +
-/// max_height are ignored. A pixel whose point is the robot marks the cell where its ray would have
-/// met the table as robot-hidden (the robot's shadow), unless some other point is seen in that
-/// cell.
+/// max_height are ignored. A cell with no point of its own is robot-hidden (the robot's shadow)
+/// when the robot is what the camera sees where the cell's background surface would be: the pixel
+/// that images the surface (from setBackground(); the table plane until then) is a robot point,
+/// or the ray of a robot pixel meets the table plane in the cell.
 class Rasteriser {
  public:
-  /// Precomputes, per pixel, the cell where its ray meets the table plane.
+  /// Precomputes, per pixel, the cell where its ray meets the table plane, and per cell the
+  /// pixel that images the table surface in it.
   Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
              double table_height, double max_height);
 
+  /// The background surface I_S [m, one per cell, NaN = unknown: the table plane is used], for
+  /// the shadow test. Call it again (or updateBackground) whenever the model changes.
+  void setBackground(const std::vector<float>& heights);
+  /// As setBackground, for the listed cells only (heights[i] belongs to cells[i]).
+  void updateBackground(const std::vector<int>& cells, const std::vector<float>& heights);
+
   /// Resets and fills `out` from `cloud` (organized, the camera's size), dropping robot points.
-  void rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out) const;
+  /// With the depth frame the cloud came from, also fills `occluded` (else it stays all 0).
+  void rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,
+                 const DepthFrame* frame = nullptr) const;
 
   const geometry::WorkspaceGrid& grid() const { return grid_; }
+  /// Per image row, the pixels whose ray can cross the grid at a kept height (the only ones
+  /// rasterise() reads; give them to the Deprojector).
+  const RowSpans& rowSpans() const { return row_span_; }
 
  private:
   struct Pass;
   void begin(HeightRaster& out) const;
   template <class PointOf>
-  void finish(const PointOf& point_of, int robot, HeightRaster& out) const;
+  void finish(const PointOf& point_of, int robot, const DepthFrame* frame, HeightRaster& out) const;
+
+  int surfacePixel(int cell, float height) const;
 
   geometry::WorkspaceGrid grid_;
+  geometry::PinholeCamera camera_;
+  float table_height_;
   float z_min_;
   float z_max_;
-  std::vector<int> table_cell_;  // per pixel, -1 when the ray misses the grid
+  std::uint16_t min_mm_;
+  std::uint16_t max_mm_;
+  std::vector<int> table_cell_;     // per pixel, -1 when the ray misses the grid
+  std::vector<int> surface_pixel_;  // per cell, the pixel imaging its background; -1 = none
+  mutable std::vector<std::uint8_t> robot_pixel_;  // per pixel, this frame: the robot is seen
   int image_width_ = 0;
   // Per image row, the pixels [first, last] whose ray can cross the grid at a kept height; the
   // rest of the image (about half of it in the reference cell) is never looked at.
-  std::vector<std::pair<int, int>> row_span_;
+  RowSpans row_span_;
 };
 
 }  // namespace cellguard::perception

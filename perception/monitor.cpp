@@ -53,14 +53,15 @@ Monitor::Impl::Impl(const MonitorSetup& s)
       camera(s.camera),
       robot_model(s.robot),
       guard(s.monitor.fail_safe, 1.0 / s.camera.rate_hz, camera.width(), camera.height()),
-      deprojector(camera),
       self_filter(grid, perception::selfFilterPadding(s.monitor.self_filter, s.monitor.fail_safe)),
       rasteriser(grid, camera, s.table_height, s.max_height),
+      deprojector(camera, {s.monitor.depth.mixed_pixel_gap, rasteriser.rowSpans()}),
       clusterer(grid.width(), grid.height(), grid.cellSize(), s.detection),
       panel(grid, {}, {}),
       builder(grid.size(), s.monitor.background, s.table_height),
       blind_danger(s.monitor.fail_safe.invalid_frames),
-      camera_moved(s.monitor.fail_safe.camera_moved_frames) {
+      camera_moved(s.monitor.fail_safe.camera_moved_frames),
+      wide(static_cast<int>(std::lround(s.detection.min_change_width / s.grid.cell_size))) {
   std::vector<std::string> names;
   std::vector<ButtonConfig> buttons;
   for (const auto& b : s.buttons) {
@@ -76,6 +77,7 @@ Monitor::Impl::Impl(const MonitorSetup& s)
   unseen_danger.assign(cells, 0);
   current.height.assign(cells, NAN);
   current.hidden.assign(cells, 0);
+  current.occluded.assign(cells, 0);
 }
 
 bool Monitor::Impl::poseForFrame(double t, FrameResult& r) {
@@ -104,37 +106,47 @@ void Monitor::Impl::updateZones(double t) {
   const geometry::ObjectConfig* object =
       pose.carried_object.empty() ? nullptr : findObject(setup, pose.carried_object);
   body = robot_model.bodyAt(pose.q, object);
-  // Where an object was picked up or set down stays in Z_r for a while, so that the model takes
-  // the surface it leaves or the object itself, instead of reading them as changes in Z_d.
+  // Where an object was picked up or set down stays in Z_r, so that the model takes the surface
+  // it leaves or the object itself, instead of reading them as changes in Z_d.
   const bool picked = object && carried.empty(), released = !object && !carried.empty();
   if ((picked || released) && (picked ? body.object : carried_box)) {
+    geometry::RobotBody box;
+    box.object = picked ? body.object : carried_box;
     footprints.push_back(
-        {*(picked ? body.object : carried_box), t + setup.monitor.confirm.release_settle});
+        {geometry::objectMask(grid, box, setup.zones.robot_margin, setup.zones.disk_segments),
+         t + setup.monitor.confirm.release_settle});
+  }
+  carried = pose.carried_object;
+  carried_box = body.object;
+  zones = geometry::computeZones(grid, body, setup.zones);
+  footprint_cells = geometry::Mask(grid.width(), grid.height());
+  for (Footprint& f : footprints) {
+    if (f.area.intersects(zones.robot)) f.until = t + setup.monitor.confirm.release_settle;
   }
   footprints.erase(std::remove_if(footprints.begin(), footprints.end(),
                                   [t](const Footprint& f) { return f.until <= t; }),
                    footprints.end());
-  carried = pose.carried_object;
-  carried_box = body.object;
-  zones = geometry::computeZones(grid, body, setup.zones);
-  for (const Footprint& f : footprints) {
-    geometry::RobotBody box;
-    box.object = f.box;
-    const geometry::Mask extra =
-        geometry::objectMask(grid, box, setup.zones.robot_margin, setup.zones.disk_segments);
-    zones.robot |= extra;
-    zones.danger -= extra;
-    zones.human -= extra;
+  for (const Footprint& f : footprints) footprint_cells |= f.area;
+  if (footprint_cells.any()) {
+    zones.robot |= footprint_cells;
+    zones.danger -= footprint_cells;
+    zones.human -= footprint_cells;
   }
   self_filter.setBody(body, zones.robot);
 }
 
-void Monitor::Impl::learn(FrameResult& r) {
-  builder.add(current.height);
+void Monitor::Impl::learn(double t, FrameResult& r) {
+  builder.add(current.height, current.hidden);
   if (!builder.complete()) return;
-  model =
-      BackgroundModel::fromHeights(grid, setup.table_height, setup.max_height, builder.heights());
-  observed = builder.observed();
+  model = BackgroundModel::fromHeights(grid, setup.table_height, setup.max_height,
+                                       builder.heights(), builder.observed());
+  rasteriser.setBackground(model->heights());
+  geometry::Mask rest(grid.width(), grid.height());
+  rest.data() = builder.robotHidden();
+  if (rest.any()) {
+    footprints.push_back({rest.dilated(setup.zones.robot_margin / grid.cellSize()),
+                          t + setup.monitor.confirm.release_settle});
+  }
   machine.note(Reason::kLearning, r.frame, r.timestamp,
                "background learnt from " + std::to_string(builder.frames()) + " frames", r.events);
 }
@@ -159,8 +171,15 @@ void Monitor::Impl::updateModel(FrameResult& r) {
     }
   }
   if (accept_cells.empty()) return;
-  model->acceptColumns(accept_cells, accept_heights);
+  acceptIntoModel();
   r.model_cells_updated += static_cast<int>(accept_cells.size());
+}
+
+void Monitor::Impl::acceptIntoModel() {
+  model->acceptColumns(accept_cells, accept_heights);
+  rendered.clear();
+  for (const int c : accept_cells) rendered.push_back(model->heights()[static_cast<size_t>(c)]);
+  rasteriser.updateBackground(accept_cells, rendered);
 }
 
 void Monitor::Impl::measureDistance(FrameResult& r) {
@@ -195,6 +214,7 @@ Monitor::Monitor(const MonitorSetup& setup, std::optional<BackgroundModel> backg
       throw std::invalid_argument("monitor: background model does not match the grid");
     }
     impl_->model = std::move(background);
+    impl_->rasteriser.setBackground(impl_->model->heights());
   }
 }
 
@@ -211,16 +231,17 @@ FrameResult Monitor::process(const DepthFrame& frame, const RobotState& robot) {
   if (fresh && m.poseForFrame(frame.timestamp, r)) {
     m.updateZones(frame.timestamp);
     r.times.zones = lap();
-    m.deprojector.deproject(frame, m.cloud);
+    const Cloud& cloud = m.deprojector.deproject(frame);
     r.times.deproject = lap();
-    m.rasteriser.rasterise(m.cloud, m.self_filter, m.current);
+    m.rasteriser.rasterise(cloud, m.self_filter, m.current, &frame);
     r.times.self_filter_rasterise = lap();
     if (!m.model) {
-      m.learn(r);
+      m.learn(frame.timestamp, r);
     } else {
       const float tau = static_cast<float>(m.setup.detection.change_threshold);
-      r.changed_cells = markChanges(m.model->heights(), m.current.height, tau, m.changed,
-                                    m.observed.empty() ? nullptr : &m.observed);
+      markChanges(m.model->heights(), m.current.height, tau, m.changed, &m.model->observed());
+      r.changed_cells =
+          keepWideChanges(m.changed, m.grid.width(), m.grid.height(), m.wide, m.scratch);
       r.times.compare = lap();
       m.clusterer.cluster(m.changed, m.current.point, m.clusters);
       r.times.cluster = lap();

@@ -41,6 +41,10 @@ struct ClusterSummary {
   bool press = false;            ///< presses a virtual button
   bool still = false;            ///< every cell has kept its height for the still time
   float top = 0.0f;              ///< highest point [m, robot frame z]
+  int danger_cells = 0;          ///< cells in Z_d
+  float centroid_x = 0.0f;       ///< mean cell centre [m, robot frame]
+  float centroid_y = 0.0f;
+  float max_rise = 0.0f;  ///< largest I − I_S over its cells [m] (< 0: all dropped)
 };
 
 /// A still change region the operator is asked to confirm (one per connected region).
@@ -59,6 +63,8 @@ struct FrameResult {
   std::vector<Reason> halt_reasons;        ///< HALT/FAULT conditions found in this frame
   std::vector<Event> events;               ///< write them before the next frame (DESIGN rule 5)
   int changed_cells = 0;                   ///< |I_S − I| >= τ before clustering
+  int danger_cells = 0;                    ///< cells of Z_d
+  int blind_cells = 0;  ///< of them without depth and not robot-hidden (the blind share)
   std::vector<ClusterSummary> clusters;
   std::vector<ConfirmRequest> confirm_requests;
   int model_cells_updated = 0;  ///< cells the model took this frame

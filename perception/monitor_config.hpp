@@ -23,14 +23,21 @@ struct SelfFilterConfig {
                                 ///< tool/elbow speed limit [m/s]
 };
 
+/// How the depth image is cleaned before anything looks at it (step 1).
+struct DepthFilterConfig {
+  double mixed_pixel_gap = 0.02;  ///< a pixel lying more than this [m] from both the nearest and
+                                  ///< the farthest depth within 2 pixels along its row or column
+                                  ///< is a mixed pixel at a depth edge and dropped; 0 = keep all
+};
+
 /// The rules under "Fail safe" in DESIGN.md. Each one halts the robot (camera moved: FAULT).
 struct FailSafeConfig {
   double watchdog_periods = 2.0;    ///< no frame for this many frame periods → HALT [periods]
   int frozen_frames = 3;            ///< identical content or non-increasing timestamp this many
                                     ///< frames in a row → HALT [frames]
   double max_joint_skew = 0.02;     ///< joint reading older than the frame by more → HALT [s]
-  double invalid_share = 0.05;      ///< share of Z_d cells with no valid depth (not robot-hidden)
-                                    ///< that counts as "blind" (0, 1]
+  double invalid_share = 0.05;      ///< share of the Z_d cells seen while learning that have no
+                                    ///< valid depth now (not robot-hidden): "blind" (0, 1]
   int invalid_frames = 3;           ///< blind this many frames in a row → HALT [frames]
   double camera_moved_share = 0.5;  ///< share of the seen static scene (outside Z_r) changed at
                                     ///< once that means the camera moved (0, 1]
@@ -55,6 +62,7 @@ struct ConfirmConfig {
 
 /// Everything the monitor itself adds to the cell description (the `monitor:` config section).
 struct MonitorConfig {
+  DepthFilterConfig depth;
   SelfFilterConfig self_filter;
   FailSafeConfig fail_safe;
   BackgroundConfig background;

@@ -17,16 +17,24 @@ CellCounts Monitor::Impl::scanCells() {
   stack.clear();
   const std::uint8_t* danger = zones.danger.data().data();
   const std::uint8_t* robot = zones.robot.data().data();
+  const std::uint8_t* observed = model->observed().data();
   for (int c = 0; c < grid.size(); ++c) {
     const size_t i = static_cast<size_t>(c);
     const bool known = current.known(c);
-    if (clusters.label[i] < 0) still_since[i] = NAN;
+    // A cell's stillness clock stops only when it shows the background again: a frame in which
+    // it is unseen or drops out of its cluster (edge flicker) does not restart it.
+    if (clusters.label[i] < 0 && known && !changed[i]) still_since[i] = NAN;
     if (danger[i]) {
       ++n.danger;
+      n.watchable += observed[i];
       if (!known) {
         unseen_danger[i] = 1;
         stack.push_back(c);
-        n.blind += current.hidden[i] ? 0 : 1;
+        // Blind means no depth where the camera should see this cell's surface. A cell hidden
+        // by the robot or by something else in front (its pixel reads a depth), or never seen
+        // while learning (the floor in the table's shadow), says nothing about the sensor; an
+        // intrusion there is caught where it is seen, or by the unseen-Z_d rule.
+        n.blind += (current.hidden[i] || current.occluded[i] || !observed[i]) ? 0 : 1;
       }
     }
     if (known && !robot[i]) {
@@ -39,7 +47,10 @@ CellCounts Monitor::Impl::scanCells() {
 
 void Monitor::Impl::markUnseenDanger() {
   const int w = grid.width(), h = grid.height();
-  // Unseen cells joined to an unseen part of Z_d: a hand there may reach into Z_d unseen.
+  // Unseen cells joined to an unseen part of Z_d: a hand there may reach into Z_d unseen. The
+  // flood runs through cells that are hidden now, not through those never seen (the floor in
+  // the table's shadow), which would join every change along the table's edge to Z_d.
+  const std::uint8_t* observed = model->observed().data();
   while (!stack.empty()) {
     const int c = stack.back();
     stack.pop_back();
@@ -49,7 +60,10 @@ void Monitor::Impl::markUnseenDanger() {
         const int nx = x + dx, ny = y + dy;
         if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
         const int n = ny * w + nx;
-        if (unseen_danger[static_cast<size_t>(n)] || current.known(n)) continue;
+        if (unseen_danger[static_cast<size_t>(n)] || current.known(n) ||
+            !observed[static_cast<size_t>(n)]) {
+          continue;
+        }
         unseen_danger[static_cast<size_t>(n)] = 1;
         stack.push_back(n);
       }
@@ -65,12 +79,23 @@ void Monitor::Impl::summariseClusters(FrameResult& r) {
     s.size = clusters.size(k);
     s.robot_zone_only = true;
     s.top = -INFINITY;
+    s.max_rise = -INFINITY;
+    double sx = 0.0, sy = 0.0;
+    bool touches_footprint = false;
     for (int i = clusters.start[static_cast<size_t>(k)];
          i < clusters.start[static_cast<size_t>(k) + 1]; ++i) {
       const int c = clusters.cells[static_cast<size_t>(i)];
-      s.in_danger |= zones.danger.at(c);
+      const bool danger = zones.danger.at(c);
+      s.in_danger |= danger;
+      s.danger_cells += danger ? 1 : 0;
       s.robot_zone_only &= zones.robot.at(c);
-      s.top = std::max(s.top, current.height[static_cast<size_t>(c)]);
+      touches_footprint |= footprint_cells.at(c);
+      const float height = current.height[static_cast<size_t>(c)];
+      s.top = std::max(s.top, height);
+      s.max_rise = std::max(s.max_rise, height - model->heights()[static_cast<size_t>(c)]);
+      const Eigen::Vector2d centre = grid.center(grid.cellAt(c));
+      sx += centre.x();
+      sy += centre.y();
       const int x = c % w, y = c / w;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
@@ -81,6 +106,10 @@ void Monitor::Impl::summariseClusters(FrameResult& r) {
         }
       }
     }
+    // Reaching into a footprint from outside Z_r is reaching where the robot just worked.
+    s.in_danger |= !s.robot_zone_only && touches_footprint;
+    s.centroid_x = static_cast<float>(sx / s.size);
+    s.centroid_y = static_cast<float>(sy / s.size);
   }
 }
 
@@ -124,7 +153,12 @@ void Monitor::Impl::checkSceneHealth(const CellCounts& n, FrameResult& r, Assess
   const auto& fs = setup.monitor.fail_safe;
   const int danger = n.danger, blind_cells = n.blind;
   const int static_known = n.static_known, static_changed = n.static_changed;
-  const double blind_share = danger > 0 ? static_cast<double>(blind_cells) / danger : 0.0;
+  r.danger_cells = danger;
+  r.blind_cells = blind_cells;
+  // A danger zone lying wholly where the camera never saw counts as blind.
+  const double blind_share = n.watchable > 0 ? static_cast<double>(blind_cells) / n.watchable
+                             : danger > 0    ? 1.0
+                                             : 0.0;
   if (blind_danger.update(blind_share >= fs.invalid_share)) {
     r.halt_reasons.push_back(Reason::kBlindDangerZone);
     a.verdict.detail += std::to_string(blind_cells) + " of " + std::to_string(danger) +
@@ -210,7 +244,7 @@ void Monitor::Impl::applyCommand(const Command& c, double t, std::vector<Event>&
         accept_heights.push_back(current.height[static_cast<size_t>(cell)]);
       }
     }
-    model->acceptColumns(accept_cells, accept_heights);
+    acceptIntoModel();
     machine.note(Reason::kConfirmed, last_frame, t,
                  std::to_string(last_requests.size()) + " region(s), " +
                      std::to_string(accept_cells.size()) + " cells accepted from " + c.source,

@@ -33,7 +33,8 @@ struct Assessment {
 /// Per-frame cell counts for the scene checks.
 struct CellCounts {
   int danger = 0;          ///< cells of Z_d
-  int blind = 0;           ///< of them unknown and not robot-hidden
+  int watchable = 0;       ///< of them seen while learning
+  int blind = 0;           ///< of those unknown now and not robot-hidden
   int static_known = 0;    ///< seen cells outside Z_r
   int static_changed = 0;  ///< of them changed
 };
@@ -45,8 +46,10 @@ struct Monitor::Impl {
   bool admit(const DepthFrame& frame, const RobotState& robot, FrameResult& r);
   bool poseForFrame(double t, FrameResult& r);
   void updateZones(double t);
-  void learn(FrameResult& r);
+  void learn(double t, FrameResult& r);
   void updateModel(FrameResult& r);
+  /// Writes accept_cells/accept_heights into the model and the rasteriser's shadow test.
+  void acceptIntoModel();
   void measureDistance(FrameResult& r);
 
   // Step 7 (monitor_decide.cpp).
@@ -66,22 +69,22 @@ struct Monitor::Impl {
   geometry::RobotModel robot_model;
   FrameGuard guard;
   JointHistory joints;
-  Deprojector deprojector;
   SelfFilter self_filter;
   Rasteriser rasteriser;
+  Deprojector deprojector;  // after the rasteriser: it takes its row spans
   GridClusterer clusterer;
   ButtonPanel panel;
   SafetyStateMachine machine;
   BackgroundBuilder builder;
   std::optional<BackgroundModel> model;
-  std::vector<std::uint8_t> observed;  ///< from learning; empty for a loaded model (all observed)
   Persistence blind_danger;
   Persistence camera_moved;
+  int wide;  ///< keepWideChanges' square [cells]
 
   // Scratch reused every frame.
-  Cloud cloud;
   HeightRaster current;
   std::vector<std::uint8_t> changed;
+  std::vector<std::uint8_t> scratch;
   ChangeClusters clusters;
   geometry::RobotBody body;
   geometry::Zones zones;
@@ -93,6 +96,7 @@ struct Monitor::Impl {
   std::vector<double> still_since;
   std::vector<int> accept_cells;
   std::vector<float> accept_heights;
+  std::vector<float> rendered;
   std::vector<Eigen::Vector3d> cluster_points;
 
   // What the previous frames left behind.
@@ -100,11 +104,17 @@ struct Monitor::Impl {
   PoseAtFrame pose;
   std::string carried;
   std::optional<geometry::OrientedBox> carried_box;
+  /// Where the robot's doing leaves a change for the model to take: the place an object was
+  /// picked up from or set down on (its box grown by ω), and the cells the resting arm hid while
+  /// learning. A footprint belongs to Z_r (its changes update the model) while the robot's own
+  /// Z_r overlaps it and release_settle after; a cluster that reaches into it from outside Z_r
+  /// counts as touching Z_d.
   struct Footprint {
-    geometry::OrientedBox box;  ///< where an object was picked up or set down
-    double until = 0.0;         ///< it stays in Z_r until then [s]
+    geometry::Mask area;
+    double until = 0.0;  ///< [s]
   };
   std::vector<Footprint> footprints;
+  geometry::Mask footprint_cells;  ///< union of the live footprints, this frame
   std::uint64_t last_frame = 0;
   double last_time = 0.0;
   bool last_evaluated = false;

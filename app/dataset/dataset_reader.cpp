@@ -191,6 +191,11 @@ std::vector<TruthRow> readTruth(const fs::path& path) {
     }
     t.person_present = f[2] == "1";
     t.person_in_danger = f[3] == "1";
+    std::uint64_t overlap = 0;
+    if (!toIndex(f[4], overlap)) {
+      throw InputError(where(path, n) + "bad danger_overlap_cells '" + f[4] + "'");
+    }
+    t.danger_overlap_cells = static_cast<int>(std::min<std::uint64_t>(overlap, 1u << 30));
     t.fault = f[10];
     out.push_back(t);
   }

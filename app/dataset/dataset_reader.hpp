@@ -40,6 +40,7 @@ struct TruthRow {
   double timestamp = 0.0;
   bool person_present = false;
   bool person_in_danger = false;
+  int danger_overlap_cells = 0;  ///< the person's cells in Z_d ∪ Z_r (exact geometry)
   std::string fault;
 };
 

@@ -4,6 +4,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 
 add_library(cellguard_run
   ../dataset/dataset_reader.cpp
+  cluster_log.cpp
   evaluation.cpp
   evaluation_table.cpp
   event_log.cpp

@@ -21,6 +21,7 @@ struct TruthSample {
   std::uint64_t frame = 0;
   double timestamp = 0.0;
   bool in_danger = false;  ///< person_in_danger
+  bool touching = false;   ///< any of the person's cells in Z_d ∪ Z_r (danger_overlap_cells > 0)
 };
 
 /// A run of consecutive truth frames with person_in_danger, [first, last].
@@ -53,9 +54,10 @@ struct TruthMetrics {
 /// How the evaluation counts.
 struct EvaluationConfig {
   /// An intrusion HALT onset is false when no truth frame within this many seconds before or
-  /// after it has person_in_danger. The truth counts a person only above the detection
-  /// capability (25 cells by default) and the monitor halts from min_cluster_size (15 cells),
-  /// so a real approach is flagged a few frames early or late; 1 s covers that at hand speed.
+  /// after it has the person's exact body touching Z_d ∪ Z_r (any overlap; person_in_danger
+  /// needs the detection capability, 25 cells by default, while the monitor halts on a cluster
+  /// of min_cluster_size cells with one cell in Z_d, so halting on a smaller overlap is the
+  /// conservative side, not a false halt). 1 s covers a few frames early or late at hand speed.
   double false_halt_window_s = 1.0;
 };
 

@@ -21,6 +21,8 @@ struct FrameRecord {
   bool confirm = false;    ///< confirm requests this frame
   int clusters = 0;
   int changed_cells = 0;
+  int danger_cells = 0;
+  int blind_cells = 0;
   int model_cells_updated = 0;
   double min_distance = 0.0;  ///< [m], +inf without clusters
   double joint_skew = 0.0;    ///< [s]
@@ -32,9 +34,9 @@ struct FrameRecord {
 FrameRecord recordOf(const perception::FrameResult& result);
 
 /// frames.csv. Columns: index, timestamp, skipped, evaluated, state, decision (halt,
-/// confirm, clear, or none when not evaluated), reasons, clusters, changed_cells,
-/// model_cells_updated, min_distance_m (empty = no cluster), joint_skew_s, and the step times
-/// in µs: admit, zones, deproject, self_filter_rasterise, compare, cluster, decide,
+/// confirm, clear, or none when not evaluated), reasons, clusters, changed_cells, danger_cells,
+/// blind_cells, model_cells_updated, min_distance_m (empty = no cluster), joint_skew_s, and the
+/// step times in µs: admit, zones, deproject, self_filter_rasterise, compare, cluster, decide,
 /// model_update, distance, total.
 class FrameLog {
  public:

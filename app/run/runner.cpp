@@ -27,6 +27,7 @@ Runner::Runner(const config::CellConfig& cell, std::optional<perception::Backgro
       monitor_(std::make_unique<perception::Monitor>(setup_, std::move(bg))),
       events_(prepared(options_.out) / "events.jsonl"),
       frames_(options_.out / "frames.csv"),
+      clusters_(options_.out / "clusters.csv"),
       start_(std::chrono::steady_clock::now()),
       last_progress_(start_) {
   summary_.name = options_.name;
@@ -86,6 +87,7 @@ const perception::FrameResult& Runner::process(const perception::DepthFrame& fra
   logEvents(last_.events, &last_);
   records_.push_back(recordOf(last_));
   frames_.write(records_.back());
+  clusters_.write(last_);
   overlays(last_);
   progress(frame.index, frame.timestamp);
   if (options_.on_frame) options_.on_frame(last_);

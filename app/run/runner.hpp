@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/run/cluster_log.hpp"
 #include "app/run/evaluation.hpp"
 #include "app/run/event_log.hpp"
 #include "app/run/frame_log.hpp"
@@ -20,8 +21,8 @@
 
 namespace cellguard::run {
 
-/// What a run writes besides events.jsonl, frames.csv, summary.json, report.html and
-/// background.bt.
+/// What a run writes besides events.jsonl, frames.csv, clusters.csv, summary.json, report.html
+/// and background.bt.
 struct RunnerOptions {
   std::filesystem::path out;  ///< output folder (created)
   std::string name;           ///< run name for the report and progress lines
@@ -76,6 +77,7 @@ class Runner {
   std::unique_ptr<perception::Monitor> monitor_;
   EventLog events_;
   FrameLog frames_;
+  ClusterLog clusters_;
   OverlayVideo video_;
   std::vector<FrameRecord> records_;
   std::vector<KeyFrame> keys_;

@@ -96,6 +96,10 @@ objects:
 
 # The safety monitor (docs/monitor.md). Every key is optional; these are the defaults.
 monitor:
+  depth:
+    # Time-of-flight pixels at a depth edge read between the two surfaces (flying pixels); one
+    # lying this far from both the nearest and farthest depth within 2 px is dropped.
+    mixed_pixel_gap: 0.02    # [m]; 0 keeps every pixel
   self_filter:
     # Points inside the robot body grown by base_padding + max_body_speed * max_joint_skew
     # (here 0.02 + 1.0 * 0.02 = 0.04 m) are the robot; the padding must not exceed robot_margin.

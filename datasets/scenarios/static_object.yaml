@@ -42,8 +42,9 @@ person:
   yaw: -1.5708
   carrying: parts_box
   actions:
-    - {type: walk, at: 1.5, to: [0.25, 1.05], speed: 1.0}
-    - {type: place, object: parts_box, to: [0.25, 0.55], speed: 0.8}
+    - {type: walk, at: 1.5, to: [0.0, 1.05], speed: 1.0}
+    # clear of the engine block (x 0.15..0.55, y 0.325..0.575), which would hide half the box
+    - {type: place, object: parts_box, to: [0.0, 0.62], speed: 0.8}
     # ENABLE+GO before the robot first moves
     - {type: walk, to: [-0.80, 1.00], speed: 1.0}
     - {type: press, button: ENABLE, hand: right, with: GO}

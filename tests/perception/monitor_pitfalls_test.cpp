@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <random>
 
 #include "tests/perception/monitor_fixture.hpp"
@@ -109,7 +110,8 @@ TEST(Pitfalls, StalePoseWithinThePaddingDoesNotHaltBeyondTheLimitHalts) {
   EXPECT_TRUE(test::hasTransition(r, SafetyState::kHalt, Reason::kStaleJointState));
 }
 
-// Flying pixels: isolated spikes anywhere (Z_d included) are dropped by clustering.
+// Flying pixels: isolated spikes anywhere (Z_d included) are in the raster, but never a change
+// that halts (the thin-change filter and the minimum cluster size drop them).
 TEST(Pitfalls, IsolatedSpikesNeverHalt) {
   MonitorHarness h;
   h.startRunning(kHome);
@@ -121,7 +123,10 @@ TEST(Pitfalls, IsolatedSpikesNeverHalt) {
       for (int k = 0; k < 300; ++k) f.depth_mm[pixel(rng)] = static_cast<std::uint16_t>(depth(rng));
     });
     ASSERT_EQ(r.state, SafetyState::kRun) << "frame " << i;
-    EXPECT_GT(r.changed_cells, 50);  // the spikes are there, and are changes
+    const auto& heights = h.monitor().currentHeights();
+    const auto spikes = std::count_if(heights.begin(), heights.end(),
+                                      [](float z) { return z > 0.1f; });  // the table is at 0
+    EXPECT_GT(spikes, 50) << "frame " << i;  // the spikes are there
     EXPECT_TRUE(r.clusters.empty());
   }
 }

@@ -51,18 +51,25 @@ TEST(ProcessTest, SimulatedIntrusionIsHaltedWithinOneFrame) {
 }
 
 TEST(ProcessTest, EmptyCellHasNoFalseHalts) {
-  // Known open problem (issue 4): flying pixels at the table edge and around the moving robot's
-  // silhouette form change clusters that reach the danger zone, so the simulated empty cell
-  // still halts ~16 times in 6 s. The assertions below are the target; remove this skip with
-  // the fix.
-  GTEST_SKIP() << "known false halts in the empty cell (flying pixels at depth edges), issue 4";
-  const fs::path data = test::simulateDataset("empty_cell", 6.0, test::freshDir("empty_data"));
+  // 20 s of the robot working alone: learning, leaving its rest pose (revealing what the arm hid
+  // while learning), picking the motor frame off its fixture, carrying it and setting it down
+  // over the table's edge. Not one frame may halt, for any reason.
+  const fs::path data = test::simulateDataset("empty_cell", 20.0, test::freshDir("empty_data"));
   const fs::path out = test::freshDir("empty_out");
   const RunSummary s = processDataset(data, quiet(out));
   ASSERT_TRUE(s.truth.has_value());
   EXPECT_EQ(s.truth->intrusions, 0);
   EXPECT_EQ(s.truth->false_halts, 0);
   EXPECT_EQ(s.faults, 0);
+  const std::vector<std::string> rows = test::readLines(out / "frames.csv");
+  ASSERT_EQ(rows.size(), 601u);
+  int halting = 0, evaluated = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    halting += rows[i].find(",halt,") != std::string::npos ? 1 : 0;
+    evaluated += rows[i].find(",clear,") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_EQ(halting, 0);
+  EXPECT_GT(evaluated, 500);  // all but the learning frames were judged clear
   // Nobody presses ENABLE+GO: the monitor never leaves its start-up HALT.
   EXPECT_DOUBLE_EQ(s.idle_fraction, 1.0);
 }
