@@ -23,7 +23,11 @@ Mask& combine(Mask& a, const Mask& b, const char* name, Op op) {
   requireSameSize(a, b, name);
   std::vector<std::uint8_t>& d = a.data();
   const std::vector<std::uint8_t>& o = b.data();
-  for (size_t i = 0; i < d.size(); ++i) d[i] = op(d[i] != 0, o[i] != 0) ? 1 : 0;
+  // Bitwise on 0/1 bytes, without short-circuits, so that the loop vectorises (the monitor
+  // combines its zone masks every frame).
+  for (size_t i = 0; i < d.size(); ++i) {
+    d[i] = op(static_cast<std::uint8_t>(d[i] != 0), static_cast<std::uint8_t>(o[i] != 0));
+  }
   return a;
 }
 
@@ -120,15 +124,16 @@ bool Mask::any() const {
 void Mask::fill(bool value) { std::fill(data_.begin(), data_.end(), value ? 1 : 0); }
 
 Mask& Mask::operator|=(const Mask& other) {
-  return combine(*this, other, "|", [](bool a, bool b) { return a || b; });
+  return combine(*this, other, "|", [](std::uint8_t a, std::uint8_t b) { return a | b; });
 }
 
 Mask& Mask::operator&=(const Mask& other) {
-  return combine(*this, other, "&", [](bool a, bool b) { return a && b; });
+  return combine(*this, other, "&", [](std::uint8_t a, std::uint8_t b) { return a & b; });
 }
 
 Mask& Mask::operator-=(const Mask& other) {
-  return combine(*this, other, "-", [](bool a, bool b) { return a && !b; });
+  return combine(*this, other, "-",
+                 [](std::uint8_t a, std::uint8_t b) { return a & (b ^ std::uint8_t{1}); });
 }
 
 Mask Mask::operator|(const Mask& other) const { return Mask(*this) |= other; }

@@ -92,8 +92,10 @@ void BackgroundModel::writeColumn(int cell, float height, bool measured) {
   for (const auto& key : occupied) tree.setNodeValue(key, free_log);
   octomap::OcTreeKey key;
   if (!std::isnan(height) && tree.coordToKeyChecked(xy.x(), xy.y(), height, key)) {
-    tree.setNodeValue(key, measured ? tree.getClampingThresMaxLog()
-                                    : octomap::logodds(static_cast<double>(kAssumedOccupancy)));
+    tree.setNodeValue(key, tree.getClampingThresMaxLog());
+    if (!measured && tree.coordToKeyChecked(xy.x(), xy.y(), markerZ(), key)) {
+      tree.setNodeValue(key, tree.getClampingThresMaxLog());
+    }
   }
   ++column_writes_;
 }
@@ -127,19 +129,20 @@ void BackgroundModel::acceptColumns(const std::vector<int>& cells,
   }
 }
 
+double BackgroundModel::markerZ() const { return z_lo_ + 0.5 * tree_->tree.getResolution(); }
+
 std::vector<float> BackgroundModel::renderAll(std::vector<std::uint8_t>* observed) const {
   std::vector<float> out(static_cast<size_t>(grid_.size()), kNaN);
-  if (observed) observed->assign(out.size(), 1);
-  // Between the assumed and the measured occupancy: which of the two a voxel holds.
-  const float measured_log = 0.5f * (octomap::logodds(static_cast<double>(kAssumedOccupancy)) +
-                                     tree_->tree.getClampingThresMaxLog());
+  std::vector<std::uint8_t> marker(out.size(), 0);
   const octomap::OcTree& tree = tree_->tree;
   const double res = tree.getResolution();
+  const double z_m = markerZ(), eps = 0.25 * res;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double half = 0.5 * it.getSize();
-    const double z_top = it.getZ() + half - 0.5 * res;
+    const double z_top = it.getZ() + half - 0.5 * res, z_bottom = it.getZ() - half + 0.5 * res;
     if (z_top < z_lo_ || it.getZ() - half > z_hi_) continue;
+    const bool has_marker = z_bottom <= z_m + eps && z_m <= z_top + eps;
     // Cells whose centres lie inside the leaf's footprint.
     const Eigen::Vector2d lo = grid_.toGrid(it.getX() - half, it.getY() - half);
     const Eigen::Vector2d hi = grid_.toGrid(it.getX() + half, it.getY() + half);
@@ -150,13 +153,18 @@ std::vector<float> BackgroundModel::renderAll(std::vector<std::uint8_t>* observe
     for (int iy = iy0; iy <= iy1; ++iy) {
       for (int ix = ix0; ix <= ix1; ++ix) {
         const size_t c = static_cast<size_t>(grid_.index({ix, iy}));
+        marker[c] |= has_marker ? 1 : 0;
         float& h = out[c];
-        if (std::isnan(h) || z_top > h) {
-          h = static_cast<float>(z_top);
-          if (observed) (*observed)[c] = it->getLogOdds() >= measured_log ? 1 : 0;
-        }
+        if (std::isnan(h) || z_top > h) h = static_cast<float>(z_top);
       }
     }
+  }
+  if (observed) {
+    observed->assign(out.size(), 1);
+    // A marker under a higher surface flags an assumed column; alone, it is a measured surface
+    // at the bottom of the column.
+    for (size_t c = 0; c < out.size(); ++c)
+      (*observed)[c] = marker[c] && out[c] > z_m + eps ? 0 : 1;
   }
   return out;
 }

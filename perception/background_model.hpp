@@ -13,10 +13,11 @@ namespace cellguard::perception {
 /// The static background: an OctoMap (octomap::OcTree, resolution = cell size, robot frame) is
 /// the model of record; I_S, its top-down rendering (centre height of the highest occupied voxel
 /// per cell column, NaN where the column is empty), is what the per-frame path reads.
-/// A column's surface is either measured (occupancy at the tree's upper clamping bound) or
-/// assumed (kAssumedOccupancy): a cell the camera never saw while learning, modelled as the
-/// table, whose height is only an upper bound. The `.bt` file keeps the difference, so a loaded
-/// model knows which cells it never saw.
+/// A column's surface is either measured or assumed: a cell the camera never saw while learning,
+/// modelled as the table, whose height is only an upper bound. An assumed column also holds an
+/// occupied marker voxel at the bottom of the column (z = table_height - kBelowTableMargin),
+/// below its surface. `.bt` files keep only occupied and free, and the marker survives that, so a
+/// loaded model knows which cells it never saw.
 /// Heights are quantised to the voxel size (±half a cell size). Accepting a change rewrites only
 /// the affected columns and re-renders only their cells; nothing here runs per frame unless the
 /// model accepts a change, and nothing ray-casts into the tree (DESIGN, "OctoMap").
@@ -55,14 +56,13 @@ class BackgroundModel {
   /// receives the observed mask.
   std::vector<float> renderAll(std::vector<std::uint8_t>* observed = nullptr) const;
 
-  /// Occupancy probability of an assumed (never measured) surface voxel.
-  static constexpr float kAssumedOccupancy = 0.6f;
   /// Number of columns rewritten since construction.
   long columnWrites() const { return column_writes_; }
 
  private:
   struct Tree;
   float renderColumn(int cell) const;
+  double markerZ() const;  // centre of the assumed-column marker voxel [m]
   void writeColumn(int cell, float height, bool measured = true);
 
   geometry::WorkspaceGrid grid_;

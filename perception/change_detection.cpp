@@ -25,21 +25,40 @@ int markChanges(const std::vector<float>& model, const std::vector<float>& curre
 
 namespace {
 
-// out = 1 where every cell of the k-long window starting at (x - lead) along the axis is set
-// (erode = true) or any is (erode = false); `stride` steps along the axis. Outside is unset.
-void window1d(const std::uint8_t* in, std::uint8_t* out, int width, int height, int k, int lead,
-              bool horizontal, bool erode) {
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const int along = horizontal ? x : y, extent = horizontal ? width : height;
-      int hits = 0;
-      for (int j = along - lead; j < along - lead + k; ++j) {
-        if (j < 0 || j >= extent) continue;
-        hits += horizontal ? in[y * width + j] : in[j * width + x];
+// In place, on a row-major width × height mask: erode keeps cell (x, y) when the k cells from it
+// forward along the axis are all set (anchors past the end are cleared); dilate sets it when
+// any of the k cells from it backward is set. Flat loops over bytes with fixed offsets, so that
+// they vectorise.
+void erode(std::uint8_t* m, std::uint8_t* tmp, int width, int height, int k, bool horizontal) {
+  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+  const size_t step = horizontal ? 1 : static_cast<size_t>(width);
+  std::copy(m, m + n, tmp);
+  for (int j = 1; j < k; ++j) {
+    const size_t off = static_cast<size_t>(j) * step;
+    for (size_t i = 0; i + off < n; ++i) tmp[i] &= m[i + off];
+    for (size_t i = n - std::min(n, off); i < n; ++i) tmp[i] = 0;
+  }
+  if (horizontal) {
+    for (int y = 0; y < height; ++y) {
+      for (int x = std::max(0, width - k + 1); x < width; ++x) {
+        tmp[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = 0;
       }
-      out[y * width + x] = static_cast<std::uint8_t>(erode ? hits == k : hits > 0);
     }
   }
+  std::copy(tmp, tmp + n, m);
+}
+
+void dilate(std::uint8_t* m, std::uint8_t* tmp, int width, int height, int k, bool horizontal) {
+  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+  const size_t step = horizontal ? 1 : static_cast<size_t>(width);
+  std::copy(m, m + n, tmp);
+  // Horizontally, reaching back past x = 0 reads the previous row's last k - 1 cells, which the
+  // erosion cleared.
+  for (int j = 1; j < k; ++j) {
+    const size_t off = static_cast<size_t>(j) * step;
+    for (size_t i = off; i < n; ++i) tmp[i] |= m[i - off];
+  }
+  std::copy(tmp, tmp + n, m);
 }
 
 }  // namespace
@@ -47,16 +66,18 @@ void window1d(const std::uint8_t* in, std::uint8_t* out, int width, int height, 
 int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, int k,
                     std::vector<std::uint8_t>& scratch) {
   const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
-  if (k > 1 && changed.size() == n) {
+  if (k > 1 && changed.size() == n && width >= k && height >= k) {
     scratch.resize(2 * n);
-    std::uint8_t *a = scratch.data(), *b = scratch.data() + n, *c = changed.data();
-    // Opening = erosion (the k × k squares' anchors) then dilation (their cells), each
-    // separable into a row and a column pass.
-    window1d(c, a, width, height, k, 0, true, true);
-    window1d(a, b, width, height, k, 0, false, true);
-    window1d(b, a, width, height, k, k - 1, true, false);
-    window1d(a, b, width, height, k, k - 1, false, false);
-    for (size_t i = 0; i < n; ++i) c[i] &= b[i];
+    std::uint8_t *a = scratch.data(), *tmp = scratch.data() + n;
+    std::copy(changed.begin(), changed.end(), a);
+    // Opening = erosion to the anchors of the k × k squares, then dilation back to their cells.
+    erode(a, tmp, width, height, k, true);
+    erode(a, tmp, width, height, k, false);
+    dilate(a, tmp, width, height, k, true);
+    dilate(a, tmp, width, height, k, false);
+    for (size_t i = 0; i < n; ++i) changed[i] &= a[i];
+  } else if (k > 1 && changed.size() == n) {
+    std::fill(changed.begin(), changed.end(), 0);  // no k × k square fits
   }
   int count = 0;
   for (const std::uint8_t v : changed) count += v;

@@ -4,9 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "perception/mixed_pixels.hpp"
+
 namespace cellguard::perception {
 
 namespace {
+
+std::uint16_t millimetres(double metres) {
+  return static_cast<std::uint16_t>(std::lround(std::clamp(metres * 1000.0, 0.0, 65535.0)));
+}
 
 // Per image row, the first and last pixel whose ray crosses the grid's column at a height in
 // [z_min, z_max]; {0, -1} for a row that never does.
@@ -40,16 +46,15 @@ RowSpans workspaceSpans(const geometry::WorkspaceGrid& grid, const geometry::Pin
 }  // namespace
 
 Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
-                       double table_height, double max_height)
+                       double table_height, double max_height, double mixed_pixel_gap)
     : grid_(grid),
       camera_(camera),
       table_height_(static_cast<float>(table_height)),
       z_min_(static_cast<float>(table_height - kBelowTableMargin)),
       z_max_(static_cast<float>(table_height + max_height)),
-      min_mm_(
-          static_cast<std::uint16_t>(std::clamp(camera.config().min_range * 1000.0, 0.0, 65535.0))),
-      max_mm_(static_cast<std::uint16_t>(
-          std::clamp(camera.config().max_range * 1000.0, 0.0, 65535.0))) {
+      gap_mm_(millimetres(mixed_pixel_gap)),
+      min_mm_(millimetres(camera.config().min_range)),
+      max_mm_(millimetres(camera.config().max_range)) {
   const auto& rays = camera.robotRays();
   const Eigen::Vector3d& o = camera.origin();
   table_cell_.assign(rays.size(), -1);
@@ -64,6 +69,7 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
     if (cell) table_cell_[i] = grid_.index(*cell);
   }
   robot_pixel_.assign(rays.size(), 0);
+  mixed_.assign(static_cast<size_t>(camera.width()), 0);
   setBackground({});
 }
 
@@ -180,6 +186,33 @@ void Rasteriser::finish(const PointOf& point_of, int robot, const DepthFrame* fr
     }
   }
   out.robot_points = robot;
+}
+
+void Rasteriser::rasterise(const DepthFrame& frame, const SelfFilter& filter,
+                           HeightRaster& out) const {
+  begin(out);
+  Pass pass(*this, filter, out);
+  const std::uint16_t* depth = frame.depth_mm.data();
+  const Eigen::Vector3f* rays = camera_.robotRays().data();
+  const Eigen::Vector3f o = camera_.origin().cast<float>();
+  const std::uint16_t lo = std::max<std::uint16_t>(min_mm_, 1), hi = max_mm_;
+  for (size_t v = 0; v < row_span_.size(); ++v) {
+    const auto [first, last] = row_span_[v];
+    if (last < first) continue;
+    if (gap_mm_ > 0) {
+      flagMixedPixels(depth, image_width_, camera_.height(), static_cast<int>(v), gap_mm_,
+                      mixed_.data());
+    }
+    const int row = static_cast<int>(v) * image_width_;
+    for (int u = first; u <= last; ++u) {
+      const int i = row + u;
+      const std::uint16_t d = depth[i];
+      if (d < lo || d > hi || mixed_[static_cast<size_t>(u)]) continue;
+      pass.add(i, o + (static_cast<float>(d) * 0.001f) * rays[i]);
+    }
+  }
+  finish([depth, rays, o](int i) { return Eigen::Vector3f(o + (depth[i] * 0.001f) * rays[i]); },
+         pass.robot, &frame, out);
 }
 
 void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,

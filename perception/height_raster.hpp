@@ -42,14 +42,21 @@ class Rasteriser {
  public:
   /// Precomputes, per pixel, the cell where its ray meets the table plane, and per cell the
   /// pixel that images the table surface in it.
+  /// `mixed_pixel_gap` [m] is used by the depth-frame overload (see DeprojectOptions).
   Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
-             double table_height, double max_height);
+             double table_height, double max_height, double mixed_pixel_gap = 0.0);
 
   /// The background surface I_S [m, one per cell, NaN = unknown: the table plane is used], for
   /// the shadow test. Call it again (or updateBackground) whenever the model changes.
   void setBackground(const std::vector<float>& heights);
   /// As setBackground, for the listed cells only (heights[i] belongs to cells[i]).
   void updateBackground(const std::vector<int>& cells, const std::vector<float>& heights);
+
+  /// Steps 1-3 in one pass, the monitor's per-frame path: deprojects each pixel of the spans
+  /// (dropping invalid and mixed pixels exactly as a Deprojector with the same gap and spans
+  /// would) and rasterises it at once, so the organized cloud is never written. Fills
+  /// `occluded` too. Precondition: the frame has the camera's size (Monitor checks this).
+  void rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out) const;
 
   /// Resets and fills `out` from `cloud` (organized, the camera's size), dropping robot points.
   /// With the depth frame the cloud came from, also fills `occluded` (else it stays all 0).
@@ -74,11 +81,13 @@ class Rasteriser {
   float table_height_;
   float z_min_;
   float z_max_;
+  std::uint16_t gap_mm_;
   std::uint16_t min_mm_;
   std::uint16_t max_mm_;
   std::vector<int> table_cell_;     // per pixel, -1 when the ray misses the grid
   std::vector<int> surface_pixel_;  // per cell, the pixel imaging its background; -1 = none
   mutable std::vector<std::uint8_t> robot_pixel_;  // per pixel, this frame: the robot is seen
+  mutable std::vector<std::uint8_t> mixed_;        // one image row of mixed-pixel flags
   int image_width_ = 0;
   // Per image row, the pixels [first, last] whose ray can cross the grid at a kept height; the
   // rest of the image (about half of it in the reference cell) is never looked at.

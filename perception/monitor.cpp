@@ -54,8 +54,7 @@ Monitor::Impl::Impl(const MonitorSetup& s)
       robot_model(s.robot),
       guard(s.monitor.fail_safe, 1.0 / s.camera.rate_hz, camera.width(), camera.height()),
       self_filter(grid, perception::selfFilterPadding(s.monitor.self_filter, s.monitor.fail_safe)),
-      rasteriser(grid, camera, s.table_height, s.max_height),
-      deprojector(camera, {s.monitor.depth.mixed_pixel_gap, rasteriser.rowSpans()}),
+      rasteriser(grid, camera, s.table_height, s.max_height, s.monitor.depth.mixed_pixel_gap),
       clusterer(grid.width(), grid.height(), grid.cellSize(), s.detection),
       panel(grid, {}, {}),
       builder(grid.size(), s.monitor.background, s.table_height),
@@ -231,9 +230,7 @@ FrameResult Monitor::process(const DepthFrame& frame, const RobotState& robot) {
   if (fresh && m.poseForFrame(frame.timestamp, r)) {
     m.updateZones(frame.timestamp);
     r.times.zones = lap();
-    const Cloud& cloud = m.deprojector.deproject(frame);
-    r.times.deproject = lap();
-    m.rasteriser.rasterise(cloud, m.self_filter, m.current, &frame);
+    m.rasteriser.rasterise(frame, m.self_filter, m.current);
     r.times.self_filter_rasterise = lap();
     if (!m.model) {
       m.learn(frame.timestamp, r);

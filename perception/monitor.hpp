@@ -22,8 +22,10 @@ namespace cellguard::perception {
 struct StepTimes {
   double admit = 0;                  ///< size, watchdog and frozen-frame checks (content hash)
   double zones = 0;                  ///< joint interpolation, body, Z_r/Z_d/Z_h, self-filter set-up
-  double deproject = 0;              ///< step 1: depth → organized cloud (first pass)
-  double self_filter_rasterise = 0;  ///< steps 2 and 3 (second pass, over the cloud)
+  double deproject = 0;              ///< step 1 alone; 0 here: Monitor::process runs steps 1-3
+                                     ///< as one pass (see Rasteriser), timed below
+  double self_filter_rasterise = 0;  ///< steps 1-3: deprojection with the mixed-pixel filter,
+                                     ///< self-filter and rasterisation, one pass over the pixels
   double compare = 0;                ///< step 4
   double cluster = 0;                ///< step 5
   double decide = 0;                 ///< step 7: HALT test, buttons, stillness, state machine

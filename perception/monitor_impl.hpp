@@ -71,7 +71,6 @@ struct Monitor::Impl {
   JointHistory joints;
   SelfFilter self_filter;
   Rasteriser rasteriser;
-  Deprojector deprojector;  // after the rasteriser: it takes its row spans
   GridClusterer clusterer;
   ButtonPanel panel;
   SafetyStateMachine machine;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -32,7 +33,9 @@ bool toDouble(const std::string& s, double& v) {
 }
 
 bool toIndex(const std::string& s, std::uint64_t& v) {
-  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos) {
+    return false;  // 19 digits always fit in 64 bits
+  }
   v = std::stoull(s);
   return true;
 }
@@ -192,10 +195,10 @@ std::vector<TruthRow> readTruth(const fs::path& path) {
     t.person_present = f[2] == "1";
     t.person_in_danger = f[3] == "1";
     std::uint64_t overlap = 0;
-    if (!toIndex(f[4], overlap)) {
+    if (!toIndex(f[4], overlap) || overlap > static_cast<std::uint64_t>(INT32_MAX)) {
       throw InputError(where(path, n) + "bad danger_overlap_cells '" + f[4] + "'");
     }
-    t.danger_overlap_cells = static_cast<int>(std::min<std::uint64_t>(overlap, 1u << 30));
+    t.danger_overlap_cells = static_cast<int>(overlap);
     t.fault = f[10];
     out.push_back(t);
   }

@@ -123,7 +123,7 @@ person:
     - {type: retract, hand: left, speed: 1.0}
     # ... and restarts the robot with both hands (ENABLE+GO), away from the danger zone
     - {type: walk, to: [0.55, 1.40], speed: 1.2}
-    - {type: walk, to: [-0.80, 1.00], speed: 1.2}
+    - {type: walk, to: [-0.85, 1.05], speed: 1.2}
     - {type: press, button: ENABLE, hand: right, with: GO}
     - {type: walk, to: [0.55, 1.40], speed: 1.2}
     # Task 3: 4 frame screws, once the robot has put the frame down and gone back to standby
@@ -148,7 +148,7 @@ person:
     - {type: hold, duration: 3.0}
     - {type: retract, hand: both, speed: 1.0}
     - {type: walk, to: [0.55, 1.40], speed: 1.2}
-    - {type: walk, to: [-0.80, 1.00], speed: 1.2}
+    - {type: walk, to: [-0.85, 1.05], speed: 1.2}
     - {type: press, button: ENABLE, hand: right, with: GO}
     - {type: walk, to: [0.55, 1.08], speed: 1.2}
     # intrusion 2: reaching across the robot's way back, then ENABLE+GO again
@@ -156,7 +156,7 @@ person:
     - {type: hold, duration: 0.5}
     - {type: retract, hand: right, speed: 1.0}
     - {type: walk, to: [0.55, 1.40], speed: 1.2}
-    - {type: walk, to: [-0.80, 1.00], speed: 1.2}
+    - {type: walk, to: [-0.85, 1.05], speed: 1.2}
     - {type: press, button: ENABLE, hand: right, with: GO}
     - {type: walk, to: [0.55, 1.08], speed: 1.2}
     # Task 5: the nuts on the shaft, the robot back at standby

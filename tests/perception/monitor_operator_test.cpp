@@ -224,7 +224,7 @@ TEST(Operator, ReportsTheDistanceBetweenChangesAndTheRobot) {
   EXPECT_GT(r.min_distance, to_centre - 0.06 - 0.01);
   EXPECT_LT(r.min_distance, to_centre + 0.03);
   EXPECT_GE(r.times.total, r.times.deproject + r.times.self_filter_rasterise);
-  EXPECT_GT(r.times.deproject, 0.0);
+  EXPECT_GT(r.times.self_filter_rasterise, 0.0);
 }
 
 }  // namespace
