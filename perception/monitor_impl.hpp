@@ -56,6 +56,7 @@ struct Monitor::Impl {
   void decide(const DepthFrame& frame, FrameResult& r);
   Assessment assess(double t, FrameResult& r);
   CellCounts scanCells();
+  bool showsBackground(size_t cell) const;
   void markUnseenDanger();
   void summariseClusters(FrameResult& r);
   void updateStillness(double t, FrameResult& r);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 namespace cellguard::perception {
 namespace {
@@ -110,6 +112,145 @@ TEST(BackgroundBuilder, MedianOverFramesAndTableWhereRarelySeen) {
   EXPECT_FLOAT_EQ(h[1], 0.0f);   // seen in 2 of 5 < 60 %: modelled as the table
   EXPECT_FLOAT_EQ(h[2], 0.0f);
   EXPECT_EQ(builder.observed(), (std::vector<std::uint8_t>{1, 0, 0}));
+}
+
+/// Cells of the box in scene() and a ring of table around it never seen while learning.
+std::vector<std::uint8_t> observedMask(const geometry::WorkspaceGrid& grid) {
+  std::vector<std::uint8_t> obs(static_cast<size_t>(grid.size()), 1);
+  for (int c = 0; c < grid.size(); ++c) {
+    const auto cell = grid.cellAt(c);
+    if (cell.ix >= 8 && cell.ix < 14 && cell.iy >= 3 && cell.iy < 20)
+      obs[static_cast<size_t>(c)] = 0;
+  }
+  obs[7] = 1;  // the empty column counts as observed
+  return obs;
+}
+
+// fromHeights with a mask: heights as without one, observed() = the mask (an empty column reads
+// observed), and the same from a full re-rendering of the tree.
+TEST(BackgroundModel, FromHeightsKeepsTheObservedMask) {
+  const geometry::WorkspaceGrid grid(smallGrid());
+  const auto heights = scene(grid);
+  const auto observed = observedMask(grid);
+  const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, heights, observed);
+  expectNear(model.heights(), heights, 0.005f + 1e-6f);
+  EXPECT_EQ(model.observed(), observed);
+  std::vector<std::uint8_t> rendered;
+  expectNear(model.renderAll(&rendered), model.heights(), 0.0f);
+  EXPECT_EQ(rendered, observed);
+  // Without a mask every cell is observed.
+  EXPECT_EQ(BackgroundModel::fromHeights(grid, 0.0, 1.0, heights).observed(),
+            std::vector<std::uint8_t>(static_cast<size_t>(grid.size()), 1));
+}
+
+// The .bt file is the model of record: a model saved and loaded again keeps its heights and
+// which cells were never seen (the assumed surfaces, stored at kAssumedOccupancy).
+TEST(BackgroundModel, BtRoundTripKeepsHeightsAndObserved) {
+  const geometry::WorkspaceGrid grid(smallGrid());
+  const auto observed = observedMask(grid);
+  const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid), observed);
+  ASSERT_EQ(model.observed(), observed);
+  const auto path = std::filesystem::temp_directory_path() / "cellguard_background_observed.bt";
+  model.save(path);
+  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0);
+  std::filesystem::remove(path);
+  expectNear(loaded.heights(), model.heights(), 0.0f);
+  int lost = 0;
+  for (size_t c = 0; c < observed.size(); ++c) lost += loaded.observed()[c] != observed[c];
+  EXPECT_EQ(lost, 0) << "cells whose observed flag the .bt round trip changed";
+}
+
+// The observed flag survives a .bt round trip for surfaces anywhere in the column: an assumed
+// surface low down (the floor, 0.75 m below the table) or high up, and a measured surface in the
+// lowest voxel of the column (z = table - kBelowTableMargin) stays measured.
+TEST(BackgroundModel, BtRoundTripKeepsObservedForLowAndHighSurfaces) {
+  const geometry::WorkspaceGrid grid(smallGrid());
+  std::vector<float> heights(static_cast<size_t>(grid.size()), 0.0f);
+  std::vector<std::uint8_t> observed(heights.size(), 1);
+  const float bottom = static_cast<float>(-kBelowTableMargin + 0.005);
+  const std::vector<std::pair<int, std::pair<float, std::uint8_t>>> columns{
+      {grid.index({1, 1}), {-0.75f, 0}}, {grid.index({2, 1}), {0.8f, 0}},
+      {grid.index({3, 1}), {bottom, 1}}, {grid.index({4, 1}), {-0.75f, 1}},
+      {grid.index({5, 1}), {kNaN, 1}},   {grid.index({6, 1}), {0.0f, 0}},
+  };
+  for (const auto& [c, v] : columns) {
+    heights[static_cast<size_t>(c)] = v.first;
+    observed[static_cast<size_t>(c)] = v.second;
+  }
+  const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, heights, observed);
+  EXPECT_EQ(model.observed(), observed);
+  expectNear(model.heights(), heights, 0.005f + 1e-6f);
+  const auto path = std::filesystem::temp_directory_path() / "cellguard_background_low_high.bt";
+  model.save(path);
+  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0);
+  std::filesystem::remove(path);
+  expectNear(loaded.heights(), model.heights(), 0.0f);
+  for (const auto& [c, v] : columns)
+    EXPECT_EQ(loaded.observed()[static_cast<size_t>(c)], v.second) << "height " << v.first;
+  EXPECT_EQ(loaded.observed(), observed);
+}
+
+// acceptColumns flips the accepted cells to observed (whatever height they get, NaN included)
+// and leaves every other flag alone.
+TEST(BackgroundModel, AcceptMarksTheAcceptedCellsObserved) {
+  const geometry::WorkspaceGrid grid(smallGrid());
+  auto observed = observedMask(grid);
+  BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid), observed);
+  const int a = grid.index({9, 4}), b = grid.index({12, 10}), c = grid.index({13, 19});
+  ASSERT_EQ(model.observed()[static_cast<size_t>(a)], 0);
+  ASSERT_EQ(model.observed()[static_cast<size_t>(b)], 0);
+  model.acceptColumns({a, b, c}, {0.063f, 0.0f, kNaN});
+  observed[static_cast<size_t>(a)] = observed[static_cast<size_t>(b)] =
+      observed[static_cast<size_t>(c)] = 1;
+  EXPECT_EQ(model.observed(), observed);
+  EXPECT_NEAR(model.heights()[static_cast<size_t>(a)], 0.063f, 0.005f);
+  // The tree agrees: a full rendering gives the same flags.
+  std::vector<std::uint8_t> rendered;
+  model.renderAll(&rendered);
+  EXPECT_EQ(rendered, observed);
+}
+
+TEST(BackgroundModel, FromHeightsRejectsWrongSizes) {
+  const geometry::WorkspaceGrid grid(smallGrid());
+  const auto heights = scene(grid);
+  EXPECT_THROW(BackgroundModel::fromHeights(grid, 0.0, 1.0, heights,
+                                            std::vector<std::uint8_t>(heights.size() - 1, 1)),
+               std::invalid_argument);
+  EXPECT_THROW(BackgroundModel::fromHeights(grid, 0.0, 1.0, heights,
+                                            std::vector<std::uint8_t>(heights.size() + 1, 1)),
+               std::invalid_argument);
+  EXPECT_THROW(BackgroundModel::fromHeights(grid, 0.0, 1.0, std::vector<float>(3, 0.0f)),
+               std::invalid_argument);
+}
+
+// robotHidden: 1 only for a cell seen in too few frames and robot-hidden in at least half of the
+// frames it went unseen; 0 for an unseen cell the robot did not hide (out of view, dropout) and
+// for an observed cell, even one the robot hid sometimes.
+TEST(BackgroundBuilder, RobotHiddenMarksOnlyUnobservedCellsTheRobotHid) {
+  BackgroundConfig cfg;
+  cfg.frames = 6;
+  cfg.min_valid_share = 0.5;  // 3 of 6 frames
+  BackgroundBuilder builder(5, cfg, 0.0);
+  const float n = kNaN;
+  // cell 0: never seen, hidden in 5 of 6           → 1
+  // cell 1: never seen, never hidden (dropout)      → 0
+  // cell 2: seen 4 of 6, hidden in the other 2      → 0 (observed)
+  // cell 3: seen 1 of 6, hidden in 3 of the 5 unseen → 1
+  // cell 4: seen 1 of 6, hidden in 2 of the 5 unseen → 0 (not most)
+  const std::vector<std::vector<float>> h{{n, n, 0.1f, 0.2f, 0.3f}, {n, n, 0.1f, n, n},
+                                          {n, n, 0.1f, n, n},       {n, n, 0.1f, n, n},
+                                          {n, n, n, n, n},          {n, n, n, n, n}};
+  const std::vector<std::vector<std::uint8_t>> hid{{0, 0, 0, 0, 0}, {1, 0, 0, 1, 1},
+                                                   {1, 0, 0, 1, 1}, {1, 0, 0, 1, 0},
+                                                   {1, 0, 1, 0, 0}, {1, 0, 1, 0, 0}};
+  for (size_t f = 0; f < h.size(); ++f) builder.add(h[f], hid[f]);
+  ASSERT_TRUE(builder.complete());
+  EXPECT_EQ(builder.observed(), (std::vector<std::uint8_t>{0, 0, 1, 0, 0}));
+  EXPECT_EQ(builder.robotHidden(), (std::vector<std::uint8_t>{1, 0, 0, 1, 0}));
+  // Without hidden flags nothing is robot-hidden.
+  BackgroundBuilder plain(5, cfg, 0.0);
+  for (const auto& f : h) plain.add(f);
+  EXPECT_EQ(plain.robotHidden(), std::vector<std::uint8_t>(5, 0));
 }
 
 }  // namespace

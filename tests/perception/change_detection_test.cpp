@@ -12,6 +12,8 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace cellguard::perception {
 namespace {
@@ -144,6 +146,199 @@ TEST(GridClusterer, HandAboveTableIsNotMergedAndSpecksAreDropped) {
     changed += s.changed[c];
   }
   EXPECT_LT(labelled, changed);  // specks are gone
+}
+
+// ---- keepWideChanges: the thin-change filter (a k × k opening) ----
+
+using Mask8 = std::vector<std::uint8_t>;
+
+/// A w × h mask from rows of '#' (set) and '.' (clear).
+Mask8 maskFrom(const std::vector<std::string>& rows) {
+  Mask8 m;
+  for (const auto& r : rows)
+    for (const char ch : r) m.push_back(ch == '#' ? 1 : 0);
+  return m;
+}
+
+std::string show(const Mask8& m, int w) {
+  std::string s;
+  for (size_t i = 0; i < m.size(); ++i) {
+    s += m[i] ? '#' : '.';
+    if ((static_cast<int>(i) + 1) % w == 0) s += '\n';
+  }
+  return s;
+}
+
+/// The opening written out: a cell stays when some k × k square lying inside the grid holds it
+/// and is wholly set.
+Mask8 openingByHand(const Mask8& in, int w, int h, int k) {
+  Mask8 out(in.size(), 0);
+  for (int y0 = 0; y0 + k <= h; ++y0) {
+    for (int x0 = 0; x0 + k <= w; ++x0) {
+      bool full = true;
+      for (int y = y0; y < y0 + k && full; ++y)
+        for (int x = x0; x < x0 + k && full; ++x) full = in[static_cast<size_t>(y * w + x)] != 0;
+      if (!full) continue;
+      for (int y = y0; y < y0 + k; ++y)
+        for (int x = x0; x < x0 + k; ++x) out[static_cast<size_t>(y * w + x)] = 1;
+    }
+  }
+  return out;
+}
+
+int count(const Mask8& m) {
+  int n = 0;
+  for (const auto v : m) n += v;
+  return n;
+}
+
+// Lines one or two cells wide, horizontal, vertical or diagonal, of any length, are removed
+// whole with k = 3 (the return value counts what is left: nothing).
+TEST(KeepWideChanges, RemovesLinesOneAndTwoCellsWide) {
+  const int w = 30, h = 20;
+  std::vector<std::uint8_t> scratch;
+  for (const int width : {1, 2}) {
+    for (const int length : {1, 2, 5, 18}) {
+      Mask8 m(static_cast<size_t>(w * h), 0);
+      for (int i = 0; i < length; ++i) {
+        for (int j = 0; j < width; ++j) {
+          m[static_cast<size_t>((3 + j) * w + 4 + i)] = 1;                  // along x
+          m[static_cast<size_t>((1 + i) * w + 25 + j)] = 1;                 // along y
+          if (i < 12) m[static_cast<size_t>((7 + i) * w + 8 + i + j)] = 1;  // diagonal
+        }
+      }
+      ASSERT_GT(count(m), 0);
+      EXPECT_EQ(keepWideChanges(m, w, h, 3, scratch), 0) << width << " x " << length;
+      EXPECT_EQ(count(m), 0) << show(m, w);
+    }
+  }
+}
+
+// A 3 × 3 block is kept whole; so is an L of two 3-wide bars (every cell lies in a 3 × 3 square).
+TEST(KeepWideChanges, KeepsABlockAndAnLOfThreeWideBarsWhole) {
+  const std::vector<std::string> rows{
+      "..............",  //
+      ".###..........",  //
+      ".###...###....",  //
+      ".###...###....",  //
+      ".......###....",  //
+      ".......#######",  //
+      ".......#######",  //
+      ".......#######",  //
+      "..............",  //
+  };
+  Mask8 m = maskFrom(rows);
+  const Mask8 before = m;
+  std::vector<std::uint8_t> scratch;
+  EXPECT_EQ(keepWideChanges(m, 14, 9, 3, scratch), count(before));
+  EXPECT_EQ(m, before) << show(m, 14);
+}
+
+// A blob with a one-cell-wide tail (and a two-cell-wide stub) keeps the blob and loses the
+// tail and stub; the result is exactly the blob.
+TEST(KeepWideChanges, ABlobKeepsItselfAndLosesItsThinTail) {
+  const std::vector<std::string> in{
+      "................",  //
+      "..#####.........",  //
+      "..#####.........",  //
+      "..##############",  //
+      "..#####.........",  //
+      "..#####.........",  //
+      "..#######.......",  //
+      ".......##.......",  //
+      "................",  //
+  };
+  const std::vector<std::string> want{
+      "................",  //
+      "..#####.........",  //
+      "..#####.........",  //
+      "..#####.........",  //
+      "..#####.........",  //
+      "..#####.........",  //
+      "..#####.........",  //
+      "................",  //
+      "................",  //
+  };
+  Mask8 m = maskFrom(in);
+  std::vector<std::uint8_t> scratch;
+  EXPECT_EQ(keepWideChanges(m, 16, 9, 3, scratch), 30);  // 5 x 6
+  EXPECT_EQ(m, maskFrom(want)) << show(m, 16);
+}
+
+// 3 × 3 blocks in the grid's corners are kept whole; squares may not reach outside the grid, so
+// 2-cell-wide strips along a border (top right, left) are removed.
+TEST(KeepWideChanges, BlocksTouchingTheGridBorderAreKept) {
+  const std::vector<std::string> in{
+      "###......###",  //
+      "###......###",  //
+      "###.........",  //
+      "............",  //
+      "....####....",  //
+      "....####....",  //
+      "....####....",  //
+      "##.......###",  //
+      "##.......###",  //
+      "##.......###",  //
+  };
+  const std::vector<std::string> want{
+      "###.........",  //
+      "###.........",  //
+      "###.........",  //
+      "............",  //
+      "....####....",  //
+      "....####....",  //
+      "....####....",  //
+      ".........###",  //
+      ".........###",  //
+      ".........###",  //
+  };
+  Mask8 m = maskFrom(in);
+  std::vector<std::uint8_t> scratch;
+  EXPECT_EQ(keepWideChanges(m, 12, 10, 3, scratch), count(maskFrom(want)));
+  EXPECT_EQ(m, maskFrom(want)) << show(m, 12);
+  // A mask that is full everywhere stays full (every cell, border ones included).
+  Mask8 full(12 * 10, 1);
+  EXPECT_EQ(keepWideChanges(full, 12, 10, 3, scratch), 120);
+}
+
+// k <= 1 changes nothing and returns the count; so does a mask of the wrong size.
+TEST(KeepWideChanges, KOfOneOrLessIsTheIdentity) {
+  std::mt19937 rng(11);
+  std::bernoulli_distribution on(0.3);
+  Mask8 m(20 * 15);
+  for (auto& v : m) v = on(rng) ? 1 : 0;
+  const Mask8 before = m;
+  std::vector<std::uint8_t> scratch;
+  for (const int k : {1, 0, -2}) {
+    EXPECT_EQ(keepWideChanges(m, 20, 15, k, scratch), count(before)) << k;
+    EXPECT_EQ(m, before) << k;
+  }
+}
+
+// On random masks (fixed seed; sparse to dense; k = 2, 3, 4; odd grid sizes) the result is a
+// subset of the input, equals the opening written out, the return value is its cell count, and
+// opening again changes nothing (idempotent). The scratch buffer is reused across sizes.
+TEST(KeepWideChanges, RandomMasksGiveTheOpeningWhichIsASubset) {
+  std::mt19937 rng(1234);
+  std::vector<std::uint8_t> scratch;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = std::uniform_int_distribution<int>(1, 37)(rng);
+    const int h = std::uniform_int_distribution<int>(1, 29)(rng);
+    const int k = 2 + trial % 3;
+    std::bernoulli_distribution on(0.3 + 0.6 * (trial % 5) / 4.0);
+    Mask8 in(static_cast<size_t>(w * h));
+    for (auto& v : in) v = on(rng) ? 1 : 0;
+    Mask8 m = in;
+    const int left = keepWideChanges(m, w, h, k, scratch);
+    for (size_t i = 0; i < m.size(); ++i) ASSERT_LE(m[i], in[i]) << "trial " << trial;
+    EXPECT_EQ(left, count(m));
+    ASSERT_EQ(m, openingByHand(in, w, h, k)) << "trial " << trial << " k " << k << "\n"
+                                             << show(in, w) << "\n"
+                                             << show(m, w);
+    Mask8 again = m;
+    EXPECT_EQ(keepWideChanges(again, w, h, k, scratch), left);
+    EXPECT_EQ(again, m);
+  }
 }
 
 }  // namespace

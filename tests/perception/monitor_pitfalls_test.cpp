@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "tests/perception/monitor_fixture.hpp"
@@ -126,7 +126,7 @@ TEST(Pitfalls, IsolatedSpikesNeverHalt) {
     const auto& heights = h.monitor().currentHeights();
     const auto spikes = std::count_if(heights.begin(), heights.end(),
                                       [](float z) { return z > 0.1f; });  // the table is at 0
-    EXPECT_GT(spikes, 50) << "frame " << i;  // the spikes are there
+    EXPECT_GT(spikes, 50) << "frame " << i;                               // the spikes are there
     EXPECT_TRUE(r.clusters.empty());
   }
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <vector>
 
 #include "geometry/zones.hpp"
 #include "perception/deprojection.hpp"
@@ -107,6 +109,167 @@ TEST_F(Steps, RasterKeepsTheHighestPointAndMarksUnknownAndRobotHiddenCells) {
   const int dead_cell = grid.index(*grid.cellOf(dead.x(), dead.y()));
   EXPECT_TRUE(raster.unseen(dead_cell));
   EXPECT_FALSE(raster.hidden[static_cast<size_t>(dead_cell)]);
+}
+
+// The shadow test against the modelled surface, and occlusion. The scene: the floor at -0.75 m,
+// a table top (z 0) ending at x = 0.3, a 0.5 m tall static box on it, and a robot capsule at
+// z = 0.3 over the floor past the table's edge; no noise.
+// - Floor cells in the capsule's shadow are robot-hidden once the rasteriser knows the floor is
+//   their background (setBackground): the pixel imaging the floor there sees the robot. With
+//   the table plane as the background (no setBackground) those cells are not robot-hidden.
+// - Table cells behind the tall box are occluded (their surface pixel has a valid, non-robot
+//   depth) and not robot-hidden; only when the depth frame is passed.
+// - Cells whose surface pixel reads 0 (a dead patch) are neither; seen cells are neither.
+TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
+  test::Scene base;
+  base.table_height = -0.75;                                     // the floor
+  base.boxes.push_back({{-1.3, -1.0, -0.75}, {0.3, 1.2, 0.0}});  // the table top
+  base.boxes.push_back({{-0.6, 0.5, 0.0}, {-0.4, 0.7, 0.5}});    // a tall static box
+  const test::Renderer renderer(camera, base);
+  geometry::RobotBody body;
+  body.links.push_back({{0.45, 0.0, 0.3}, {0.65, 0.0, 0.3}, 0.05});
+  test::Scene scene;
+  scene.addRobot(body);
+  DepthFrame f = renderer.render(scene, 0, 0.0, 0.0);
+  const auto dead_centre = camera.project({-0.3, -0.5, 0.0});
+  ASSERT_TRUE(dead_centre.has_value());
+  const int du = static_cast<int>(std::lround(dead_centre->x()));
+  const int dv = static_cast<int>(std::lround(dead_centre->y()));
+  auto in_dead = [&](int pixel) {
+    return std::abs(pixel % f.width - du) <= 12 && std::abs(pixel / f.width - dv) <= 12;
+  };
+  for (int i = 0; i < f.width * f.height; ++i)
+    if (in_dead(i)) f.depth_mm[static_cast<size_t>(i)] = 0;
+
+  std::vector<float> background(static_cast<size_t>(grid.size()));
+  for (int c = 0; c < grid.size(); ++c) {
+    const Eigen::Vector2d p = grid.center(grid.cellAt(c));
+    float z = p.x() < 0.3 ? 0.0f : -0.75f;
+    if (p.x() > -0.6 && p.x() < -0.4 && p.y() > 0.5 && p.y() < 0.7) z = 0.5f;
+    background[static_cast<size_t>(c)] = z;
+  }
+  const geometry::Zones zones = geometry::computeZones(grid, body, setup.zones);
+  SelfFilter filter(grid, selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe));
+  filter.setBody(body, zones.robot);
+  Cloud cloud;
+  Deprojector(camera).deproject(f, cloud);
+  Rasteriser rasteriser(grid, camera, setup.table_height, setup.max_height);
+  HeightRaster table_only, raster, no_frame;
+  rasteriser.rasterise(cloud, filter, table_only, &f);  // background: the table plane
+  rasteriser.setBackground(background);
+  rasteriser.rasterise(cloud, filter, raster, &f);
+  rasteriser.rasterise(cloud, filter, no_frame);
+  ASSERT_GT(raster.robot_points, 100);
+
+  auto cellsIn = [&](double x0, double x1, double y0, double y1) {
+    std::vector<int> out;
+    for (int c = 0; c < grid.size(); ++c) {
+      const Eigen::Vector2d p = grid.center(grid.cellAt(c));
+      if (p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1) out.push_back(c);
+    }
+    return out;
+  };
+  // Floor in the capsule's shadow, beyond where robot rays meet the table plane (x < 0.8).
+  const std::vector<int> shadow = cellsIn(0.85, 0.95, -0.08, -0.01);
+  ASSERT_GE(shadow.size(), 50u);
+  for (const int c : shadow) {
+    const size_t i = static_cast<size_t>(c);
+    EXPECT_TRUE(raster.unseen(c)) << c;
+    EXPECT_TRUE(raster.hidden[i]) << c;
+    EXPECT_FALSE(raster.occluded[i]) << c;
+    EXPECT_FALSE(table_only.hidden[i]) << c;  // the table plane's pixel there sees the floor
+  }
+  // Behind the tall box (its top hides the table at x in [-0.75, -0.6], y in [0.6, 0.85]).
+  const std::vector<int> behind = cellsIn(-0.73, -0.62, 0.62, 0.83);
+  ASSERT_GE(behind.size(), 150u);
+  for (const int c : behind) {
+    const size_t i = static_cast<size_t>(c);
+    EXPECT_TRUE(raster.unseen(c)) << c;
+    EXPECT_TRUE(raster.occluded[i]) << c;
+    EXPECT_FALSE(raster.hidden[i]) << c;
+    EXPECT_FALSE(no_frame.occluded[i]) << c;
+  }
+  // The dead patch: unseen cells whose surface pixel reads 0.
+  int dead = 0;
+  for (int c = 0; c < grid.size(); ++c) {
+    const size_t i = static_cast<size_t>(c);
+    const Eigen::Vector2d p = grid.center(grid.cellAt(c));
+    const auto uv = camera.project({p.x(), p.y(), background[i]});
+    if (!uv || !raster.unseen(c)) continue;
+    const int pixel =
+        static_cast<int>(std::lround(uv->y())) * f.width + static_cast<int>(std::lround(uv->x()));
+    if (!in_dead(pixel)) continue;
+    ++dead;
+    EXPECT_FALSE(raster.hidden[i]) << c;
+    EXPECT_FALSE(raster.occluded[i]) << c;
+  }
+  EXPECT_GE(dead, 100);
+  // Seen cells are neither; without the frame nothing is occluded.
+  int seen = 0;
+  for (int c = 0; c < grid.size(); ++c) {
+    const size_t i = static_cast<size_t>(c);
+    if (raster.known(c)) {
+      ++seen;
+      ASSERT_FALSE(raster.hidden[i] || raster.occluded[i]) << c;
+    }
+    ASSERT_FALSE(no_frame.occluded[i]) << c;
+  }
+  EXPECT_GT(seen, grid.size() / 2);
+}
+
+// The monitor's fused pass (Rasteriser::rasterise(frame, ...), steps 1-3 straight from the depth
+// image) gives exactly what a Deprojector with the same mixed-pixel gap and the rasteriser's row
+// spans followed by rasterise(cloud, ..., &frame) gives: heights, points, source pixels, hidden,
+// occluded and the robot point count. Scene: the arm over the table, a box, a sphere (mixed pixels
+// at their edges), 2 mm noise, a dead patch, a background with a raised block.
+TEST_F(Steps, FusedRasterisationEqualsDeprojectThenRasterise) {
+  test::Scene base;
+  base.boxes.push_back(test::handBox(0.5, 0.6, 0.2, 0.1));
+  const test::Renderer renderer(camera, base);
+  const geometry::RobotBody body = robot.bodyAt(test::reachPose(0.4));
+  test::Scene scene;
+  scene.addRobot(body);
+  scene.spheres.push_back({{-0.4, 0.5, 0.2}, 0.08});
+  DepthFrame f = renderer.render(scene, 3, 0.1, 2.0, 5);
+  for (int v = 250; v < 270; ++v)
+    for (int u = 100; u < 130; ++u) f.depth_mm[static_cast<size_t>(v * f.width + u)] = 0;
+  std::vector<float> background(static_cast<size_t>(grid.size()), 0.0f);
+  for (int c = 0; c < grid.size(); ++c) {
+    const Eigen::Vector2d p = grid.center(grid.cellAt(c));
+    if (std::abs(p.x() - 0.5) < 0.1 && std::abs(p.y() - 0.6) < 0.1)
+      background[static_cast<size_t>(c)] = 0.1f;
+  }
+  const geometry::Zones zones = geometry::computeZones(grid, body, setup.zones);
+  SelfFilter filter(grid, selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe));
+  filter.setBody(body, zones.robot);
+  for (const double gap : {0.0, 0.02}) {
+    Rasteriser rasteriser(grid, camera, setup.table_height, setup.max_height, gap);
+    rasteriser.setBackground(background);
+    Cloud cloud;
+    Deprojector(camera, {gap, rasteriser.rowSpans()}).deproject(f, cloud);
+    HeightRaster two, fused;
+    rasteriser.rasterise(cloud, filter, two, &f);
+    rasteriser.rasterise(f, filter, fused);
+    EXPECT_EQ(fused.robot_points, two.robot_points) << "gap " << gap;
+    EXPECT_GT(two.robot_points, 1000);
+    int known = 0, hidden = 0, occluded = 0;
+    for (int c = 0; c < grid.size(); ++c) {
+      const size_t i = static_cast<size_t>(c);
+      ASSERT_EQ(fused.known(c), two.known(c)) << "gap " << gap << " cell " << c;
+      ASSERT_EQ(fused.hidden[i], two.hidden[i]) << "gap " << gap << " cell " << c;
+      ASSERT_EQ(fused.occluded[i], two.occluded[i]) << "gap " << gap << " cell " << c;
+      ASSERT_EQ(fused.source[i], two.source[i]) << "gap " << gap << " cell " << c;
+      hidden += two.hidden[i];
+      occluded += two.occluded[i];
+      if (!two.known(c)) continue;
+      ++known;
+      ASSERT_FLOAT_EQ(fused.height[i], two.height[i]) << "gap " << gap << " cell " << c;
+      ASSERT_LT((fused.point[i] - two.point[i]).norm(), 1e-6f) << "gap " << gap << " cell " << c;
+    }
+    EXPECT_GT(known, grid.size() / 2);
+    EXPECT_GT(hidden, 100);
+    EXPECT_GT(occluded, 10);
+  }
 }
 
 }  // namespace

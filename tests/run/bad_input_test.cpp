@@ -3,7 +3,11 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <typeinfo>
+#include <vector>
 
+#include "app/dataset/dataset_reader.hpp"
 #include "app/run/process_dataset.hpp"
 #include "tests/run/run_support.hpp"
 
@@ -137,6 +141,57 @@ TEST_F(BadInputTest, PlainFolderNeedsConfig) {
     ADD_FAILURE() << "no error";
   } catch (const dataset::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--config"), std::string::npos) << e.what();
+  }
+}
+
+/// Writes a truth.csv with the given data rows under a fresh folder.
+fs::path truthFile(const std::string& name, const std::vector<std::string>& rows) {
+  const fs::path dir = test::freshDir(name);
+  std::vector<std::string> lines{
+      "frame,timestamp,person_present,person_in_danger,danger_overlap_cells,min_distance_xy_m,"
+      "person_visible_cells,robot_moving,carried_object,buttons_pressed,fault"};
+  lines.insert(lines.end(), rows.begin(), rows.end());
+  test::writeLines(dir / "truth.csv", lines);
+  return dir / "truth.csv";
+}
+
+// truth.csv's danger_overlap_cells (column 5) is parsed; a value that is not a non-negative
+// integer is an InputError naming the file, the line and the column.
+TEST(TruthCsv, ParsesDangerOverlapCellsAndRejectsABadValueWithFileAndLine) {
+  const auto good = dataset::readTruth(
+      truthFile("truth_good", {"0,0.000000,1,0,7,0.5,30,1,,,", "1,0.033333,1,1,120,,40,1,,,"}));
+  ASSERT_EQ(good.size(), 2u);
+  EXPECT_EQ(good[0].danger_overlap_cells, 7);
+  EXPECT_FALSE(good[0].person_in_danger);
+  EXPECT_EQ(good[1].danger_overlap_cells, 120);
+  EXPECT_TRUE(good[1].person_in_danger);
+  for (const std::string bad : {"x", "-1", "2.5", "", "1e3"}) {
+    const fs::path path = truthFile(
+        "truth_bad", {"0,0.000000,1,0,0,0.5,30,1,,,", "1,0.033333,1,0," + bad + ",0.5,30,1,,,"});
+    try {
+      dataset::readTruth(path);
+      ADD_FAILURE() << "no error for '" << bad << "'";
+    } catch (const dataset::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("truth.csv:3"), std::string::npos) << what;
+      EXPECT_NE(what.find("danger_overlap_cells"), std::string::npos) << what;
+    }
+  }
+}
+
+// A value too large for 64 bits is a bad value like any other: an InputError naming the file and
+// line, not a std::out_of_range escaping from the number conversion.
+// FAILS at the time of writing (reported): toIndex() calls std::stoull unguarded.
+TEST(TruthCsv, AnOverflowingDangerOverlapCellsIsAnInputError) {
+  const fs::path path =
+      truthFile("truth_overflow", {"0,0.000000,1,0,99999999999999999999999,0.5,30,1,,,"});
+  try {
+    dataset::readTruth(path);
+    ADD_FAILURE() << "no error";
+  } catch (const dataset::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truth.csv:2"), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not an InputError: " << typeid(e).name() << ": " << e.what();
   }
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 namespace cellguard::run {
 namespace {
 
@@ -98,6 +101,49 @@ TEST(EvaluationTest, StatsAreNearestRank) {
   EXPECT_DOUBLE_EQ(s.p99, 99);
   EXPECT_DOUBLE_EQ(s.max, 100);
   EXPECT_DOUBLE_EQ(stats({}).max, 0.0);
+}
+
+// A HALT onset near a frame where the person only touches Z_d ∪ Z_r (danger_overlap_cells > 0,
+// below the person_in_danger capability) is the conservative side, not a false halt; an onset
+// with neither in_danger nor touching within ±1 s is false. Touching alone is no intrusion
+// interval (nothing can be missed).
+TEST(EvaluationTest, HaltsNearATouchingFrameAreNotFalse) {
+  // 50 frames at 10 Hz: touching at 10-11; onsets at 5 (0.5 s before), 20 (0.9 s after),
+  // 35 (2.4 s after: false) and 45 (false).
+  std::vector<TruthSample> truth;
+  for (std::uint64_t k = 0; k < 50; ++k)
+    truth.push_back({k, k * kPeriod, false, k == 10 || k == 11});
+  std::string dec(50, '.');
+  dec.replace(5, 2, "HH");
+  dec.replace(20, 1, "H");
+  dec.replace(35, 2, "HH");
+  dec.replace(45, 1, "H");
+  const auto m = evaluate(decisionsFrom(dec), truth, kPeriod, 5.0);
+  EXPECT_EQ(m.intrusions, 0);
+  EXPECT_EQ(m.missed_intrusions, 0);
+  EXPECT_EQ(m.false_halts, 2);
+  EXPECT_EQ(m.false_halt_frames, (std::vector<std::uint64_t>{35, 45}));
+  // Without the touching flags all four onsets are false.
+  for (auto& t : truth) t.touching = false;
+  EXPECT_EQ(evaluate(decisionsFrom(dec), truth, kPeriod, 5.0).false_halts, 4);
+}
+
+// The window edge for touching frames is the same 1 s as for in_danger: 1.0 s after is inside,
+// 1.1 s after is not; a configured window applies to touching too.
+TEST(EvaluationTest, TouchingUsesTheFalseHaltWindow) {
+  std::vector<TruthSample> truth;
+  for (std::uint64_t k = 0; k < 40; ++k) truth.push_back({k, k * kPeriod, false, k == 10});
+  const auto at = [&](size_t onset, double window) {
+    std::string dec(40, '.');
+    dec[onset] = 'H';
+    EvaluationConfig config;
+    config.false_halt_window_s = window;
+    return evaluate(decisionsFrom(dec), truth, kPeriod, 4.0, config).false_halts;
+  };
+  EXPECT_EQ(at(20, 1.0), 0);  // 1.0 s after
+  EXPECT_EQ(at(0, 1.0), 0);   // 1.0 s before
+  EXPECT_EQ(at(21, 1.0), 1);  // 1.1 s after
+  EXPECT_EQ(at(15, 0.3), 1);  // 0.5 s after, window 0.3 s
 }
 
 }  // namespace
