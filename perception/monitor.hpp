@@ -41,7 +41,8 @@ struct ClusterSummary {
   bool robot_zone_only = false;  ///< every cell in Z_r (the robot's own doing)
   bool unseen_danger = false;    ///< continues into unknown/robot-hidden cells that reach Z_d
   bool press = false;            ///< presses a virtual button
-  bool still = false;            ///< every cell has kept its height for the still time
+  bool still = false;            ///< its interior cells (all, without any) kept their height
+                                 ///< for the still time; the rim may flicker
   float top = 0.0f;              ///< highest point [m, robot frame z]
   int danger_cells = 0;          ///< cells in Z_d
   float centroid_x = 0.0f;       ///< mean cell centre [m, robot frame]

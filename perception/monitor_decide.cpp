@@ -120,23 +120,40 @@ void Monitor::Impl::summariseClusters(FrameResult& r) {
   }
 }
 
+bool Monitor::Impl::interior(int cell, int label) const {
+  const int w = grid.width(), h = grid.height(), x = cell % w, y = cell / w;
+  if (x == 0 || y == 0 || x == w - 1 || y == h - 1) return false;
+  const int* l = clusters.label.data();
+  return l[cell - 1] == label && l[cell + 1] == label && l[cell - w] == label &&
+         l[cell + w] == label;
+}
+
 void Monitor::Impl::updateStillness(double t, FrameResult& r) {
   const float tol = static_cast<float>(setup.monitor.confirm.still_tolerance);
   const double still_time = setup.monitor.confirm.still_time;
   for (int k = 0; k < clusters.count; ++k) {
     ClusterSummary& s = r.clusters[static_cast<size_t>(k)];
-    s.still = true;
+    // The rim of a still object flickers between it and what lies behind (depth edges), so
+    // stillness is judged on the interior cells, or on all cells of a region without any.
+    bool all_still = true, inner_still = true, any_inner = false;
     for (int i = clusters.start[static_cast<size_t>(k)];
          i < clusters.start[static_cast<size_t>(k) + 1]; ++i) {
-      const size_t c = static_cast<size_t>(clusters.cells[static_cast<size_t>(i)]);
+      const int cell = clusters.cells[static_cast<size_t>(i)];
+      const size_t c = static_cast<size_t>(cell);
       const float height = current.height[c];
       if (std::isnan(still_since[c]) || std::abs(height - still_ref[c]) > tol) {
         still_ref[c] = height;
         still_since[c] = t;
       }
-      s.still &= t - still_since[c] >= still_time;
-      if (!s.press && zones.human.at(static_cast<int>(c))) human_changes[c] = 1;
+      const bool still = t - still_since[c] >= still_time;
+      all_still &= still;
+      if (interior(cell, k)) {
+        any_inner = true;
+        inner_still &= still;
+      }
+      if (!s.press && zones.human.at(cell)) human_changes[c] = 1;
     }
+    s.still = any_inner ? inner_still : all_still;
   }
 }
 

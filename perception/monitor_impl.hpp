@@ -60,6 +60,7 @@ struct Monitor::Impl {
   void markUnseenDanger();
   void summariseClusters(FrameResult& r);
   void updateStillness(double t, FrameResult& r);
+  bool interior(int cell, int label) const;  ///< its four neighbours are in cluster `label`
   void findConfirmRequests(FrameResult& r);
   void checkSceneHealth(const CellCounts& n, FrameResult& r, Assessment& a);
   void applyCommand(const Command& c, double t, std::vector<Event>& events);

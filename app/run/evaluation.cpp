@@ -60,7 +60,7 @@ namespace {
 
 bool truthNear(const std::vector<TruthSample>& truth, double t, double window) {
   return std::any_of(truth.begin(), truth.end(), [&](const TruthSample& s) {
-    return (s.in_danger || s.touching) && std::abs(s.timestamp - t) <= window;
+    return (s.in_danger || s.touching || s.fault) && std::abs(s.timestamp - t) <= window;
   });
 }
 

@@ -22,6 +22,7 @@ struct TruthSample {
   double timestamp = 0.0;
   bool in_danger = false;  ///< person_in_danger
   bool touching = false;   ///< any of the person's cells in Z_d ∪ Z_r (danger_overlap_cells > 0)
+  bool fault = false;      ///< a scripted sensor fault is active (truth.csv `fault`)
 };
 
 /// A run of consecutive truth frames with person_in_danger, [first, last].
@@ -57,7 +58,9 @@ struct EvaluationConfig {
   /// after it has the person's exact body touching Z_d ∪ Z_r (any overlap; person_in_danger
   /// needs the detection capability, 25 cells by default, while the monitor halts on a cluster
   /// of min_cluster_size cells with one cell in Z_d, so halting on a smaller overlap is the
-  /// conservative side, not a false halt). 1 s covers a few frames early or late at hand speed.
+  /// conservative side, not a false halt), or a sensor fault is active (a bumped camera moves
+  /// every edge: halting then is the fail-safe at work). 1 s covers a few frames early or late
+  /// at hand speed.
   double false_halt_window_s = 1.0;
 };
 

@@ -130,7 +130,8 @@ class Replay {
 std::vector<TruthSample> truthOf(const dataset::DatasetListing& l) {
   std::vector<TruthSample> out;
   for (const auto& t : l.truth) {
-    out.push_back({t.frame, t.timestamp, t.person_in_danger, t.danger_overlap_cells > 0});
+    out.push_back(
+        {t.frame, t.timestamp, t.person_in_danger, t.danger_overlap_cells > 0, !t.fault.empty()});
   }
   return out;
 }

@@ -20,7 +20,7 @@ ScenarioResult runScenario(const std::filesystem::path& file, ScenarioRunOptions
     const sim::SimFrame frame = simulator.step(command);
     for (const auto& reading : frame.joint_readings) runner.addJoint(reading);
     truth.push_back({frame.truth.frame, frame.truth.timestamp, frame.truth.person_in_danger,
-                     frame.truth.danger_overlap_cells > 0});
+                     frame.truth.danger_overlap_cells > 0, !frame.truth.fault.empty()});
     if (frame.delivered) {
       runner.process(frame.depth, frame.robot_state);
     } else {

@@ -128,6 +128,21 @@ TEST(EvaluationTest, HaltsNearATouchingFrameAreNotFalse) {
   EXPECT_EQ(evaluate(decisionsFrom(dec), truth, kPeriod, 5.0).false_halts, 4);
 }
 
+// A halt while a scripted sensor fault is active (a bumped camera shifts every edge) is the
+// fail-safe at work, not a false halt; the same halt 2 s after the fault ended is false.
+TEST(EvaluationTest, HaltsDuringASensorFaultAreNotFalse) {
+  std::vector<TruthSample> truth;
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    truth.push_back({k, k * kPeriod, false, false, k >= 10 && k < 15});
+  }
+  std::string dec(50, '.');
+  dec.replace(12, 2, "HH");
+  dec.replace(40, 1, "H");
+  const auto m = evaluate(decisionsFrom(dec), truth, kPeriod, 5.0);
+  EXPECT_EQ(m.false_halts, 1);
+  EXPECT_EQ(m.false_halt_frames, (std::vector<std::uint64_t>{40}));
+}
+
 // The window edge for touching frames is the same 1 s as for in_danger: 1.0 s after is inside,
 // 1.1 s after is not; a configured window applies to touching too.
 TEST(EvaluationTest, TouchingUsesTheFalseHaltWindow) {
