@@ -1,9 +1,22 @@
-# Google Benchmark of the per-frame path; not a ctest test. Run: build-d/tests/bench/cellguard_bench
+# cellguard_bench: Google Benchmark of the per-frame path against the PCL and OctoMap baselines on
+# the same simulator frames (docs/benchmark.md); not a ctest test. Run it with scripts/bench.
 find_package(benchmark REQUIRED)
-add_executable(cellguard_bench monitor_bench.cpp
-               ${PROJECT_SOURCE_DIR}/tests/support/synthetic_scene.cpp)
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters octree kdtree search segmentation)
+find_package(octomap REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+add_executable(cellguard_bench
+  bench_main.cpp
+  bench_frames.cpp
+  bench_report.cpp
+  monitor_bench.cpp
+  baseline_common.cpp
+  pcl_baseline.cpp
+  octomap_baseline.cpp
+  baseline_bench.cpp
+)
 target_include_directories(cellguard_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cellguard_bench PRIVATE cellguard_perception cellguard_config
+target_link_libraries(cellguard_bench PRIVATE cellguard_sim cellguard_perception cellguard_config
+                      pcl_common pcl_filters pcl_octree pcl_kdtree pcl_search pcl_segmentation
+                      octomap octomath nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
                       benchmark::benchmark cellguard_warnings)
-target_compile_definitions(cellguard_bench PRIVATE
-  CELLGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(cellguard_bench PRIVATE CELLGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,89 @@
+// The baselines (pcl_baseline.hpp, octomap_baseline.hpp) on the same frames as cellguard. Each
+// frame's driver cloud (camera frame, what a ROS driver publishes) is made outside the timed
+// part; the rest of the pipeline is timed, and its HALT decision is checked against cellguard's.
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "tests/bench/bench_frames.hpp"
+#include "tests/bench/bench_report.hpp"
+#include "tests/bench/benchmarks.hpp"
+#include "tests/bench/octomap_baseline.hpp"
+#include "tests/bench/pcl_baseline.hpp"
+
+namespace cellguard::bench {
+namespace {
+
+/// Every stride-th frame of a set is timed: all of them for pcl_changed_only, every second for
+/// pcl (about 0.5 s a frame), a few for OctoMap, which takes about a second or more per frame
+/// (the stride still picks frames before, during and after the intrusion).
+int strideOf(const std::string& baseline, const std::string& set) {
+  if (baseline == "pcl_changed_only") return 1;
+  if (baseline == "pcl") return 2;
+  return set == "reach" ? 6 : set == "empty" ? 20 : 5;
+}
+
+std::unique_ptr<Baseline> makeBaseline(const std::string& name, const FrameSet& set) {
+  if (name == "pcl") return std::make_unique<PclBaseline>(set, PclBaseline::Clustering::kAllPoints);
+  if (name == "pcl_changed_only")
+    return std::make_unique<PclBaseline>(set, PclBaseline::Clustering::kChangedOnly);
+  return std::make_unique<OctomapBaseline>(set, name == "octomap_discretize");
+}
+
+std::string detail(const BaselineResult& r) {
+  return std::to_string(r.changed) + " changed voxels, " + std::to_string(r.clusters) +
+         " clusters, " + std::to_string(r.danger_clusters) + " over Z_d" +
+         (r.where.empty() ? "" : ":" + r.where);
+}
+
+void record(const BaselineResult& r, SetRecord& rec) {
+  for (const auto& [step, us] : r.steps_us) rec.steps_us[step].push_back(us);
+  rec.sizes["points"].push_back(r.points);
+  rec.sizes["voxels"].push_back(r.voxels);
+  rec.sizes["changed_voxels"].push_back(r.changed);
+  rec.sizes["clusters"].push_back(r.clusters);
+}
+
+void BM_Baseline(benchmark::State& state, const std::string& name, const std::string& set_name) {
+  const FrameSet& set = frameSet(set_name);
+  const size_t stride = static_cast<size_t>(strideOf(name, set_name));
+  std::fprintf(stderr, "bench: %s on %s (%zu frames)\n", name.c_str(), set_name.c_str(),
+               (set.frames.size() + stride - 1) / stride);
+  const std::unique_ptr<Baseline> baseline = makeBaseline(name, set);
+  SetRecord& rec = Report::get().begin(name, set.name);
+  Cloud driver;
+  size_t k = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    baseline->scene().driverCloud(set.frames[k].depth, driver);
+    state.ResumeTiming();
+    const FrameTimer timer;
+    const BaselineResult r = baseline->process(driver, set.frames[k].robot);
+    timer.stop(rec);
+    record(r, rec);
+    Report::get().check(rec, name, set, k, r.halt, detail(r));
+    k += stride;
+  }
+  state.counters["frame_ms_p50"] = percentile(rec.frame_ms, 0.5);
+  state.counters["halt_frames"] = rec.stops;
+  state.counters["mismatches"] = rec.mismatches;
+}
+
+}  // namespace
+
+void registerBaselineBenchmarks() {
+  for (const char* name : kBaselines) {
+    for (const FrameSet& s : benchData().sets) {
+      const size_t stride = static_cast<size_t>(strideOf(name, s.name));
+      benchmark::RegisterBenchmark((std::string(name) + "/" + s.name).c_str(), BM_Baseline,
+                                   std::string(name), s.name)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(
+              static_cast<benchmark::IterationCount>((s.frames.size() + stride - 1) / stride));
+    }
+  }
+}
+
+}  // namespace cellguard::bench

@@ -1,0 +1,84 @@
+// cellguard_bench: Google Benchmark of cellguard's per-frame path against the PCL and OctoMap
+// baselines on the same frames (docs/benchmark.md). Besides Google Benchmark's flags:
+//   --json=PATH   write the summary (bench.json) there
+//   --quiet       no per-benchmark console output, only the summary table
+// The summary table goes to stdout at the end; progress and decision mismatches to stderr.
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/bench/bench_frames.hpp"
+#include "tests/bench/bench_report.hpp"
+#include "tests/bench/benchmarks.hpp"
+
+namespace {
+
+class QuietReporter : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>&) override {}
+};
+
+std::vector<double> loadAverage() {
+  double a = 0, b = 0, c = 0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf %lf %lf", &a, &b, &c) != 3) a = b = c = 0;
+    std::fclose(f);
+  }
+  return {a, b, c};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string json_path;
+  bool quiet = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--json=", 0) == 0)
+      json_path = a.substr(7);
+    else if (a == "--quiet")
+      quiet = true;
+    else
+      args.push_back(argv[i]);
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  omp_set_num_threads(1);  // Debian's OctoMap is built with OpenMP: one core for every pipeline
+  const std::vector<double> load_before = loadAverage();
+  using namespace cellguard::bench;
+  benchData();
+  registerMonitorBenchmarks();
+  registerBaselineBenchmarks();
+  if (quiet) {
+    QuietReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+  } else {
+    benchmark::RunSpecifiedBenchmarks();
+  }
+  Report::get().print(stdout);
+  Report::get().printSteps(stdout);
+  const std::vector<double> load_after = loadAverage();
+  std::printf("load average (1 min) %.2f before, %.2f after, on %u CPUs; one thread per pipeline\n",
+              load_before[0], load_after[0], std::thread::hardware_concurrency());
+  nlohmann::json j = Report::get().json();
+  j["machine"] = {{"load_average_before", load_before},
+                  {"load_average_after", load_after},
+                  {"cpus", std::thread::hardware_concurrency()},
+                  {"threads", 1},
+                  {"render_seconds", benchData().render_seconds}};
+  if (!json_path.empty()) {
+    std::ofstream(json_path) << j.dump(2) << "\n";
+    std::fprintf(stderr, "bench: wrote %s\n", json_path.c_str());
+  }
+  benchmark::Shutdown();
+  return 0;
+}

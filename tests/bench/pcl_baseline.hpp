@@ -1,0 +1,43 @@
+#pragma once
+
+// Baseline A: the plain PCL pipeline (DESIGN "Numbers to reach"): transform, crop and
+// self-filter, VoxelGrid, OctreePointCloudChangeDetector against the background cloud,
+// EuclideanClusterExtraction with a kd-tree, zone test. Two variants of the clustering:
+//   kAllPoints   (bench name "pcl"): the whole voxelised frame is segmented into Euclidean
+//                clusters (PCL's object segmentation); the new voxels of each segment with at
+//                least min_cluster_size of them are then clustered into changed parts;
+//   kChangedOnly ("pcl_changed_only", A'): only the new voxels are clustered.
+// Either way a changed part of at least min_cluster_size voxels with a point over Z_d halts, so
+// both variants decide alike; "pcl" shows what clustering the whole frame costs.
+
+#include <memory>
+
+#include "tests/bench/baseline_common.hpp"
+
+namespace cellguard::bench {
+
+class PclBaseline : public Baseline {
+ public:
+  enum class Clustering { kAllPoints, kChangedOnly };
+
+  /// Builds the background cloud (one point per occupied voxel of the empty-cell frames).
+  PclBaseline(const FrameSet& set, Clustering clustering);
+
+  BaselineResult process(const Cloud& driver_cloud, const perception::RobotState& robot) override;
+  const BaselineScene& scene() const override { return scene_; }
+
+  static constexpr double kVoxel = 0.01;  ///< VoxelGrid leaf = octree resolution = cell size [m]
+
+ private:
+  void clusterAll(const Cloud::Ptr& voxels, const std::vector<int>& changed, BaselineResult& r);
+  void clusterChanged(const Cloud::Ptr& voxels, const std::vector<int>& changed, BaselineResult& r);
+
+  BaselineScene scene_;
+  Clustering clustering_;
+  Cloud::Ptr background_;
+  double side_ = 0.0;  ///< edge of the octree's cube [m], a power of two times kVoxel
+  int min_size_ = 1;
+  double tolerance_ = 0.04;
+};
+
+}  // namespace cellguard::bench
