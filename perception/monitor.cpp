@@ -1,30 +1,16 @@
 #include "perception/monitor.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "geometry/robot_hull.hpp"
+#include "perception/lap_timer.hpp"
 #include "perception/monitor_impl.hpp"
 
 namespace cellguard::perception {
 
 namespace {
-
-class Lap {
- public:
-  /// Microseconds since the previous call (or construction).
-  double operator()() {
-    const auto now = std::chrono::steady_clock::now();
-    const double us = std::chrono::duration<double, std::micro>(now - last_).count();
-    last_ = now;
-    return us;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 const geometry::ObjectConfig* findObject(const MonitorSetup& s, const std::string& name) {
   for (const auto& o : s.objects) {
@@ -224,7 +210,7 @@ FrameResult Monitor::process(const DepthFrame& frame, const RobotState& robot) {
   FrameResult r;
   r.frame = frame.index;
   r.timestamp = frame.timestamp;
-  Lap lap;
+  LapTimer lap;
   const bool fresh = m.admit(frame, robot, r);
   r.times.admit = lap();
   if (fresh && m.poseForFrame(frame.timestamp, r)) {

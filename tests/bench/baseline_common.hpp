@@ -9,7 +9,6 @@
 #include <pcl/point_types.h>
 
 #include <Eigen/Geometry>
-#include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "geometry/robot_body.hpp"
 #include "geometry/zones.hpp"
 #include "perception/deprojection.hpp"
+#include "perception/lap_timer.hpp"
 #include "perception/self_filter.hpp"
 #include "tests/bench/bench_frames.hpp"
 
@@ -25,19 +25,7 @@ namespace cellguard::bench {
 
 using perception::Cloud;
 
-/// Microseconds between calls (steady clock).
-class Lap {
- public:
-  double operator()() {
-    const auto now = std::chrono::steady_clock::now();
-    const double us = std::chrono::duration<double, std::micro>(now - last_).count();
-    last_ = now;
-    return us;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
+using Lap = perception::LapTimer;
 
 /// What a baseline concluded from one frame, with its step times.
 struct BaselineResult {
