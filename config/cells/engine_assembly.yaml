@@ -74,7 +74,7 @@ buttons:
     center: [-0.75, 0.55]
   - name: CONFIRM
     kind: confirm
-    center: [-0.75, 0.35]
+    center: [-0.82, 0.37]
   - name: STOP
     kind: stop
     center: [0.9, 0.55]

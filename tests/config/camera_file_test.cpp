@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "config/config_error.hpp"
 #include "tests/support/data.hpp"
@@ -55,7 +57,11 @@ TEST(CameraFile, LoadsOpenCvSampleIntrinsics) {
 class CameraFileRoundTrip : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / "cellguard_camera_file_test";
+    // One folder per test: CTest runs this fixture's tests in parallel processes, and one
+    // test's TearDown must not remove another's files.
+    dir_ = std::filesystem::temp_directory_path() /
+           (std::string("cellguard_camera_file_test_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     k_.width = 512;
     k_.height = 424;
