@@ -74,7 +74,7 @@ TEST(Operator, AHandOnAButtonInsideTheDangerZoneStillHalts) {
   MonitorHarness h;
   const geometry::JointVector toward = test::reachPose(0.0);  // reaching toward the buttons
   h.startRunning(kHome);
-  const auto& b = h.setup().buttons[2].button;  // CONFIRM at (-0.75, 0.35)
+  const auto& b = h.setup().buttons[2].button;  // CONFIRM (engine_assembly.yaml)
   ASSERT_EQ(h.setup().buttons[2].name, "CONFIRM");
   const geometry::Zones zones =
       geometry::computeZones(h.grid(), h.robot().bodyAt(toward), h.setup().zones);
