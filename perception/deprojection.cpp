@@ -63,23 +63,14 @@ void Deprojector::deprojectRow(const std::uint16_t* depth, int v, int first, int
   }
 }
 
-namespace {
-
-void prepare(Cloud& cloud, int width, int height) {
-  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-  if (cloud.width != static_cast<std::uint32_t>(width) ||
-      cloud.height != static_cast<std::uint32_t>(height)) {
-    cloud.resize(static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height));
-    for (auto& p : cloud.points) p.x = p.y = p.z = kNaN;
-  }
-  cloud.is_dense = false;
-}
-
-}  // namespace
-
 void Deprojector::deproject(const DepthFrame& frame, Cloud& cloud) const {
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-  prepare(cloud, width_, height_);
+  if (cloud.width != static_cast<std::uint32_t>(width_) ||
+      cloud.height != static_cast<std::uint32_t>(height_)) {
+    cloud.resize(static_cast<std::uint32_t>(width_), static_cast<std::uint32_t>(height_));
+  }
+  cloud.is_dense = false;
+  // Every pixel is written: NaN outside the spans, the row's points inside.
   pcl::PointXYZ* out = cloud.points.data();
   for (int v = 0; v < height_; ++v) {
     const auto [first, last] = spans_[static_cast<size_t>(v)];
@@ -89,15 +80,6 @@ void Deprojector::deproject(const DepthFrame& frame, Cloud& cloud) const {
     }
     if (last >= first) deprojectRow(frame.depth_mm.data(), v, first, last, out);
   }
-}
-
-const Cloud& Deprojector::deproject(const DepthFrame& frame) {
-  prepare(own_, width_, height_);
-  for (int v = 0; v < height_; ++v) {
-    const auto [first, last] = spans_[static_cast<size_t>(v)];
-    if (last >= first) deprojectRow(frame.depth_mm.data(), v, first, last, own_.points.data());
-  }
-  return own_;
 }
 
 }  // namespace cellguard::perception

@@ -40,9 +40,6 @@ class Deprojector {
   /// Precondition: frame.width/height equal the camera's and depth_mm has width * height values
   /// (Monitor checks this before calling).
   void deproject(const DepthFrame& frame, Cloud& cloud) const;
-  /// The same into a cloud of its own, valid until the next call. Pixels outside the spans are
-  /// written once, so only the spans cost time per frame.
-  const Cloud& deproject(const DepthFrame& frame);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -65,7 +62,6 @@ class Deprojector {
   std::uint16_t gap_mm_;
   RowSpans spans_;
   mutable std::vector<std::uint8_t> mixed_;  // one row of flags
-  Cloud own_;
 };
 
 }  // namespace cellguard::perception

@@ -46,7 +46,7 @@ Monitor::Impl::Impl(const MonitorSetup& s)
       builder(grid.size(), s.monitor.background, s.table_height),
       blind_danger(s.monitor.fail_safe.invalid_frames),
       camera_moved(s.monitor.fail_safe.camera_moved_frames),
-      wide(static_cast<int>(std::lround(s.detection.min_change_width / s.grid.cell_size))) {
+      wide_square(static_cast<int>(std::lround(s.detection.min_change_width / s.grid.cell_size))) {
   std::vector<std::string> names;
   std::vector<ButtonConfig> buttons;
   for (const auto& b : s.buttons) {
@@ -104,7 +104,10 @@ void Monitor::Impl::updateZones(double t) {
   carried = pose.carried_object;
   carried_box = body.object;
   zones = geometry::computeZones(grid, body, setup.zones);
-  footprint_cells = geometry::Mask(grid.width(), grid.height());
+  if (footprint_cells.size() != grid.size()) {
+    footprint_cells = geometry::Mask(grid.width(), grid.height());
+  }
+  footprint_cells.fill(false);
   for (Footprint& f : footprints) {
     if (f.area.intersects(zones.robot)) f.until = t + setup.monitor.confirm.release_settle;
   }
@@ -223,10 +226,11 @@ FrameResult Monitor::process(const DepthFrame& frame, const RobotState& robot) {
     } else {
       const float tau = static_cast<float>(m.setup.detection.change_threshold);
       markChanges(m.model->heights(), m.current.height, tau, m.changed, &m.model->observed());
-      r.changed_cells =
-          keepWideChanges(m.changed, m.grid.width(), m.grid.height(), m.wide, m.scratch);
+      m.wide_changes = m.changed;
+      r.changed_cells = keepWideChanges(m.wide_changes, m.grid.width(), m.grid.height(),
+                                        m.wide_square, m.scratch);
       r.times.compare = lap();
-      m.clusterer.cluster(m.changed, m.current.point, m.clusters);
+      m.clusterer.cluster(m.wide_changes, m.current.point, m.clusters);
       r.times.cluster = lap();
       m.decide(frame, r);
       r.times.decide = lap();

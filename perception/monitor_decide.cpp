@@ -8,13 +8,6 @@
 
 namespace cellguard::perception {
 
-bool Monitor::Impl::showsBackground(size_t cell) const {
-  // markChanges' test, before keepWideChanges may have dropped the cell from `changed`.
-  const float now = current.height[cell], ref = model->heights()[cell];
-  const float diff = model->observed()[cell] ? std::abs(ref - now) : now - ref;
-  return diff < static_cast<float>(setup.detection.change_threshold);
-}
-
 CellCounts Monitor::Impl::scanCells() {
   // One pass over the grid for everything that looks at every cell: unseen-danger seeds, the
   // stillness reset of cells that left every cluster, and the counts for the scene checks.
@@ -29,8 +22,9 @@ CellCounts Monitor::Impl::scanCells() {
     const size_t i = static_cast<size_t>(c);
     const bool known = current.known(c);
     // A cell's stillness clock stops only when it shows the background again: a frame in which
-    // it is unseen or drops out of its cluster (edge flicker) does not restart it.
-    if (clusters.label[i] < 0 && known && showsBackground(i)) still_since[i] = NAN;
+    // it is unseen or drops out of its cluster (edge flicker, the thin-change filter) does not
+    // restart it. `changed` is the compare before that filter.
+    if (clusters.label[i] < 0 && known && !changed[i]) still_since[i] = NAN;
     if (danger[i]) {
       ++n.danger;
       n.watchable += observed[i];
@@ -46,7 +40,7 @@ CellCounts Monitor::Impl::scanCells() {
     }
     if (known && !robot[i]) {
       ++n.static_known;
-      n.static_changed += changed[i];
+      n.static_changed += wide_changes[i];
     }
   }
   return n;

@@ -12,7 +12,6 @@
 #include "perception/background_model.hpp"
 #include "perception/buttons.hpp"
 #include "perception/change_detection.hpp"
-#include "perception/deprojection.hpp"
 #include "perception/fail_safe.hpp"
 #include "perception/height_raster.hpp"
 #include "perception/joint_history.hpp"
@@ -56,7 +55,6 @@ struct Monitor::Impl {
   void decide(const DepthFrame& frame, FrameResult& r);
   Assessment assess(double t, FrameResult& r);
   CellCounts scanCells();
-  bool showsBackground(size_t cell) const;
   void markUnseenDanger();
   void summariseClusters(FrameResult& r);
   void updateStillness(double t, FrameResult& r);
@@ -80,11 +78,12 @@ struct Monitor::Impl {
   std::optional<BackgroundModel> model;
   Persistence blind_danger;
   Persistence camera_moved;
-  int wide;  ///< keepWideChanges' square [cells]
+  int wide_square;  ///< keepWideChanges' square [cells]
 
   // Scratch reused every frame.
   HeightRaster current;
-  std::vector<std::uint8_t> changed;
+  std::vector<std::uint8_t> changed;       ///< step 4's compare
+  std::vector<std::uint8_t> wide_changes;  ///< of them, those keepWideChanges keeps
   std::vector<std::uint8_t> scratch;
   ChangeClusters clusters;
   geometry::RobotBody body;

@@ -320,14 +320,9 @@ TEST_F(DeprojectorOptions, MixedPixelsComeOutNaNAndEverythingElseIsUnchanged) {
   // Fg and bg at the edge survive.
   EXPECT_FALSE(std::isnan(filtered.at(150, 150).z));
   EXPECT_FALSE(std::isnan(filtered.at(148, 150).z));
-  // The owned-cloud overload gives the same.
-  Deprojector own(camera, {0.02, {}});
-  const Cloud& owned = own.deproject(f);
-  for (size_t i = 0; i < flags.size(); ++i)
-    ASSERT_TRUE(sameOrBothNaN(owned.points[i], filtered.points[i])) << "pixel " << i;
 }
 
-TEST_F(DeprojectorOptions, PixelsOutsideTheSpansAreNaNInBothOverloads) {
+TEST_F(DeprojectorOptions, PixelsOutsideTheSpansAreNaN) {
   RowSpans spans(static_cast<size_t>(camera.height()));
   for (int v = 0; v < camera.height(); ++v) {
     spans[static_cast<size_t>(v)] = v % 7 == 3 ? std::pair{0, -1}  // some rows: no pixel
@@ -346,9 +341,6 @@ TEST_F(DeprojectorOptions, PixelsOutsideTheSpansAreNaNInBothOverloads) {
     Deprojector(camera).deproject(f1, cloud);
     Deprojector spanned(camera, {gap, spans});
     spanned.deproject(f2, cloud);
-    // Owned cloud, used twice: the second frame must not leave anything of the first outside.
-    spanned.deproject(f1);
-    const Cloud& owned = spanned.deproject(f2);
     int in = 0;
     for (int v = 0; v < camera.height(); ++v) {
       for (int u = 0; u < camera.width(); ++u) {
@@ -356,11 +348,8 @@ TEST_F(DeprojectorOptions, PixelsOutsideTheSpansAreNaNInBothOverloads) {
         if (inside(u, v)) {
           ++in;
           ASSERT_TRUE(sameOrBothNaN(cloud.points[i], full.points[i])) << u << "," << v;
-          ASSERT_TRUE(sameOrBothNaN(owned.points[i], full.points[i])) << u << "," << v;
         } else {
           ASSERT_TRUE(std::isnan(cloud.points[i].x) && std::isnan(cloud.points[i].z))
-              << u << "," << v << " gap " << gap;
-          ASSERT_TRUE(std::isnan(owned.points[i].x) && std::isnan(owned.points[i].z))
               << u << "," << v << " gap " << gap;
         }
       }

@@ -151,4 +151,46 @@ bool hasReason(const perception::FrameResult& r, perception::Reason reason) {
   return std::find(r.halt_reasons.begin(), r.halt_reasons.end(), reason) != r.halt_reasons.end();
 }
 
+std::vector<int> pixelsOverTable(const MonitorHarness& h,
+                                 const std::function<bool(double, double)>& inside) {
+  const auto& rays = h.camera().robotRays();
+  const Eigen::Vector3d& o = h.camera().origin();
+  std::vector<int> out;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const Eigen::Vector3d r = rays[i].cast<double>();
+    if (r.z() > -1e-9) continue;
+    const double t = -o.z() / r.z();
+    const Eigen::Vector3d p = o + t * r;
+    if (inside(p.x(), p.y())) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+std::function<void(perception::DepthFrame&)> noDepth(const std::vector<int>& pixels) {
+  return [pixels](perception::DepthFrame& f) {
+    for (const int i : pixels) f.depth_mm[static_cast<size_t>(i)] = 0;
+  };
+}
+
+Eigen::Vector3d pointOf(const MonitorHarness& h, int pixel, std::uint16_t mm) {
+  return h.camera().origin() +
+         (mm * 0.001) * h.camera().robotRays()[static_cast<size_t>(pixel)].cast<double>();
+}
+
+geometry::Mask cellsIn(const geometry::WorkspaceGrid& g, double x0, double x1, double y0,
+                       double y1) {
+  geometry::Mask m(g.width(), g.height());
+  for (int c = 0; c < g.size(); ++c) {
+    const Eigen::Vector2d p = g.center(g.cellAt(c));
+    if (p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1) m.setAt(c);
+  }
+  return m;
+}
+
+perception::MonitorSetup fastLearningSetup() {
+  perception::MonitorSetup setup = engineSetup();
+  setup.monitor.background.frames = 10;
+  return setup;
+}
+
 }  // namespace cellguard::test

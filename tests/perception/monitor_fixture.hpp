@@ -10,9 +10,11 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "geometry/camera.hpp"
 #include "geometry/grid.hpp"
+#include "geometry/mask.hpp"
 #include "geometry/robot_body.hpp"
 #include "perception/monitor.hpp"
 #include "tests/support/synthetic_scene.hpp"
@@ -77,6 +79,20 @@ class MonitorHarness {
   std::uint64_t index_ = 0;
   double time_ = 10.0;
 };
+
+/// The engine cell learning its background from 10 frames (fast tests).
+perception::MonitorSetup fastLearningSetup();
+
+/// Pixels whose ray meets the table plane (z = 0) at an (x, y) for which `inside` holds.
+std::vector<int> pixelsOverTable(const MonitorHarness& h,
+                                 const std::function<bool(double, double)>& inside);
+/// An edit that sets the listed pixels to "no depth".
+std::function<void(perception::DepthFrame&)> noDepth(const std::vector<int>& pixels);
+/// The robot-frame point a pixel's depth [mm] gives (p = origin + z * ray, as the Deprojector).
+Eigen::Vector3d pointOf(const MonitorHarness& h, int pixel, std::uint16_t mm);
+/// Cells whose centre lies in the axis-aligned rectangle [x0, x1] × [y0, y1] [m].
+geometry::Mask cellsIn(const geometry::WorkspaceGrid& g, double x0, double x1, double y0,
+                       double y1);
 
 /// True when some event in `r` is a transition to `to` for `reason`.
 bool hasTransition(const perception::FrameResult& r, perception::SafetyState to,

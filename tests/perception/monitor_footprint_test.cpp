@@ -1,8 +1,8 @@
-// Monitor-level behaviour of the changes against false halts (docs/monitor.md): which unseen
-// Z_d cells count as blind, where the unseen-danger flood may travel, the footprints of the
-// robot's doing (pick-up / set-down places, the cells the resting arm hid while learning), and
-// the stillness clock. Exact synthetic renders of the engine-assembly cell, 1 mm noise; each test
-// states what it guarantees.
+// Monitor-level behaviour of footprints (docs/monitor.md, "The carried object and footprints"):
+// the pick-up / set-down places and the cells the resting arm hid while learning belong to Z_r
+// while the robot works there, and a cluster reaching into one from outside halts. Exact
+// synthetic renders of the engine-assembly cell, 1 mm noise; each test states what it
+// guarantees.
 
 #include <gtest/gtest.h>
 
@@ -22,245 +22,6 @@ using test::MonitorHarness;
 using test::Scene;
 
 const geometry::JointVector kHome = test::reachPose(1.6);  // the arm reaches toward -y
-
-/// Pixels whose ray meets the table plane (z = 0) at an (x, y) for which `inside` holds.
-std::vector<int> pixelsOverTable(const MonitorHarness& h,
-                                 const std::function<bool(double, double)>& inside) {
-  const auto& rays = h.camera().robotRays();
-  const Eigen::Vector3d& o = h.camera().origin();
-  std::vector<int> out;
-  for (size_t i = 0; i < rays.size(); ++i) {
-    const Eigen::Vector3d r = rays[i].cast<double>();
-    if (r.z() > -1e-9) continue;
-    const double t = -o.z() / r.z();
-    const Eigen::Vector3d p = o + t * r;
-    if (inside(p.x(), p.y())) out.push_back(static_cast<int>(i));
-  }
-  return out;
-}
-
-/// An edit that sets the listed pixels to "no depth".
-std::function<void(DepthFrame&)> dead(const std::vector<int>& pixels) {
-  return [pixels](DepthFrame& f) {
-    for (const int i : pixels) f.depth_mm[static_cast<size_t>(i)] = 0;
-  };
-}
-
-/// The robot-frame point a pixel's depth [mm] gives (p = origin + z * ray, as the Deprojector).
-Eigen::Vector3d pointOf(const MonitorHarness& h, int pixel, std::uint16_t mm) {
-  return h.camera().origin() +
-         (mm * 0.001) * h.camera().robotRays()[static_cast<size_t>(pixel)].cast<double>();
-}
-
-/// Cells whose centre lies in the axis-aligned rectangle.
-geometry::Mask cellsIn(const geometry::WorkspaceGrid& g, double x0, double x1, double y0,
-                       double y1) {
-  geometry::Mask m(g.width(), g.height());
-  for (int c = 0; c < g.size(); ++c) {
-    const Eigen::Vector2d p = g.center(g.cellAt(c));
-    if (p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1) m.setAt(c);
-  }
-  return m;
-}
-
-MonitorSetup fastLearning() {
-  MonitorSetup setup = test::engineSetup();
-  setup.monitor.background.frames = 10;
-  return setup;
-}
-
-// The right-hand strip of Z_d at kHome (x in [0.40, 0.60]): a patch of it, 16 x 46 cells
-// (~9 % of Z_d, above invalid_share = 5 %).
-constexpr double kPatchX0 = 0.42, kPatchX1 = 0.58, kPatchY0 = -0.5, kPatchY1 = -0.05;
-bool inPatch(double x, double y) {
-  return x >= kPatchX0 && x <= kPatchX1 && y >= kPatchY0 && y <= kPatchY1;
-}
-
-// Z_d cells the camera never saw while learning (a patch of pixels that read no depth then and
-// still does) are not blind: the monitor runs on, blind_cells stays ~0, no kBlindDangerZone.
-TEST(BlindShare, CellsNeverSeenWhileLearningAreNotBlind) {
-  MonitorHarness h(fastLearning(), Scene{}, /*learn=*/true);
-  const auto patch = pixelsOverTable(h, inPatch);
-  for (int i = 0; i < 10; ++i) h.step({}, kHome, "", 0.0, dead(patch));
-  ASSERT_FALSE(h.monitor().learning());
-  const geometry::Mask area =
-      cellsIn(h.grid(), kPatchX0 + 0.01, kPatchX1 - 0.01, kPatchY0 + 0.01, kPatchY1 - 0.01);
-  int unobserved = 0;
-  for (int c = 0; c < h.grid().size(); ++c)
-    unobserved += area.at(c) && !h.monitor().background().observed()[static_cast<size_t>(c)];
-  ASSERT_EQ(unobserved, area.count());
-  h.step({}, kHome, "", 0.0, dead(patch));  // the first evaluated frame; then resume
-  h.monitor().command({CommandKind::kResume, "test"}, h.time());
-  for (int i = 0; i < 10; ++i) {
-    const FrameResult r = h.step({}, kHome, "", 0.0, dead(patch));
-    ASSERT_TRUE(r.evaluated);
-    EXPECT_EQ(r.state, SafetyState::kRun) << "frame " << i;
-    EXPECT_FALSE(test::hasReason(r, Reason::kBlindDangerZone)) << "frame " << i;
-    EXPECT_LT(r.blind_cells, 20) << "frame " << i;  // of the patch's ~700 Z_d cells
-  }
-}
-
-// A dropout burst inside Z_d (the same patch, seen while learning, reads 0 afterwards) is blind:
-// blind_cells counts it, and the monitor halts with kBlindDangerZone on the invalid_frames-th
-// frame, not before.
-TEST(BlindShare, ADropoutBurstInTheDangerZoneHaltsAfterInvalidFrames) {
-  MonitorHarness h(fastLearning(), Scene{}, /*learn=*/true);
-  for (int i = 0; i < 10; ++i) h.step({}, kHome);
-  ASSERT_FALSE(h.monitor().learning());
-  h.startRunning(kHome);
-  const auto patch = pixelsOverTable(h, inPatch);
-  const int frames = h.setup().monitor.fail_safe.invalid_frames;
-  ASSERT_GE(frames, 2);
-  for (int i = 1; i <= frames; ++i) {
-    const FrameResult r = h.step({}, kHome, "", 0.0, dead(patch));
-    EXPECT_GT(r.blind_cells, 600) << "frame " << i;
-    EXPECT_GT(r.blind_cells, h.setup().monitor.fail_safe.invalid_share * r.danger_cells);
-    if (i < frames) {
-      EXPECT_EQ(r.state, SafetyState::kRun) << "frame " << i;
-    } else {
-      EXPECT_EQ(r.state, SafetyState::kHalt);
-      EXPECT_TRUE(test::hasTransition(r, SafetyState::kHalt, Reason::kBlindDangerZone));
-    }
-  }
-}
-
-// Z_d cells hidden behind a tall static box (part of the model) read no point but their pixel
-// has a depth: occluded, not blind. blind_cells stays ~0 although 100+ observed Z_d cells are
-// unseen, and nothing halts.
-TEST(BlindShare, CellsOccludedByAStaticObjectAreNotBlind) {
-  Scene tall;
-  tall.boxes.push_back({{-0.42, -0.35, 0.0}, {-0.27, -0.2, 0.8}});  // in Z_d, left of the arm
-  MonitorHarness h(test::engineSetup(), tall);
-  h.startRunning(kHome);
-  for (int i = 0; i < 6; ++i) {
-    const FrameResult r = h.step({}, kHome);
-    const auto& zones = h.monitor().zones();
-    const auto& hidden = h.monitor().robotHidden();
-    int unseen = 0;
-    for (int c = 0; c < h.grid().size(); ++c) {
-      unseen += zones.danger.at(c) &&
-                std::isnan(h.monitor().currentHeights()[static_cast<size_t>(c)]) &&
-                !hidden[static_cast<size_t>(c)];
-    }
-    ASSERT_GT(unseen, 100) << "the box hides too little of Z_d";
-    EXPECT_LT(r.blind_cells, 10) << "frame " << i << ", " << unseen << " unseen";
-    EXPECT_EQ(r.state, SafetyState::kRun) << "frame " << i;
-    EXPECT_TRUE(r.clusters.empty());
-  }
-}
-
-// A 4-cell-wide strip x in [0.10, 0.14] from inside Z_d (y 0.30) out into Z_h (y 0.70), and a
-// flat hand in Z_h at the strip's far end (not near Z_d).
-constexpr double kStripX0 = 0.10, kStripX1 = 0.14, kStripY0 = 0.30, kStripY1 = 0.70;
-bool inStrip(double x, double y) {
-  return x >= kStripX0 && x <= kStripX1 && y >= kStripY0 && y <= kStripY1;
-}
-Scene handAtStripEnd() {
-  Scene s;
-  s.boxes.push_back(test::handBox(0.12, 0.745, 0.08, 0.05));
-  return s;
-}
-
-// The unseen-danger flood does not travel through cells never observed while learning: with the
-// strip dead while learning and after, the hand touching its Z_h end is a plain Z_h change (no
-// unseen_danger, no halt).
-TEST(UnseenDanger, TheFloodDoesNotTravelThroughNeverObservedCells) {
-  MonitorHarness h(fastLearning(), Scene{}, /*learn=*/true);
-  const auto strip = pixelsOverTable(h, inStrip);
-  for (int i = 0; i < 10; ++i) h.step({}, kHome, "", 0.0, dead(strip));
-  ASSERT_FALSE(h.monitor().learning());
-  h.step({}, kHome, "", 0.0, dead(strip));
-  h.monitor().command({CommandKind::kResume, "test"}, h.time());
-  ASSERT_EQ(h.step({}, kHome, "", 0.0, dead(strip)).state, SafetyState::kRun);
-  for (int i = 0; i < 5; ++i) {
-    const FrameResult r = h.step(handAtStripEnd(), kHome, "", 0.0, dead(strip));
-    ASSERT_EQ(r.clusters.size(), 1u);
-    EXPECT_FALSE(r.clusters[0].in_danger);
-    EXPECT_FALSE(r.clusters[0].unseen_danger) << "frame " << i;
-    EXPECT_EQ(r.state, SafetyState::kRun) << "frame " << i;
-  }
-}
-
-// ... but it does travel through cells observed while learning and unseen now: the same strip
-// going dead after learning joins the hand to the unseen part of Z_d, which halts at once
-// (kUnseenIntrusion; the strip is too small to be blind).
-TEST(UnseenDanger, TheFloodTravelsThroughCellsUnseenNow) {
-  MonitorHarness h(fastLearning(), Scene{}, /*learn=*/true);
-  for (int i = 0; i < 10; ++i) h.step({}, kHome);
-  ASSERT_FALSE(h.monitor().learning());
-  h.startRunning(kHome);
-  const auto strip = pixelsOverTable(h, inStrip);
-  ASSERT_EQ(h.step({}, kHome, "", 0.0, dead(strip)).state, SafetyState::kRun);
-  const FrameResult r = h.step(handAtStripEnd(), kHome, "", 0.0, dead(strip));
-  ASSERT_EQ(r.clusters.size(), 1u);
-  EXPECT_FALSE(r.clusters[0].in_danger);
-  EXPECT_TRUE(r.clusters[0].unseen_danger);
-  EXPECT_EQ(r.state, SafetyState::kHalt);
-  EXPECT_TRUE(test::hasTransition(r, SafetyState::kHalt, Reason::kUnseenIntrusion));
-  EXPECT_FALSE(test::hasReason(r, Reason::kBlindDangerZone));
-}
-
-// Cells hidden now behind an object (a tall box in Z_d, in the model) are a path for the flood
-// too: a hand in Z_h touching the part of the box's shadow that lies in Z_h halts
-// (kUnseenIntrusion); the same hand 6 cm away does not.
-TEST(UnseenDanger, TheFloodTravelsThroughTheShadowOfAnObject) {
-  Scene tall;
-  tall.boxes.push_back({{0.45, -0.35, 0.0}, {0.55, -0.25, 0.7}});  // in Z_d right of the arm
-  MonitorHarness h(test::engineSetup(), tall);
-  h.startRunning(kHome);
-  const auto& zones = h.monitor().zones();
-  const auto& height = h.monitor().currentHeights();
-  const auto& g = h.grid();
-  const int w = g.width();
-  // The unseen cells joined to unseen Z_d cells, as the monitor floods them.
-  std::vector<std::uint8_t> flood(static_cast<size_t>(g.size()), 0);
-  std::vector<int> stack;
-  for (int c = 0; c < g.size(); ++c) {
-    if (zones.danger.at(c) && std::isnan(height[static_cast<size_t>(c)])) {
-      flood[static_cast<size_t>(c)] = 1;
-      stack.push_back(c);
-    }
-  }
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = c % w + dx, y = c / w + dy;
-        if (x < 0 || y < 0 || x >= w || y >= g.height()) continue;
-        const int n = y * w + x;
-        if (flood[static_cast<size_t>(n)] || !std::isnan(height[static_cast<size_t>(n)])) continue;
-        flood[static_cast<size_t>(n)] = 1;
-        stack.push_back(n);
-      }
-    }
-  }
-  // The shadow cell in Z_h farthest along +x (away from Z_d), and a seen Z_h cell beyond it.
-  int far = -1;
-  for (int c = 0; c < g.size(); ++c) {
-    if (flood[static_cast<size_t>(c)] && zones.human.at(c) &&
-        (far < 0 || g.cellAt(c).ix > g.cellAt(far).ix)) {
-      far = c;
-    }
-  }
-  ASSERT_GE(far, 0) << "the box's shadow does not reach Z_h";
-  const Eigen::Vector2d a = g.center(g.cellAt(far));
-  ASSERT_TRUE(zones.human.at(far + 1) && !std::isnan(height[static_cast<size_t>(far + 1)]));
-  // A flat hand from x = a + 1 cell outward, 8 cm wide: its cells touch the shadow.
-  Scene touching;
-  touching.boxes.push_back(test::handBox(a.x() + 0.005 + 0.04, a.y(), 0.08, 0.05));
-  Scene away;
-  away.boxes.push_back(test::handBox(a.x() + 0.005 + 0.10, a.y(), 0.08, 0.05));
-  FrameResult r = h.step(away, kHome);
-  ASSERT_EQ(r.clusters.size(), 1u);
-  EXPECT_FALSE(r.clusters[0].unseen_danger);
-  EXPECT_EQ(r.state, SafetyState::kRun);
-  r = h.step(touching, kHome);
-  ASSERT_EQ(r.clusters.size(), 1u);
-  EXPECT_FALSE(r.clusters[0].in_danger);
-  EXPECT_TRUE(r.clusters[0].unseen_danger);
-  EXPECT_TRUE(test::hasTransition(r, SafetyState::kHalt, Reason::kUnseenIntrusion));
-}
 
 /// The motor frame at the tool when the robot is at q (to leave it there after a release).
 geometry::OrientedBox heldFrame(const MonitorHarness& h, const geometry::JointVector& q) {
@@ -356,7 +117,7 @@ TEST(Footprint, AHandReachingIntoALiveFootprintFromOutsideTheRobotZoneHalts) {
   // A 7 cm hand whose cells reach 2-3 cells into the footprint from Z_h, away from Z_d, Z_r
   // proper and the frame itself; and the same hand 6 cm further out.
   auto handCells = [&](const Eigen::Vector2d& c) {
-    return cellsIn(g, c.x() - 0.035, c.x() + 0.035, c.y() - 0.035, c.y() + 0.035);
+    return test::cellsIn(g, c.x() - 0.035, c.x() + 0.035, c.y() - 0.035, c.y() + 0.035);
   };
   std::optional<Eigen::Vector2d> into, back;
   for (int c = 0; c < g.size() && !into; ++c) {
@@ -399,18 +160,18 @@ TEST(Footprint, AHandReachingIntoALiveFootprintFromOutsideTheRobotZoneHalts) {
 // forearm while the background was learnt is revealed when the robot first moves away; that
 // change lies in the footprint, so it is taken into the model and nothing halts.
 TEST(Footprint, ABoxRevealedWhenTheRestingArmFirstMovesIsTakenWithoutAHalt) {
-  MonitorHarness probe(fastLearning());
+  MonitorHarness probe(test::fastLearningSetup());
   const geometry::RobotBody body = probe.robot().bodyAt(kHome);
   const geometry::Capsule& fore = body.links[4];
   const Eigen::Vector3d mid = 0.5 * (fore.a + fore.b);
   Scene base;
   base.boxes.push_back(test::handBox(mid.x(), mid.y(), 0.12, 0.06));
-  MonitorHarness h(fastLearning(), base, /*learn=*/true);
+  MonitorHarness h(test::fastLearningSetup(), base, /*learn=*/true);
   for (int i = 0; i < 10; ++i) h.step({}, kHome);
   ASSERT_FALSE(h.monitor().learning());
   const auto& g = h.grid();
   const geometry::Mask top =
-      cellsIn(g, mid.x() - 0.05, mid.x() + 0.05, mid.y() - 0.05, mid.y() + 0.05);
+      test::cellsIn(g, mid.x() - 0.05, mid.x() + 0.05, mid.y() - 0.05, mid.y() + 0.05);
   std::vector<int> revealed;  // box cells the arm hid while learning
   for (int c = 0; c < g.size(); ++c) {
     if (top.at(c) && !h.monitor().background().observed()[static_cast<size_t>(c)])
@@ -440,137 +201,6 @@ TEST(Footprint, ABoxRevealedWhenTheRestingArmFirstMovesIsTakenWithoutAHalt) {
   }
   EXPECT_GE(box_height, static_cast<int>(revealed.size()) * 9 / 10);
   EXPECT_GE(observed, static_cast<int>(revealed.size()) * 9 / 10);
-}
-
-// ---- The stillness clock ----
-
-/// Edits frame k (0 = the box appears) of a stillness run; `box` is the box's centre cell.
-using Perturb = std::function<void(MonitorHarness&, int k, const geometry::Cell& box, DepthFrame&)>;
-
-/// What a stillness run saw in the edited frame: clusters, changed cells after the thin filter,
-/// and how many cells of the box's previous cluster were seen at the box's height (> 8 cm).
-struct EditedFrame {
-  size_t clusters = 0;
-  int changed = 0;
-  int raised = 0;
-  int cells = 0;  ///< cells of the box's cluster before
-};
-
-constexpr int kPerturbed = 7;  // the frame that is edited
-
-/// A still box (10 x 10 cm, 10 cm tall) across the top edge of Z_d, with still_time = 0.5 s.
-/// Returns the first frame (0 = the box appears) with a confirm request, or -1.
-int firstConfirmFrame(const Perturb& perturb, EditedFrame* edited = nullptr) {
-  MonitorSetup setup = test::engineSetup();
-  setup.monitor.confirm.still_time = 0.5;
-  MonitorHarness h(setup);
-  h.startRunning(kHome);
-  const Eigen::Vector2d spot = h.dangerSpot();
-  const Eigen::Vector2d centre(spot.x(), spot.y() - 0.02);
-  const geometry::Cell cell = *h.grid().cellOf(centre.x(), centre.y());
-  Scene box;
-  box.boxes.push_back(test::handBox(centre.x(), centre.y(), 0.1, 0.1));
-  for (int k = 0; k < 40; ++k) {
-    std::vector<int> before;
-    const auto& label = h.monitor().clusters().label;
-    for (size_t c = 0; c < label.size(); ++c)
-      if (label[c] >= 0) before.push_back(static_cast<int>(c));
-    const FrameResult r =
-        h.step(box, kHome, "", 0.0, [&](DepthFrame& f) { perturb(h, k, cell, f); });
-    if (k == 0) {
-      EXPECT_EQ(r.clusters.size(), 1u);
-      EXPECT_TRUE(test::hasTransition(r, SafetyState::kHalt, Reason::kIntrusion));
-    }
-    if (k == kPerturbed && edited) {
-      edited->clusters = r.clusters.size();
-      edited->changed = r.changed_cells;
-      edited->cells = static_cast<int>(before.size());
-      for (const int c : before)
-        edited->raised += h.monitor().currentHeights()[static_cast<size_t>(c)] > 0.08f ? 1 : 0;
-    }
-    if (!r.confirm_requests.empty()) return k;
-  }
-  return -1;
-}
-
-/// Of the pixels whose point lies in a cell of the box's cluster in the previous frame, only
-/// those in the cells [x0, x1) × [y0, y1) relative to the box's centre cell keep their depth; the
-/// rest read 0, so that the other cells of the box are unseen (not showing the table either).
-void keepOnly(MonitorHarness& h, const geometry::Cell& box, DepthFrame& f, int x0, int x1, int y0,
-              int y1) {
-  const auto& label = h.monitor().clusters().label;
-  for (int i = 0; i < f.width * f.height; ++i) {
-    const std::uint16_t mm = f.depth_mm[static_cast<size_t>(i)];
-    if (mm == 0) continue;
-    const Eigen::Vector3d p = pointOf(h, i, mm);
-    const auto cell = h.grid().cellOf(p.x(), p.y());
-    if (!cell || label[static_cast<size_t>(h.grid().index(*cell))] < 0) continue;
-    const int dx = cell->ix - box.ix, dy = cell->iy - box.iy;
-    if (dx >= x0 && dx < x1 && dy >= y0 && dy < y1) continue;
-    f.depth_mm[static_cast<size_t>(i)] = 0;
-  }
-}
-
-const Perturb kNone = [](MonitorHarness&, int, const geometry::Cell&, DepthFrame&) {};
-
-/// The undisturbed run's first request frame (computed once).
-int baseFrame() {
-  static const int k = firstConfirmFrame(kNone);
-  return k;
-}
-
-// Baseline: with still_time = 0.5 s (15 frames at 30 Hz) the request comes at frame 15 or 16.
-TEST(Stillness, AStillBoxInTheDangerZoneIsOfferedAfterTheStillTime) {
-  const int k = baseFrame();
-  EXPECT_GE(k, 15);
-  EXPECT_LE(k, 16);
-}
-
-/// An edit of frame kPerturbed that keeps the box cells [x0, x1) × [y0, y1) only.
-Perturb keeping(int x0, int x1, int y0, int y1) {
-  return [=](MonitorHarness& h, int k, const geometry::Cell& box, DepthFrame& f) {
-    if (k == kPerturbed) keepOnly(h, box, f, x0, x1, y0, y1);
-  };
-}
-
-// One frame in which every cell of the box is unseen (its pixels read 0) does not restart the
-// clock: the request comes in the same frame as without that frame.
-TEST(Stillness, AFrameInWhichTheObjectIsUnseenDoesNotRestartTheClock) {
-  const int base = baseFrame();
-  EditedFrame e;
-  const int k = firstConfirmFrame(keeping(0, 0, 0, 0), &e);
-  EXPECT_EQ(e.clusters, 0u);
-  EXPECT_GT(e.cells, 90);
-  EXPECT_EQ(e.raised, 0);
-  EXPECT_EQ(k, base);
-}
-
-// One frame in which only a 3 x 3 cell part of the box is seen: a cluster of 9 cells, below
-// min_cluster_size, so the box's cells drop out of every cluster. The clock does not restart.
-TEST(Stillness, AFrameInWhichTheCellsDropOutOfTheirClusterDoesNotRestartTheClock) {
-  const int base = baseFrame();
-  EditedFrame e;
-  const int k = firstConfirmFrame(keeping(-1, 2, -1, 2), &e);
-  EXPECT_EQ(e.clusters, 0u);
-  EXPECT_EQ(e.raised, 9);
-  EXPECT_EQ(k, base);
-}
-
-// One frame in which only a 2-cell-wide strip of the box (8 x 2 cells) is seen: those cells still
-// read the box's height (|I_S − I| >= τ) but the thin-change filter drops them, so they are in no
-// cluster. They never showed the background, so by the documented rule (the clock stops "only
-// when it shows the background again") their clock must not restart either.
-// FAILS at the time of writing (reported): Monitor::process overwrites `changed` with
-// keepWideChanges' result, and scanCells restarts the clock of every known cell that is not in
-// `changed`, so the request comes 8 frames late (frame 24 instead of 16).
-TEST(Stillness, AFrameInWhichTheThinFilterDropsTheCellsDoesNotRestartTheClock) {
-  const int base = baseFrame();
-  EditedFrame e;
-  const int k = firstConfirmFrame(keeping(-4, 4, -1, 1), &e);
-  EXPECT_EQ(e.clusters, 0u);
-  EXPECT_EQ(e.raised, 16);
-  EXPECT_EQ(e.changed, 0);  // all 16 removed by the thin filter
-  EXPECT_EQ(k, base);
 }
 
 }  // namespace
