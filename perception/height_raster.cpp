@@ -69,8 +69,42 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
     if (cell) table_cell_[i] = grid_.index(*cell);
   }
   robot_pixel_.assign(rays.size(), 0);
+  reach_lo_.assign(rays.size(), 1);
+  reach_hi_.assign(rays.size(), 0);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const Reach r = reachOf(rays[i]);
+    reach_lo_[i] = static_cast<std::int16_t>(r.lo);
+    reach_hi_[i] = static_cast<std::int16_t>(r.hi);
+  }
+  inbox_.assign(static_cast<size_t>(camera.width()) + 8, 0);
   mixed_.assign(static_cast<size_t>(camera.width()), 0);
   setBackground({});
+}
+
+Rasteriser::Reach Rasteriser::reachOf(const Eigen::Vector3f& ray) const {
+  // The box grown by eps, far more than float rounding in the full path's box test.
+  constexpr double kEps = 1e-5;  // [m]
+  const auto& g = grid_.config();
+  const double box[3][2] = {{g.origin_x - kEps, g.origin_x + g.width * g.cell_size + kEps},
+                            {g.origin_y - kEps, g.origin_y + g.height * g.cell_size + kEps},
+                            {z_min_ - kEps, z_max_ + kEps}};
+  const Eigen::Vector3f o = camera_.origin().cast<float>();
+  double t0 = 0.0, t1 = 65535e-3;  // [m] along the ray
+  for (int k = 0; k < 3; ++k) {
+    const double a = box[k][0] - o[k], b = box[k][1] - o[k];
+    if (std::abs(ray[k]) < 1e-9) {
+      if (a > 0.0 || b < 0.0) return {};
+      continue;
+    }
+    const double ta = a / ray[k], tb = b / ray[k];
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
+  }
+  const double lo = std::max<double>(std::floor(t0 * 1e3), std::max<int>(min_mm_, 1));
+  // At most 32767: rasteriseRow compares depths as int16 (a 32 m range is no depth camera's).
+  const double hi = std::min<double>({std::ceil(t1 * 1e3), static_cast<double>(max_mm_), 32767.0});
+  if (!(hi >= lo)) return {};
+  return {static_cast<std::uint16_t>(lo), static_cast<std::uint16_t>(hi)};
 }
 
 int Rasteriser::surfacePixel(int cell, float height) const {
@@ -94,7 +128,8 @@ void Rasteriser::setBackground(const std::vector<float>& heights) {
 void Rasteriser::updateBackground(const std::vector<int>& cells,
                                   const std::vector<float>& heights) {
   for (size_t k = 0; k < cells.size() && k < heights.size(); ++k) {
-    surface_pixel_[static_cast<size_t>(cells[k])] = surfacePixel(cells[k], heights[k]);
+    const size_t c = static_cast<size_t>(cells[k]);
+    surface_pixel_[c] = surfacePixel(cells[k], heights[k]);
   }
 }
 
@@ -107,7 +142,8 @@ struct Rasteriser::Pass {
         best(out.height.data()),
         source(out.source.data()),
         hidden(out.hidden.data()),
-        robot_pixel(r.robot_pixel_.data()) {
+        robot_pixel(r.robot_pixel_.data()),
+        robot_list(r.robot_list_) {
     const auto& cfg = r.grid_.config();
     ox = static_cast<float>(cfg.origin_x);
     oy = static_cast<float>(cfg.origin_y);
@@ -119,26 +155,34 @@ struct Rasteriser::Pass {
     z_max = r.z_max_;
   }
 
-  void add(int i, const Eigen::Vector3f& p) {
+  // Keeps point p of pixel i unless it lies outside the kept box or is the robot; returns its
+  // cell, or -1 when it was not kept.
+  int add(int i, const Eigen::Vector3f& p) {
     const float gx = (p.x() - ox) * inv, gy = (p.y() - oy) * inv;
     // NaN points fail every comparison and are skipped here.
     if (!(gx >= 0.0f && gx < w && gy >= 0.0f && gy < h && p.z() >= z_min && p.z() <= z_max)) {
-      return;
+      return -1;
     }
     const int cell = static_cast<int>(gy) * width + static_cast<int>(gx);
     if (filter.isRobot(cell, p)) {
       ++robot;
       robot_pixel[i] = 1;
+      robot_list.push_back(i);
       hidden[cell] = 1;
       const int shadow = table_cell[i];
       if (shadow >= 0) hidden[shadow] = 1;
-      return;
+      return -1;
     }
+    keep(cell, p.z(), i);
+    return cell;
+  }
+
+  void keep(int cell, float z, int i) {
     // Branch-free max: which of two noisy neighbours is higher is a coin toss for the predictor.
     // (The compiler turns a ternary back into a branch; masks and maxss it cannot.)
     const float old = best[cell];
-    const int keep = -static_cast<int>(!(p.z() > old));
-    best[cell] = std::max(old, p.z());
+    const int keep = -static_cast<int>(!(z > old));
+    best[cell] = std::max(old, z);
     source[cell] = (source[cell] & keep) | (i & ~keep);
   }
 
@@ -148,6 +192,7 @@ struct Rasteriser::Pass {
   int* source;
   std::uint8_t* hidden;
   std::uint8_t* robot_pixel;
+  std::vector<int>& robot_list;
   float ox, oy, inv, w, h, z_min, z_max;
   int width;
   int robot = 0;
@@ -156,16 +201,13 @@ struct Rasteriser::Pass {
 void Rasteriser::begin(HeightRaster& out) const {
   const size_t cells = static_cast<size_t>(grid_.size());
   out.height.assign(cells, -std::numeric_limits<float>::infinity());
-  out.point.resize(cells);
   out.source.resize(cells);
   out.hidden.assign(cells, 0);
   out.occluded.assign(cells, 0);
-  std::fill(robot_pixel_.begin(), robot_pixel_.end(), 0);
+  robot_list_.clear();
 }
 
-template <class PointOf>
-void Rasteriser::finish(const PointOf& point_of, int robot, const DepthFrame* frame,
-                        HeightRaster& out) const {
+void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) const {
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
   for (size_t c = 0; c < out.height.size(); ++c) {
@@ -182,10 +224,24 @@ void Rasteriser::finish(const PointOf& point_of, int robot, const DepthFrame* fr
       }
     } else {
       out.hidden[c] = 0;
-      out.point[c] = point_of(out.source[c]);
     }
   }
   out.robot_points = robot;
+  // Cleared pixel by pixel: the robot covers a small part of the image.
+  for (const int i : robot_list_) robot_pixel_[static_cast<size_t>(i)] = 0;
+}
+
+void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
+                            HeightRaster& out) const {
+  out.point.resize(out.height.size());
+  const std::uint16_t* depth = frame.depth_mm.data();
+  const Eigen::Vector3f* rays = camera_.robotRays().data();
+  const Eigen::Vector3f o = camera_.origin().cast<float>();
+  for (size_t c = 0; c < cells.size() && c < out.source.size(); ++c) {
+    const int i = out.source[c];
+    if (!cells[c] || i < 0) continue;
+    out.point[c] = o + (static_cast<float>(depth[i]) * 0.001f) * rays[i];
+  }
 }
 
 void Rasteriser::rasterise(const DepthFrame& frame, const SelfFilter& filter,
@@ -193,26 +249,40 @@ void Rasteriser::rasterise(const DepthFrame& frame, const SelfFilter& filter,
   begin(out);
   Pass pass(*this, filter, out);
   const std::uint16_t* depth = frame.depth_mm.data();
-  const Eigen::Vector3f* rays = camera_.robotRays().data();
-  const Eigen::Vector3f o = camera_.origin().cast<float>();
-  const std::uint16_t lo = std::max<std::uint16_t>(min_mm_, 1), hi = max_mm_;
   for (size_t v = 0; v < row_span_.size(); ++v) {
-    const auto [first, last] = row_span_[v];
-    if (last < first) continue;
-    if (gap_mm_ > 0) {
-      flagMixedPixels(depth, image_width_, camera_.height(), static_cast<int>(v), gap_mm_,
-                      mixed_.data());
-    }
-    const int row = static_cast<int>(v) * image_width_;
-    for (int u = first; u <= last; ++u) {
-      const int i = row + u;
-      const std::uint16_t d = depth[i];
-      if (d < lo || d > hi || mixed_[static_cast<size_t>(u)]) continue;
-      pass.add(i, o + (static_cast<float>(d) * 0.001f) * rays[i]);
-    }
+    rasteriseRow(static_cast<int>(v), depth, pass);
   }
-  finish([depth, rays, o](int i) { return Eigen::Vector3f(o + (depth[i] * 0.001f) * rays[i]); },
-         pass.robot, &frame, out);
+  finish(pass.robot, &frame, out);
+}
+
+void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) const {
+  const auto [span_first, span_last] = row_span_[static_cast<size_t>(v)];
+  if (span_last < span_first) return;
+  const int row = v * image_width_;
+  const std::uint16_t* d = depth + row;
+  const std::int16_t* lo = reach_lo_.data() + row;
+  const std::int16_t* hi = reach_hi_.data() + row;
+  std::uint8_t* in = inbox_.data();
+  // Vectorises: signed 16-bit compares (a depth of 32768 mm or more reads negative and fails, as
+  // it should: the reach lies within the camera's valid range, which drops invalid depths too).
+  for (int u = span_first; u <= span_last; ++u) {
+    const auto x = static_cast<std::int16_t>(d[u]);
+    in[u] = static_cast<std::uint8_t>((x >= lo[u]) & (x <= hi[u]));
+  }
+  // Most of the span sees the floor around the table: only [first, last] can be kept.
+  int first = span_first, last = span_last;
+  while (first <= last && !in[first]) ++first;
+  while (last >= first && !in[last]) --last;
+  if (last < first) return;
+  if (gap_mm_ > 0) {
+    flagMixedPixels(depth, image_width_, camera_.height(), v, gap_mm_, first, last, mixed_.data());
+  }
+  const Eigen::Vector3f* rays = camera_.robotRays().data() + row;
+  const Eigen::Vector3f o = camera_.origin().cast<float>();
+  for (int u = first; u <= last; ++u) {
+    if (!in[u] || mixed_[static_cast<size_t>(u)]) continue;
+    pass.add(row + u, o + (static_cast<float>(d[u]) * 0.001f) * rays[u]);
+  }
 }
 
 void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,
@@ -226,8 +296,7 @@ void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightR
       pass.add(i, Eigen::Vector3f(pts[i].x, pts[i].y, pts[i].z));
     }
   }
-  finish([pts](int i) { return Eigen::Vector3f(pts[i].x, pts[i].y, pts[i].z); }, pass.robot, frame,
-         out);
+  finish(pass.robot, frame, out);
 }
 
 }  // namespace cellguard::perception

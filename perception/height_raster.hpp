@@ -17,7 +17,8 @@ namespace cellguard::perception {
 /// The current height raster I on the workspace grid (row-major, index = iy * width + ix).
 struct HeightRaster {
   std::vector<float> height;           ///< highest non-robot point's z [m]; NaN = no valid point
-  std::vector<Eigen::Vector3f> point;  ///< that point (robot frame) [m], for 3-D clustering
+  std::vector<Eigen::Vector3f> point;  ///< that point (robot frame) [m], for 3-D clustering;
+                                       ///< only as filled by Rasteriser::fillPoints
   std::vector<int> source;             ///< that point's pixel index, -1 for unseen cells
   std::vector<std::uint8_t> hidden;    ///< 1 = no valid point, and the robot is what the camera
                                        ///< sees there or blocks its view of the table
@@ -63,6 +64,11 @@ class Rasteriser {
   void rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,
                  const DepthFrame* frame = nullptr) const;
 
+  /// Fills `out.point` for the known cells c with cells[c] != 0 from the frame `out` was
+  /// rasterised from (the monitor asks for the changed cells only; the others keep stale values).
+  void fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
+                  HeightRaster& out) const;
+
   const geometry::WorkspaceGrid& grid() const { return grid_; }
   /// Per image row, the pixels whose ray can cross the grid at a kept height (the only ones
   /// rasterise() reads; give them to the Deprojector).
@@ -70,11 +76,19 @@ class Rasteriser {
 
  private:
   struct Pass;
+  // The depths [mm] outside which a pixel's point certainly misses the kept box (the grid's
+  // columns between z_min and z_max); lo > hi when its ray misses the box.
+  struct Reach {
+    std::uint16_t lo = 1;
+    std::uint16_t hi = 0;
+  };
+
   void begin(HeightRaster& out) const;
-  template <class PointOf>
-  void finish(const PointOf& point_of, int robot, const DepthFrame* frame, HeightRaster& out) const;
+  void finish(int robot, const DepthFrame* frame, HeightRaster& out) const;
 
   int surfacePixel(int cell, float height) const;
+  Reach reachOf(const Eigen::Vector3f& ray) const;
+  void rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) const;
 
   geometry::WorkspaceGrid grid_;
   geometry::PinholeCamera camera_;
@@ -86,7 +100,13 @@ class Rasteriser {
   std::uint16_t max_mm_;
   std::vector<int> table_cell_;     // per pixel, -1 when the ray misses the grid
   std::vector<int> surface_pixel_;  // per cell, the pixel imaging its background; -1 = none
+  // Per pixel, the Reach, as int16 for vector compares. Most pixels of the spans see the floor
+  // around the table: this sends them past every other test.
+  std::vector<std::int16_t> reach_lo_;
+  std::vector<std::int16_t> reach_hi_;
+  mutable std::vector<std::uint8_t> inbox_;        // one image row: the depth is within the reach
   mutable std::vector<std::uint8_t> robot_pixel_;  // per pixel, this frame: the robot is seen
+  mutable std::vector<int> robot_list_;            // the pixels set in robot_pixel_
   mutable std::vector<std::uint8_t> mixed_;        // one image row of mixed-pixel flags
   int image_width_ = 0;
   // Per image row, the pixels [first, last] whose ray can cross the grid at a kept height; the

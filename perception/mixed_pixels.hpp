@@ -19,4 +19,9 @@ namespace cellguard::perception {
 void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, std::uint16_t gap_mm,
                      std::uint8_t* flags);
 
+/// As above, but judges only the pixels u in [first, last] of row v (their windows still reach
+/// outside the range, clipped to the image); the other flags of the row are set to 0.
+void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, std::uint16_t gap_mm,
+                     int first, int last, std::uint8_t* flags);
+
 }  // namespace cellguard::perception

@@ -230,6 +230,7 @@ FrameResult Monitor::process(const DepthFrame& frame, const RobotState& robot) {
       r.changed_cells = keepWideChanges(m.wide_changes, m.grid.width(), m.grid.height(),
                                         m.wide_square, m.scratch);
       r.times.compare = lap();
+      m.rasteriser.fillPoints(frame, m.wide_changes, m.current);
       m.clusterer.cluster(m.wide_changes, m.current.point, m.clusters);
       r.times.cluster = lap();
       m.decide(frame, r);

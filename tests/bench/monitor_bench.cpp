@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "geometry/zones.hpp"
-#include "perception/deprojection.hpp"
 #include "perception/height_raster.hpp"
+#include "perception/mixed_pixels.hpp"
 #include "perception/monitor.hpp"
 #include "perception/self_filter.hpp"
 #include "tests/bench/bench_frames.hpp"
@@ -103,39 +103,60 @@ void BM_CellguardCameras(benchmark::State& state, int n) {
   state.counters["cycle_ms_p50"] = percentile(rec.frame_ms, 0.5);
 }
 
-// Steps 1 and 2+3 on their own (warm, one frame), the robot at the frame's pose.
-struct StepFixture {
+// Steps 1-3 (the fused pass) on their own over the reach frames, each with the robot at the
+// frame's pose and the learnt background (for the shadow test), as in the monitor.
+struct FusedFixture {
   const FrameSet& set = frameSet("reach");
   geometry::PinholeCamera camera{set.setup.camera};
   geometry::WorkspaceGrid grid{set.setup.grid};
-  perception::Deprojector deprojector{camera};
+  perception::Rasteriser rasteriser{grid, camera, set.setup.table_height, set.setup.max_height,
+                                    set.setup.monitor.depth.mixed_pixel_gap};
   perception::SelfFilter filter{grid, perception::selfFilterPadding(set.setup.monitor.self_filter,
                                                                     set.setup.monitor.fail_safe)};
-  perception::Rasteriser rasteriser{grid, camera, set.setup.table_height, set.setup.max_height};
-  perception::Cloud cloud;
+  std::vector<geometry::RobotBody> bodies;
+  std::vector<geometry::Mask> robot_zones;
   perception::HeightRaster raster;
 
-  StepFixture() {
+  FusedFixture() {
     const geometry::RobotModel robot(set.setup.robot);
-    const geometry::RobotBody body = robot.bodyAt(set.frames[0].robot.q);
-    filter.setBody(body, geometry::computeZones(grid, body, set.setup.zones).robot);
-    deprojector.deproject(set.frames[0].depth, cloud);
+    for (const BenchFrame& f : set.frames) {
+      bodies.push_back(robot.bodyAt(f.robot.q));
+      robot_zones.push_back(geometry::computeZones(grid, bodies.back(), set.setup.zones).robot);
+    }
+    std::uint64_t next = 0;
+    rasteriser.setBackground(learnedMonitor(set, next)->background().heights());
   }
 };
 
-void BM_Deproject(benchmark::State& state) {
-  StepFixture f;
+void BM_Fused(benchmark::State& state) {
+  FusedFixture f;
+  size_t i = 0;
+  SetRecord rec;
   for (auto _ : state) {
-    f.deprojector.deproject(f.set.frames[0].depth, f.cloud);
-    benchmark::DoNotOptimize(f.cloud.points.data());
+    const size_t k = i++ % f.set.frames.size();
+    f.filter.setBody(f.bodies[k], f.robot_zones[k]);  // as the monitor does, before step 1
+    const FrameTimer timer;
+    f.rasteriser.rasterise(f.set.frames[k].depth, f.filter, f.raster);
+    timer.stop(rec);
+    benchmark::DoNotOptimize(f.raster.height.data());
   }
+  // The low percentiles are the ones that contention on a shared machine disturbs least.
+  state.counters["us_p10"] = 1e3 * percentile(rec.frame_ms, 0.1);
+  state.counters["us_p50"] = 1e3 * percentile(rec.frame_ms, 0.5);
 }
 
-void BM_SelfFilterRasterise(benchmark::State& state) {
-  StepFixture f;
+// The mixed-pixel filter alone, every row of the reach frames at the monitor's gap.
+void BM_MixedPixels(benchmark::State& state) {
+  const FrameSet& set = frameSet("reach");
+  const auto gap = static_cast<std::uint16_t>(set.setup.monitor.depth.mixed_pixel_gap * 1000.0);
+  std::vector<std::uint8_t> flags(4096);
+  size_t i = 0;
   for (auto _ : state) {
-    f.rasteriser.rasterise(f.cloud, f.filter, f.raster);
-    benchmark::DoNotOptimize(f.raster.height.data());
+    const perception::DepthFrame& f = set.frames[i++ % set.frames.size()].depth;
+    for (int v = 0; v < f.height; ++v) {
+      perception::flagMixedPixels(f.depth_mm.data(), f.width, f.height, v, gap, flags.data());
+      benchmark::DoNotOptimize(flags.data());
+    }
   }
 }
 
@@ -143,10 +164,8 @@ void BM_SelfFilterRasterise(benchmark::State& state) {
 
 void registerMonitorBenchmarks() {
   const auto us = benchmark::kMicrosecond;
-  benchmark::RegisterBenchmark("step1_deproject", BM_Deproject)->Unit(us)->Iterations(300);
-  benchmark::RegisterBenchmark("step2+3_self_filter_rasterise", BM_SelfFilterRasterise)
-      ->Unit(us)
-      ->Iterations(300);
+  benchmark::RegisterBenchmark("steps1-3/reach", BM_Fused)->Unit(us)->Iterations(600);
+  benchmark::RegisterBenchmark("mixed_pixels/reach", BM_MixedPixels)->Unit(us)->Iterations(600);
   for (const FrameSet& s : benchData().sets) {
     benchmark::RegisterBenchmark(("cellguard/" + s.name).c_str(), BM_Cellguard,
                                  std::string("cellguard"), s.name)

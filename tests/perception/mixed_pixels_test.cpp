@@ -267,6 +267,31 @@ TEST(MixedPixels, MatchesTheRuleOnRandomImages) {
   }
 }
 
+// Judging only [first, last] of a row gives the full row's flags there (windows still reach
+// outside the range) and 0 elsewhere.
+TEST(MixedPixels, ARangeOfARowMatchesTheFullRow) {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = std::uniform_int_distribution<int>(1, 40)(rng);
+    const int h = std::uniform_int_distribution<int>(1, 8)(rng);
+    std::uniform_int_distribution<int> level(0, 3000);
+    Image d(static_cast<size_t>(w * h));
+    for (auto& x : d) x = static_cast<std::uint16_t>(level(rng) < 300 ? 0 : level(rng));
+    const Flags all = flagAll(d, w, h, 20);
+    const int v = std::uniform_int_distribution<int>(0, h - 1)(rng);
+    const int first = std::uniform_int_distribution<int>(-2, w)(rng);
+    const int last = std::uniform_int_distribution<int>(first - 1, w + 2)(rng);
+    Flags row(static_cast<size_t>(w), 7);
+    flagMixedPixels(d.data(), w, h, v, 20, first, last, row.data());
+    for (int u = 0; u < w; ++u) {
+      const std::uint8_t want =
+          u >= first && u <= last ? all[static_cast<size_t>(v * w + u)] : std::uint8_t{0};
+      ASSERT_EQ(row[static_cast<size_t>(u)], want)
+          << "trial " << trial << " u " << u << " range " << first << ".." << last;
+    }
+  }
+}
+
 // The Deprojector with a mixed-pixel gap: exactly the pixels flagMixedPixels flags come out NaN,
 // every other pixel equals the unfiltered output; with row spans, pixels outside the spans are
 // NaN in both overloads (also when the caller's cloud held finite points before), pixels inside

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "geometry/zones.hpp"
@@ -93,7 +95,9 @@ TEST_F(Steps, RasterKeepsTheHighestPointAndMarksUnknownAndRobotHiddenCells) {
   EXPECT_GT(raster.robot_points, 1000);
   const int box_cell = grid.index(*grid.cellOf(0.5, 0.6));
   EXPECT_NEAR(raster.height[static_cast<size_t>(box_cell)], 0.1, 0.003);
-  EXPECT_NEAR(raster.point[static_cast<size_t>(box_cell)].z(), 0.1, 0.003);
+  const pcl::PointXYZ& top =
+      cloud.points[static_cast<size_t>(raster.source[static_cast<size_t>(box_cell)])];
+  EXPECT_NEAR(top.z, 0.1, 0.003);
   int hidden = 0, unknown = 0, robot_left = 0;
   for (int c = 0; c < grid.size(); ++c) {
     hidden += raster.hidden[static_cast<size_t>(c)];
@@ -221,54 +225,100 @@ TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
 // image) gives exactly what a Deprojector with the same mixed-pixel gap and the rasteriser's row
 // spans followed by rasterise(cloud, ..., &frame) gives: heights, points, source pixels, hidden,
 // occluded and the robot point count. Scene: the arm over the table, a box, a sphere (mixed pixels
-// at their edges), 2 mm noise, a dead patch, a background with a raised block.
+// at their edges), 2 mm noise, a dead patch, a background with a raised block. Four frames with
+// fresh noise go through one rasteriser (which keeps per-frame scratch state); in the last the
+// arm and the sphere have moved.
+void expectSameRaster(const HeightRaster& fused, const HeightRaster& two, const Cloud& cloud,
+                      int cells, const std::string& what) {
+  EXPECT_EQ(fused.robot_points, two.robot_points) << what;
+  EXPECT_GT(two.robot_points, 1000) << what;
+  int known = 0, hidden = 0, occluded = 0;
+  for (int c = 0; c < cells; ++c) {
+    const size_t i = static_cast<size_t>(c);
+    ASSERT_EQ(fused.known(c), two.known(c)) << what << " cell " << c;
+    ASSERT_EQ(fused.hidden[i], two.hidden[i]) << what << " cell " << c;
+    ASSERT_EQ(fused.occluded[i], two.occluded[i]) << what << " cell " << c;
+    ASSERT_EQ(fused.source[i], two.source[i]) << what << " cell " << c;
+    hidden += two.hidden[i];
+    occluded += two.occluded[i];
+    if (!two.known(c)) continue;
+    ++known;
+    ASSERT_EQ(fused.height[i], two.height[i]) << what << " cell " << c;
+    const pcl::PointXYZ& q = cloud.points[static_cast<size_t>(two.source[i])];
+    ASSERT_LT((fused.point[i] - Eigen::Vector3f(q.x, q.y, q.z)).norm(), 1e-6f)
+        << what << " cell " << c;
+  }
+  EXPECT_GT(known, cells / 2) << what;
+  EXPECT_GT(hidden, 100) << what;
+  EXPECT_GT(occluded, 10) << what;
+}
+
 TEST_F(Steps, FusedRasterisationEqualsDeprojectThenRasterise) {
   test::Scene base;
   base.boxes.push_back(test::handBox(0.5, 0.6, 0.2, 0.1));
   const test::Renderer renderer(camera, base);
-  const geometry::RobotBody body = robot.bodyAt(test::reachPose(0.4));
-  test::Scene scene;
-  scene.addRobot(body);
-  scene.spheres.push_back({{-0.4, 0.5, 0.2}, 0.08});
-  DepthFrame f = renderer.render(scene, 3, 0.1, 2.0, 5);
-  for (int v = 250; v < 270; ++v)
-    for (int u = 100; u < 130; ++u) f.depth_mm[static_cast<size_t>(v * f.width + u)] = 0;
   std::vector<float> background(static_cast<size_t>(grid.size()), 0.0f);
   for (int c = 0; c < grid.size(); ++c) {
     const Eigen::Vector2d p = grid.center(grid.cellAt(c));
     if (std::abs(p.x() - 0.5) < 0.1 && std::abs(p.y() - 0.6) < 0.1)
       background[static_cast<size_t>(c)] = 0.1f;
   }
-  const geometry::Zones zones = geometry::computeZones(grid, body, setup.zones);
-  SelfFilter filter(grid, selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe));
-  filter.setBody(body, zones.robot);
+  const double padding = selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe);
   for (const double gap : {0.0, 0.02}) {
     Rasteriser rasteriser(grid, camera, setup.table_height, setup.max_height, gap);
     rasteriser.setBackground(background);
+    for (int k = 0; k < 4; ++k) {
+      const bool moved = k == 3;
+      const geometry::RobotBody body = robot.bodyAt(test::reachPose(moved ? 0.1 : 0.4));
+      test::Scene scene;
+      scene.addRobot(body);
+      scene.spheres.push_back({{moved ? 0.45 : -0.4, 0.5, 0.2}, 0.08});
+      DepthFrame f = renderer.render(scene, 3 + k, 0.1 + k / 30.0, 2.0, 5 + k);
+      for (int v = 250; v < 270; ++v)
+        for (int u = 100; u < 130; ++u) f.depth_mm[static_cast<size_t>(v * f.width + u)] = 0;
+      const geometry::Zones zones = geometry::computeZones(grid, body, setup.zones);
+      SelfFilter filter(grid, padding);
+      filter.setBody(body, zones.robot);
+      Cloud cloud;
+      Deprojector(camera, {gap, rasteriser.rowSpans()}).deproject(f, cloud);
+      HeightRaster two, fused;
+      rasteriser.rasterise(cloud, filter, two, &f);
+      rasteriser.rasterise(f, filter, fused);
+      rasteriser.fillPoints(f, std::vector<std::uint8_t>(fused.height.size(), 1), fused);
+      const std::string what = "gap " + std::to_string(gap) + " frame " + std::to_string(k);
+      expectSameRaster(fused, two, cloud, grid.size(), what);
+    }
+  }
+}
+
+// The same on frames of random depths over the whole valid range and beyond, so that many points
+// fall just inside or outside the kept box's faces (the fused pass sends most pixels past by a
+// per-pixel depth range; it must agree with the full box test on every one of them).
+TEST_F(Steps, FusedRasterisationAgreesAtTheKeptBoxFaces) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> depth_mm(0, 5200);
+  const geometry::RobotBody body = robot.bodyAt(test::reachPose(0.4));
+  SelfFilter filter(grid, selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe));
+  filter.setBody(body, geometry::computeZones(grid, body, setup.zones).robot);
+  for (const double gap : {0.0, 0.02}) {
+    const Rasteriser rasteriser(grid, camera, setup.table_height, setup.max_height, gap);
+    DepthFrame f = test::Renderer(camera, {}).render({}, 1, 0.0, 0.0, 1);
+    for (auto& d : f.depth_mm) d = static_cast<std::uint16_t>(depth_mm(rng));
     Cloud cloud;
     Deprojector(camera, {gap, rasteriser.rowSpans()}).deproject(f, cloud);
     HeightRaster two, fused;
     rasteriser.rasterise(cloud, filter, two, &f);
     rasteriser.rasterise(f, filter, fused);
-    EXPECT_EQ(fused.robot_points, two.robot_points) << "gap " << gap;
-    EXPECT_GT(two.robot_points, 1000);
-    int known = 0, hidden = 0, occluded = 0;
+    int known = 0;
     for (int c = 0; c < grid.size(); ++c) {
       const size_t i = static_cast<size_t>(c);
-      ASSERT_EQ(fused.known(c), two.known(c)) << "gap " << gap << " cell " << c;
+      ASSERT_EQ(fused.source[i], two.source[i]) << "gap " << gap << " cell " << c;
       ASSERT_EQ(fused.hidden[i], two.hidden[i]) << "gap " << gap << " cell " << c;
       ASSERT_EQ(fused.occluded[i], two.occluded[i]) << "gap " << gap << " cell " << c;
-      ASSERT_EQ(fused.source[i], two.source[i]) << "gap " << gap << " cell " << c;
-      hidden += two.hidden[i];
-      occluded += two.occluded[i];
-      if (!two.known(c)) continue;
-      ++known;
-      ASSERT_FLOAT_EQ(fused.height[i], two.height[i]) << "gap " << gap << " cell " << c;
-      ASSERT_LT((fused.point[i] - two.point[i]).norm(), 1e-6f) << "gap " << gap << " cell " << c;
+      if (two.known(c)) ++known;
     }
-    EXPECT_GT(known, grid.size() / 2);
-    EXPECT_GT(hidden, 100);
-    EXPECT_GT(occluded, 10);
+    EXPECT_EQ(fused.robot_points, two.robot_points);
+    EXPECT_GT(known, 1000) << "gap " << gap;
   }
 }
 
