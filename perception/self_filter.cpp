@@ -6,9 +6,7 @@
 namespace cellguard::perception {
 
 SelfFilter::SelfFilter(const geometry::WorkspaceGrid& grid, double padding)
-    : grid_(grid),
-      padding_(std::max(0.0, padding)),
-      candidates_(static_cast<size_t>(grid.size()), 0u) {
+    : grid_(grid), padding_(std::max(0.0, padding)), candidates_(static_cast<size_t>(grid.size())) {
   segments_.reserve(31);
 }
 
@@ -32,8 +30,10 @@ bool SelfFilter::testParts(std::uint32_t bits, const Eigen::Vector3f& p) const {
   return false;
 }
 
-void SelfFilter::markColumns(double x0, double y0, double x1, double y1, std::uint32_t bit,
-                             const geometry::Mask& robot_zone) {
+void SelfFilter::markColumns(double x0, double y0, double x1, double y1, double z0,
+                             std::uint32_t bit, const geometry::Mask& robot_zone) {
+  // Lowered by 1 mm, far more than the float rounding of the exact tests that follow.
+  const float z_low = static_cast<float>(z0 - 1e-3);
   const Eigen::Vector2d lo = grid_.toGrid(x0, y0);
   const Eigen::Vector2d hi = grid_.toGrid(x1, y1);
   const int ix0 = std::max(0, static_cast<int>(std::floor(lo.x())));
@@ -43,27 +43,35 @@ void SelfFilter::markColumns(double x0, double y0, double x1, double y1, std::ui
   for (int iy = iy0; iy <= iy1; ++iy) {
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int cell = iy * grid_.width() + ix;
-      if (robot_zone.at(cell)) candidates_[static_cast<size_t>(cell)] |= bit;
+      if (!robot_zone.at(cell)) continue;
+      Column& column = candidates_[static_cast<size_t>(cell)];
+      column.parts |= bit;
+      column.z_low = std::min(column.z_low, z_low);
     }
   }
 }
 
 void SelfFilter::setBody(const geometry::RobotBody& body, const geometry::Mask& robot_zone) {
-  std::fill(candidates_.begin(), candidates_.end(), 0u);
+  std::fill(candidates_.begin(), candidates_.end(), Column{});
   segments_.clear();
   const double pad = padding_;
+  Eigen::AlignedBox3d bounds;  // empty
   for (const geometry::Capsule& c : body.links) {
     if (segments_.size() >= 31) break;
     const Eigen::Vector3d d = c.b - c.a;
     const double len2 = d.squaredNorm();
     const double r = c.radius + pad;
+    bounds.extend(c.a.cwiseMin(c.b) - Eigen::Vector3d::Constant(r));
+    bounds.extend(c.a.cwiseMax(c.b) + Eigen::Vector3d::Constant(r));
     segments_.push_back({c.a.cast<float>(), d.cast<float>(),
                          len2 > 0.0 ? static_cast<float>(1.0 / len2) : 0.0f,
                          static_cast<float>(r * r)});
     const std::uint32_t bit = 1u << (segments_.size() - 1);
     markColumns(std::min(c.a.x(), c.b.x()) - r, std::min(c.a.y(), c.b.y()) - r,
-                std::max(c.a.x(), c.b.x()) + r, std::max(c.a.y(), c.b.y()) + r, bit, robot_zone);
+                std::max(c.a.x(), c.b.x()) + r, std::max(c.a.y(), c.b.y()) + r,
+                std::min(c.a.z(), c.b.z()) - r, bit, robot_zone);
   }
+  setBounds(bounds);
   if (!body.object) return;
   const geometry::OrientedBox& box = *body.object;
   const Eigen::Isometry3d inv = box.pose.inverse();
@@ -75,7 +83,21 @@ void SelfFilter::setBody(const geometry::RobotBody& body, const geometry::Mask& 
   const Eigen::Vector3d reach = box.pose.linear().cwiseAbs() * half;
   const Eigen::Vector3d c = box.pose.translation();
   markColumns(c.x() - reach.x(), c.y() - reach.y(), c.x() + reach.x(), c.y() + reach.y(),
-              kObjectBit, robot_zone);
+              c.z() - reach.z(), kObjectBit, robot_zone);
+  bounds.extend(c - reach);
+  bounds.extend(c + reach);
+  setBounds(bounds);
+}
+
+void SelfFilter::setBounds(const Eigen::AlignedBox3d& bounds) {
+  if (bounds.isEmpty()) {
+    lo_ = Eigen::Vector3f::Constant(1.0f);
+    hi_ = Eigen::Vector3f::Zero();
+    return;
+  }
+  // Grown by 1 mm, far more than the float rounding of the exact tests that follow.
+  lo_ = (bounds.min().array() - 1e-3).cast<float>();
+  hi_ = (bounds.max().array() + 1e-3).cast<float>();
 }
 
 }  // namespace cellguard::perception

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "geometry/grid.hpp"
@@ -26,8 +28,11 @@ class SelfFilter {
 
   /// True when point p [m, robot frame], which lies in grid cell `cell`, is the robot.
   bool isRobot(int cell, const Eigen::Vector3f& p) const {
-    const std::uint32_t bits = candidates_[static_cast<size_t>(cell)];
-    return bits != 0 && testParts(bits, p);
+    // The padded body's bounding box first: most points lie outside it, and this test needs no
+    // memory (the per-cell lists are a 4-byte load per point).
+    if ((p.array() < lo_.array()).any() || (p.array() > hi_.array()).any()) return false;
+    const Column& column = candidates_[static_cast<size_t>(cell)];
+    return column.parts != 0 && p.z() >= column.z_low && testParts(column.parts, p);
   }
 
   double padding() const { return padding_; }
@@ -47,14 +52,23 @@ class SelfFilter {
   static constexpr std::uint32_t kObjectBit = 1u << 31;
 
   bool testParts(std::uint32_t bits, const Eigen::Vector3f& p) const;
-  void markColumns(double x0, double y0, double x1, double y1, std::uint32_t bit,
+  void setBounds(const Eigen::AlignedBox3d& bounds);
+  void markColumns(double x0, double y0, double x1, double y1, double z0, std::uint32_t bit,
                    const geometry::Mask& robot_zone);
 
   geometry::WorkspaceGrid grid_;
   double padding_;
   std::vector<Segment> segments_;
   Box box_{};
-  std::vector<std::uint32_t> candidates_;
+  // Per cell, the body parts whose padded footprint covers it (bit k: segments_[k]) and the
+  // lowest z [m] any of them reaches there: a point below is not the robot.
+  struct Column {
+    std::uint32_t parts = 0;
+    float z_low = std::numeric_limits<float>::infinity();
+  };
+  std::vector<Column> candidates_;
+  Eigen::Vector3f lo_ = Eigen::Vector3f::Constant(1.0f);  // the padded body's bounding box [m];
+  Eigen::Vector3f hi_ = Eigen::Vector3f::Zero();          // empty (lo > hi) for no body
 };
 
 }  // namespace cellguard::perception

@@ -103,10 +103,10 @@ void BM_CellguardCameras(benchmark::State& state, int n) {
   state.counters["cycle_ms_p50"] = percentile(rec.frame_ms, 0.5);
 }
 
-// Steps 1-3 (the fused pass) on their own over the reach frames, each with the robot at the
-// frame's pose and the learnt background (for the shadow test), as in the monitor.
+// Steps 1-3 (the fused pass) on their own over the reach or changed frames, each with the robot at
+// the frame's pose and the learnt background (for the shadow test), as in the monitor.
 struct FusedFixture {
-  const FrameSet& set = frameSet("reach");
+  const FrameSet& set;
   geometry::PinholeCamera camera{set.setup.camera};
   geometry::WorkspaceGrid grid{set.setup.grid};
   perception::Rasteriser rasteriser{grid, camera, set.setup.table_height, set.setup.max_height,
@@ -117,7 +117,7 @@ struct FusedFixture {
   std::vector<geometry::Mask> robot_zones;
   perception::HeightRaster raster;
 
-  FusedFixture() {
+  explicit FusedFixture(const std::string& name) : set(frameSet(name)) {
     const geometry::RobotModel robot(set.setup.robot);
     for (const BenchFrame& f : set.frames) {
       bodies.push_back(robot.bodyAt(f.robot.q));
@@ -128,8 +128,8 @@ struct FusedFixture {
   }
 };
 
-void BM_Fused(benchmark::State& state) {
-  FusedFixture f;
+void BM_Fused(benchmark::State& state, const std::string& name) {
+  FusedFixture f(name);
   size_t i = 0;
   SetRecord rec;
   for (auto _ : state) {
@@ -164,7 +164,12 @@ void BM_MixedPixels(benchmark::State& state) {
 
 void registerMonitorBenchmarks() {
   const auto us = benchmark::kMicrosecond;
-  benchmark::RegisterBenchmark("steps1-3/reach", BM_Fused)->Unit(us)->Iterations(600);
+  for (const char* name : {"reach", "changed"}) {
+    benchmark::RegisterBenchmark((std::string("steps1-3/") + name).c_str(), BM_Fused,
+                                 std::string(name))
+        ->Unit(us)
+        ->Iterations(600);
+  }
   benchmark::RegisterBenchmark("mixed_pixels/reach", BM_MixedPixels)->Unit(us)->Iterations(600);
   for (const FrameSet& s : benchData().sets) {
     benchmark::RegisterBenchmark(("cellguard/" + s.name).c_str(), BM_Cellguard,

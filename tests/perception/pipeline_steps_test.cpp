@@ -74,6 +74,39 @@ TEST_F(Steps, SelfFilterRemovesPointsWithinPaddingOnlyInsideTheRobotZone) {
   EXPECT_FALSE(test(mid));
 }
 
+// The quick rejections in front of the exact part tests (the padded body's bounding box, each
+// column's lowest part) never change the answer: on random points around the body, with and
+// without a carried object, isRobot is exactly "inside the body grown by the padding, in Z_r"
+// (points within 0.1 mm of that surface are left out: float against double).
+TEST_F(Steps, SelfFilterQuickRejectionsNeverChangeTheAnswer) {
+  ASSERT_FALSE(setup.objects.empty());
+  const double pad = selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe);
+  std::mt19937 rng(11);
+  for (const bool carrying : {false, true}) {
+    const geometry::RobotBody body =
+        robot.bodyAt(test::reachPose(0.3), carrying ? &setup.objects.front() : nullptr);
+    const geometry::RobotBody grown = body.inflated(pad);
+    const geometry::Zones zones = geometry::computeZones(grid, body, setup.zones);
+    SelfFilter filter(grid, pad);
+    filter.setBody(body, zones.robot);
+    std::uniform_real_distribution<double> x(-0.9, 0.9), y(-0.7, 0.9), z(-0.1, 1.2);
+    int inside = 0, tested = 0;
+    for (int k = 0; k < 200000; ++k) {
+      const Eigen::Vector3d p(x(rng), y(rng), z(rng));
+      const double d = grown.signedDistance(p);
+      if (std::abs(d) < 1e-4) continue;
+      const int cell = grid.index(*grid.cellOf(p.x(), p.y()));
+      const bool want = d < 0.0 && zones.robot.at(cell);
+      ASSERT_EQ(filter.isRobot(cell, p.cast<float>()), want)
+          << "carrying " << carrying << " point " << p.transpose() << " distance " << d;
+      inside += want ? 1 : 0;
+      ++tested;
+    }
+    EXPECT_GT(inside, 1000) << "carrying " << carrying;
+    EXPECT_GT(tested, 190000);
+  }
+}
+
 TEST_F(Steps, RasterKeepsTheHighestPointAndMarksUnknownAndRobotHiddenCells) {
   test::Scene base;
   base.boxes.push_back(test::handBox(0.5, 0.6, 0.2, 0.1));
