@@ -34,7 +34,8 @@ std::unique_ptr<Baseline> makeBaseline(const std::string& name, const FrameSet& 
 
 std::string detail(const BaselineResult& r) {
   return std::to_string(r.changed) + " changed voxels, " + std::to_string(r.clusters) +
-         " clusters, " + std::to_string(r.danger_clusters) + " over Z_d" +
+         " clusters, " + std::to_string(r.danger_clusters) + " over Z_d, " +
+         std::to_string(r.unseen_clusters) + " into unseen Z_d" +
          (r.where.empty() ? "" : ":" + r.where);
 }
 

@@ -1,10 +1,13 @@
 #include "tests/bench/baseline_common.hpp"
 
 #include <pcl/common/transforms.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "perception/monitor_config.hpp"
 
@@ -25,11 +28,15 @@ BaselineScene::BaselineScene(const FrameSet& set)
       camera_(set.setup.camera),
       grid_(set.setup.grid),
       robot_(set.setup.robot),
-      deprojector_(camera_),
+      deprojector_(camera_, {set.setup.monitor.depth.mixed_pixel_gap, {}}),
       filter_(grid_, perception::selfFilterPadding(set.setup.monitor.self_filter,
                                                    set.setup.monitor.fail_safe)),
       robot_from_camera_(set.setup.camera.T_robot_camera.cast<float>()),
-      camera_origin_(camera_.origin().cast<float>()) {
+      camera_origin_(camera_.origin().cast<float>()),
+      wide_square_(static_cast<int>(
+          std::lround(set.setup.detection.min_change_width / set.setup.grid.cell_size))) {
+  std::uint64_t next = 0;
+  observed_ = learnedMonitor(set, next)->background().observed();
   const geometry::GridConfig& g = grid_.config();
   box_min_ =
       Eigen::Vector3f(static_cast<float>(g.origin_x), static_cast<float>(g.origin_y),
@@ -37,6 +44,7 @@ BaselineScene::BaselineScene(const FrameSet& set)
   box_max_ = Eigen::Vector3f(static_cast<float>(g.origin_x + g.width * g.cell_size),
                              static_cast<float>(g.origin_y + g.height * g.cell_size),
                              static_cast<float>(set.setup.table_height + set.setup.max_height));
+  upward_from_ = static_cast<float>(set.setup.table_height + set.setup.detection.change_threshold);
 }
 
 void BaselineScene::driverCloud(const perception::DepthFrame& frame, Cloud& out) const {
@@ -53,16 +61,60 @@ void BaselineScene::setPose(const perception::RobotState& robot) {
   filter_.setBody(body, zones_.robot);
 }
 
-void BaselineScene::cropAndFilter(const Cloud& robot_frame, Cloud& out) const {
+void BaselineScene::cropAndFilter(const Cloud& robot_frame, Cloud& out) {
   out.clear();
   out.reserve(robot_frame.size());
+  seen_.assign(static_cast<size_t>(grid_.size()), 0);
   for (const pcl::PointXYZ& p : robot_frame.points) {
     if (!std::isfinite(p.z) || p.z < box_min_.z() || p.z > box_max_.z()) continue;
     const auto cell = grid_.cellOf(p.x, p.y);
     if (!cell) continue;
-    if (filter_.isRobot(grid_.index(*cell), p.getVector3fMap())) continue;
+    const int c = grid_.index(*cell);
+    if (filter_.isRobot(c, p.getVector3fMap())) continue;
+    seen_[static_cast<size_t>(c)] = 1;
     out.push_back(p);
   }
+}
+
+void BaselineScene::findUnseenDanger() {
+  const int w = grid_.width(), h = grid_.height();
+  unseen_danger_.assign(static_cast<size_t>(grid_.size()), 0);
+  std::vector<int> stack;
+  for (int c = 0; c < grid_.size(); ++c) {
+    if (!zones_.danger.at(c) || seen_[static_cast<size_t>(c)]) continue;
+    unseen_danger_[static_cast<size_t>(c)] = 1;
+    stack.push_back(c);
+  }
+  // Through cells unseen now, not through cells never seen while learning (the floor in the
+  // table's shadow would join every change along the table's edge to Z_d).
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = c % w + dx, y = c / w + dy;
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        const size_t n = static_cast<size_t>(y * w + x);
+        if (unseen_danger_[n] || seen_[n] || !observed_[n]) continue;
+        unseen_danger_[n] = 1;
+        stack.push_back(static_cast<int>(n));
+      }
+    }
+  }
+}
+
+bool BaselineScene::nextToUnseenDanger(const pcl::PointXYZ& p) const {
+  const auto cell = grid_.cellOf(p.x, p.y);
+  if (!cell) return false;
+  for (int y = std::max(0, cell->iy - 1); y <= std::min(grid_.height() - 1, cell->iy + 1); ++y)
+    for (int x = std::max(0, cell->ix - 1); x <= std::min(grid_.width() - 1, cell->ix + 1); ++x)
+      if (unseen_danger_[static_cast<size_t>(y * grid_.width() + x)]) return true;
+  return false;
+}
+
+bool BaselineScene::inRobotZone(const pcl::PointXYZ& p) const {
+  const auto cell = grid_.cellOf(p.x, p.y);
+  return cell && zones_.robot.at(grid_.index(*cell));
 }
 
 bool BaselineScene::inDanger(const pcl::PointXYZ& p) const {
@@ -70,31 +122,36 @@ bool BaselineScene::inDanger(const pcl::PointXYZ& p) const {
   return cell && zones_.danger.at(grid_.index(*cell));
 }
 
+bool BaselineScene::isChange(const pcl::PointXYZ& p) const {
+  const auto cell = grid_.cellOf(p.x, p.y);
+  return cell && (observed_[static_cast<size_t>(grid_.index(*cell))] || p.z >= upward_from_);
+}
+
+void BaselineScene::keepWide(const Cloud& cloud, std::vector<int>& indices) {
+  wide_.assign(static_cast<size_t>(grid_.size()), 0);
+  for (const int i : indices)
+    wide_[static_cast<size_t>(cellIndex(cloud[static_cast<size_t>(i)]))] = 1;
+  perception::keepWideChanges(wide_, grid_.width(), grid_.height(), wide_square_, scratch_);
+  indices.erase(
+      std::remove_if(indices.begin(), indices.end(),
+                     [&](int i) {
+                       return !wide_[static_cast<size_t>(cellIndex(cloud[static_cast<size_t>(i)]))];
+                     }),
+      indices.end());
+}
+
+int BaselineScene::cellIndex(const pcl::PointXYZ& p) const {
+  const auto cell = grid_.cellOf(p.x, p.y);
+  return cell ? grid_.index(*cell) : -1;
+}
+
 Cloud BaselineScene::backgroundPoints() {
   Cloud all, robot_frame, kept;
-  std::vector<int> seen(static_cast<size_t>(grid_.size()), 0);
-  std::vector<int> last(static_cast<size_t>(grid_.size()), -1);
-  for (size_t f = 0; f < set_.background.size(); ++f) {
-    const BenchFrame& frame = set_.background[f];
+  for (const BenchFrame& frame : set_.background) {
     setPose(frame.robot);
     deprojector_.deproject(frame.depth, robot_frame);
     cropAndFilter(robot_frame, kept);
-    for (const pcl::PointXYZ& p : kept.points) {
-      const size_t c = static_cast<size_t>(grid_.index(*grid_.cellOf(p.x, p.y)));
-      if (last[c] != static_cast<int>(f)) ++seen[c];
-      last[c] = static_cast<int>(f);
-    }
     all += kept;
-  }
-  const double needed =
-      set_.setup.monitor.background.min_valid_share * static_cast<double>(set_.background.size());
-  const float table = static_cast<float>(set_.setup.table_height);
-  const float tau = static_cast<float>(set_.setup.detection.change_threshold);
-  for (int c = 0; c < grid_.size(); ++c) {
-    if (seen[static_cast<size_t>(c)] >= needed) continue;
-    const Eigen::Vector2d xy = grid_.center(grid_.cellAt(c));
-    for (float z = table - 0.004f; z < table + tau; z += 0.005f)
-      all.push_back(pcl::PointXYZ(static_cast<float>(xy.x()), static_cast<float>(xy.y()), z));
   }
   return all;
 }
@@ -102,14 +159,21 @@ Cloud BaselineScene::backgroundPoints() {
 void zoneTest(const BaselineScene& scene, const Cloud& cloud, const std::vector<int>& indices,
               BaselineResult& r) {
   ++r.clusters;
-  bool danger = false;
+  bool danger = false, unseen = false, robot_zone_only = true;
   for (const int i : indices) {
-    if (!scene.inDanger(cloud[static_cast<size_t>(i)])) continue;
-    danger = true;
-    break;
+    const pcl::PointXYZ& p = cloud[static_cast<size_t>(i)];
+    danger = danger || scene.inDanger(p);
+    unseen = unseen || scene.nextToUnseenDanger(p);
+    robot_zone_only = robot_zone_only && scene.inRobotZone(p);
   }
-  if (!danger) return;
-  if (++r.danger_clusters > 3) return;
+  if (danger) {
+    ++r.danger_clusters;
+  } else if (unseen && !robot_zone_only) {
+    ++r.unseen_clusters;
+  } else {
+    return;
+  }
+  if (r.danger_clusters + r.unseen_clusters > 3) return;
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   float top = -INFINITY;
   for (const int i : indices) {
@@ -117,9 +181,24 @@ void zoneTest(const BaselineScene& scene, const Cloud& cloud, const std::vector<
     top = std::max(top, cloud[static_cast<size_t>(i)].z);
   }
   const Eigen::Vector3f c = sum / static_cast<float>(indices.size());
-  char buf[96];
-  std::snprintf(buf, sizeof buf, " (%.2f, %.2f) n=%zu top=%.2f", c.x(), c.y(), indices.size(), top);
+  char buf[112];
+  std::snprintf(buf, sizeof buf, " %s(%.2f, %.2f) n=%zu top=%.2f", danger ? "" : "unseen ", c.x(),
+                c.y(), indices.size(), top);
   r.where += buf;
+}
+
+void euclideanClusters(const Cloud::Ptr& cloud, double tolerance, int min_size,
+                       std::vector<pcl::PointIndices>& clusters) {
+  clusters.clear();
+  if (cloud->empty()) return;
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(tolerance);
+  ec.setMinClusterSize(min_size);
+  ec.setMaxClusterSize(std::numeric_limits<int>::max());
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(cloud);
+  ec.extract(clusters);
 }
 
 int minClusterVoxels(const perception::MonitorSetup& setup, double voxel) {

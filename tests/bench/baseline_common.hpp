@@ -1,14 +1,20 @@
 #pragma once
 
 // What the baseline pipelines (PCL, OctoMap) share with cellguard, so that they answer the same
-// question on the same data: the workspace (the grid's area and height band), the robot's
-// self-filter (perception::SelfFilter with the monitor's padding), the zones from the same
-// joint reading, and a background taken from the same empty-cell frames the monitor learns from.
+// question on the same data: the input cloud (with the monitor's mixed-pixel filter, as a
+// time-of-flight driver's flying-pixel filter gives it), the workspace (the grid's area and
+// height band), the robot's self-filter (perception::SelfFilter with the monitor's padding), the
+// zones from the same joint reading, a background taken from the same empty-cell frames the
+// monitor learns from, and cellguard's rules on its zone grid: which new points are changes
+// (cells never seen while learning change only upwards; thin lines of changes are none) and which
+// clusters halt (over Z_d, or running into the unseen part of Z_d).
 
+#include <pcl/PointIndices.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +22,7 @@
 #include "geometry/grid.hpp"
 #include "geometry/robot_body.hpp"
 #include "geometry/zones.hpp"
+#include "perception/change_detection.hpp"
 #include "perception/deprojection.hpp"
 #include "perception/lap_timer.hpp"
 #include "perception/self_filter.hpp"
@@ -35,7 +42,8 @@ struct BaselineResult {
   int changed = 0;          ///< voxels not in the background
   int clusters = 0;         ///< change clusters that passed the size filter
   int danger_clusters = 0;  ///< of which with a point over Z_d
-  std::string where;        ///< the first danger clusters: "(x, y) n=.. top=.." [m]
+  int unseen_clusters = 0;  ///< of which, not over Z_d, next to the unseen part of Z_d
+  std::string where;        ///< the first halting clusters: "(x, y) n=.. top=.." [m]
   std::vector<std::pair<const char*, double>> steps_us;
 };
 
@@ -49,15 +57,30 @@ class BaselineScene {
   void driverCloud(const perception::DepthFrame& frame, Cloud& out) const;
   /// Body, zones and self-filter for a joint reading (as the monitor: Z_r, Z_d from the body).
   void setPose(const perception::RobotState& robot);
-  /// The points of `robot_frame` inside the workspace that are not the robot (dense).
-  void cropAndFilter(const Cloud& robot_frame, Cloud& out) const;
+  /// The points of `robot_frame` inside the workspace that are not the robot (dense); notes
+  /// the cells that got one (seen this frame).
+  void cropAndFilter(const Cloud& robot_frame, Cloud& out);
+  /// After cropAndFilter: the unseen part of Z_d, as cellguard's rule has it: Z_d cells without
+  /// a point, grown through unseen cells that the empty-cell frames did see. A hand there may
+  /// reach into Z_d unseen.
+  void findUnseenDanger();
+  /// cellguard's thin-change rule on the zone grid: keeps the changes `cloud[indices]` whose
+  /// cell lies in some k × k square of cells holding a change (k = min_change_width / cell
+  /// size), so that lines of one or two cells along a depth edge are no change.
+  void keepWide(const Cloud& cloud, std::vector<int>& indices);
   /// True when p lies over a cell of Z_d.
   bool inDanger(const pcl::PointXYZ& p) const;
-  /// The empty cell: every kept point of every background frame, plus, in each cell those frames
-  /// saw too rarely (under the resting robot), a column of points from 4 mm (about 2σ of the
-  /// depth noise) below the table to just under τ above it, every 5 mm. cellguard models such a
-  /// cell as the table and lets it change only at τ or more above it; this is the same rule.
+  /// True when p's cell or one of its 8 neighbours is in the unseen part of Z_d.
+  bool nextToUnseenDanger(const pcl::PointXYZ& p) const;
+  /// True when p lies over a cell of Z_r.
+  bool inRobotZone(const pcl::PointXYZ& p) const;
+  /// The empty cell: every kept point of every background frame (mixed pixels dropped).
   Cloud backgroundPoints();
+  /// Whether a point that is not background is a change: in a cell the empty-cell frames saw too
+  /// rarely to model (under the resting robot, the floor in the table's shadow) only a point τ
+  /// or more above the table is. cellguard models such a cell as the table surface, an upper
+  /// bound, and lets it change only upwards; the mask is the learnt monitor's observed().
+  bool isChange(const pcl::PointXYZ& p) const;
 
   const FrameSet& set() const { return set_; }
   const geometry::WorkspaceGrid& grid() const { return grid_; }
@@ -69,6 +92,9 @@ class BaselineScene {
   const Eigen::Vector3f& boxMax() const { return box_max_; }
 
  private:
+  /// Index of p's grid cell; p must lie over the grid (every kept point does).
+  int cellIndex(const pcl::PointXYZ& p) const;
+
   const FrameSet& set_;
   geometry::PinholeCamera camera_;
   geometry::WorkspaceGrid grid_;
@@ -80,6 +106,12 @@ class BaselineScene {
   Eigen::Vector3f camera_origin_;
   Eigen::Vector3f box_min_;
   Eigen::Vector3f box_max_;
+  std::vector<std::uint8_t> observed_;  ///< per cell: seen in enough of the empty-cell frames
+  float upward_from_ = 0.0f;            ///< table + τ: where an unobserved cell starts to change
+  std::vector<std::uint8_t> seen_;      ///< per cell: a kept point this frame
+  std::vector<std::uint8_t> unseen_danger_;
+  int wide_square_;
+  std::vector<std::uint8_t> wide_, scratch_;
 };
 
 /// A baseline pipeline: driver cloud and joint reading in, HALT decision out.
@@ -91,10 +123,15 @@ class Baseline {
   virtual const BaselineScene& scene() const = 0;
 };
 
-/// The zone test of one change cluster (points `indices` of `cloud`): counts it, and when one of
-/// its points lies over Z_d, counts it as a danger cluster and notes where it is.
+/// The zone test of one change cluster (points `indices` of `cloud`), cellguard's: counts it; it
+/// halts when one of its points lies over Z_d, or when it is not wholly in Z_r and runs into the
+/// unseen part of Z_d (findUnseenDanger); then it is counted as such and where it is is noted.
 void zoneTest(const BaselineScene& scene, const Cloud& cloud, const std::vector<int>& indices,
               BaselineResult& r);
+
+/// PCL's EuclideanClusterExtraction (kd-tree search) of `cloud`; clusters of at least min_size.
+void euclideanClusters(const Cloud::Ptr& cloud, double tolerance, int min_size,
+                       std::vector<pcl::PointIndices>& clusters);
 
 /// Min cluster size for voxels of edge `voxel` [m], from cellguard's size in cells: the same
 /// footprint area, rounded up.

@@ -1,10 +1,8 @@
 #include "tests/bench/octomap_baseline.hpp"
 
 #include <pcl/common/transforms.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 
-#include <limits>
+#include <unordered_map>
 
 namespace cellguard::bench {
 
@@ -30,6 +28,8 @@ BaselineResult OctomapBaseline::process(const Cloud& driver_cloud,
   scene_.cropAndFilter(robot_frame, kept);
   r.points = static_cast<int>(kept.size());
   r.steps_us.push_back({"crop_self_filter", lap()});
+  scene_.findUnseenDanger();
+  r.steps_us.push_back({"unseen_danger", lap()});
   octomap::Pointcloud scan;
   scan.reserve(kept.size());
   for (const pcl::PointXYZ& p : kept.points) scan.push_back(p.x, p.y, p.z);
@@ -37,30 +37,62 @@ BaselineResult OctomapBaseline::process(const Cloud& driver_cloud,
   tree_.clear();
   tree_.insertPointCloud(scan, octomap::point3d(o.x(), o.y(), o.z()), -1.0, false, discretize_);
   r.steps_us.push_back({"insert_point_cloud", lap()});
-  Cloud::Ptr changed(new Cloud);
-  r.voxels = changedVoxels(*changed);
-  r.changed = static_cast<int>(changed->size());
+  Cloud::Ptr fresh(new Cloud), changed(new Cloud);
+  std::vector<octomap::OcTreeKey> keys;
+  r.voxels = newVoxels(*fresh, keys);
   r.steps_us.push_back({"changed_voxels", lap()});
+  std::vector<std::vector<int>> points_of;
+  changeRules(kept, *fresh, keys, *changed, points_of);
+  r.changed = static_cast<int>(changed->size());
+  r.steps_us.push_back({"change_rules", lap()});
   std::vector<pcl::PointIndices> clusters;
-  if (!changed->empty()) {
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr search(new pcl::search::KdTree<pcl::PointXYZ>);
-    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(tolerance_);
-    ec.setMinClusterSize(min_size_);
-    ec.setMaxClusterSize(std::numeric_limits<int>::max());
-    ec.setSearchMethod(search);
-    ec.setInputCloud(changed);
-    ec.extract(clusters);
-  }
+  euclideanClusters(changed, tolerance_, min_size_, clusters);
   r.steps_us.push_back({"cluster", lap()});
-  for (const pcl::PointIndices& c : clusters) zoneTest(scene_, *changed, c.indices, r);
-  r.halt = r.danger_clusters > 0;
+  std::vector<int> members;
+  for (const pcl::PointIndices& c : clusters) {
+    members.clear();
+    for (const int v : c.indices) {
+      const std::vector<int>& p = points_of[static_cast<size_t>(v)];
+      members.insert(members.end(), p.begin(), p.end());
+    }
+    zoneTest(scene_, kept, members, r);
+  }
+  r.halt = r.danger_clusters + r.unseen_clusters > 0;
   r.steps_us.push_back({"zone_test", lap()});
   return r;
 }
 
-int OctomapBaseline::changedVoxels(Cloud& out) const {
+void OctomapBaseline::changeRules(const Cloud& kept, const Cloud& fresh,
+                                  const std::vector<octomap::OcTreeKey>& keys, Cloud& changed,
+                                  std::vector<std::vector<int>>& points_of) {
+  // The rules are cellguard's, on its 1 cm zone grid, so they look at the measured points in the
+  // new voxels: a 2 cm voxel's centre lies on a corner of four cells.
+  std::unordered_map<octomap::OcTreeKey, int, octomap::OcTreeKey::KeyHash> voxel_of;
+  for (size_t v = 0; v < keys.size(); ++v) voxel_of.emplace(keys[v], static_cast<int>(v));
+  std::vector<int> points, voxel(kept.size(), -1);
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const pcl::PointXYZ& p = kept[i];
+    const auto it = voxel_of.find(tree_.coordToKey(p.x, p.y, p.z));
+    if (it == voxel_of.end() || !scene_.isChange(p)) continue;
+    points.push_back(static_cast<int>(i));
+    voxel[i] = it->second;
+  }
+  scene_.keepWide(kept, points);
+  std::vector<std::vector<int>> of_fresh(fresh.size());
+  for (const int i : points)
+    of_fresh[static_cast<size_t>(voxel[static_cast<size_t>(i)])].push_back(i);
+  changed.clear();
+  points_of.clear();
+  for (size_t v = 0; v < fresh.size(); ++v) {
+    if (of_fresh[v].empty()) continue;
+    changed.push_back(fresh[v]);
+    points_of.push_back(std::move(of_fresh[v]));
+  }
+}
+
+int OctomapBaseline::newVoxels(Cloud& out, std::vector<octomap::OcTreeKey>& keys) const {
   out.clear();
+  keys.clear();
   int occupied = 0;
   const unsigned max_depth = tree_.getTreeDepth();
   for (auto it = tree_.begin_leafs(), end = tree_.end_leafs(); it != end; ++it) {
@@ -78,6 +110,7 @@ int OctomapBaseline::changedVoxels(Cloud& out) const {
           if (background_.count(key)) continue;
           const octomap::point3d c = tree_.keyToCoord(key);
           out.push_back(pcl::PointXYZ(c.x(), c.y(), c.z()));
+          keys.push_back(key);
         }
       }
     }

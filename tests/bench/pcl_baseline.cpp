@@ -5,11 +5,8 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/octree/octree_pointcloud.h>
 #include <pcl/octree/octree_pointcloud_changedetector.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace cellguard::bench {
@@ -32,20 +29,6 @@ double cubeSide(const BaselineScene& scene, double voxel) {
   const Eigen::Vector3f extent = scene.boxMax() - scene.boxMin();
   const double cells = std::ceil(extent.maxCoeff() / voxel - 1e-6);
   return voxel * std::exp2(std::ceil(std::log2(cells)));
-}
-
-void extract(const Cloud::Ptr& cloud, double tolerance, int min_size,
-             std::vector<pcl::PointIndices>& clusters) {
-  clusters.clear();
-  if (cloud->empty()) return;
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(tolerance);
-  ec.setMinClusterSize(min_size);
-  ec.setMaxClusterSize(std::numeric_limits<int>::max());
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(cloud);
-  ec.extract(clusters);
 }
 
 }  // namespace
@@ -82,6 +65,8 @@ BaselineResult PclBaseline::process(const Cloud& driver_cloud,
   scene_.cropAndFilter(robot_frame, *kept);
   r.points = static_cast<int>(kept->size());
   r.steps_us.push_back({"crop_self_filter", lap()});
+  scene_.findUnseenDanger();
+  r.steps_us.push_back({"unseen_danger", lap()});
   Cloud::Ptr voxels(new Cloud);
   pcl::VoxelGrid<pcl::PointXYZ> grid;
   grid.setLeafSize(kVoxel, kVoxel, kVoxel);
@@ -99,15 +84,19 @@ BaselineResult PclBaseline::process(const Cloud& driver_cloud,
   octree.switchBuffers();
   octree.setInputCloud(voxels);
   octree.addPointsFromInputCloud();
-  std::vector<int> changed;
-  octree.getPointIndicesFromNewVoxels(changed);
-  r.changed = static_cast<int>(changed.size());
+  std::vector<int> fresh, changed;
+  octree.getPointIndicesFromNewVoxels(fresh);
   r.steps_us.push_back({"change_detect", lap()});
+  for (const int i : fresh)
+    if (scene_.isChange((*voxels)[static_cast<size_t>(i)])) changed.push_back(i);
+  scene_.keepWide(*voxels, changed);
+  r.changed = static_cast<int>(changed.size());
+  r.steps_us.push_back({"change_rules", lap()});
   if (clustering_ == Clustering::kAllPoints)
     clusterAll(voxels, changed, r);
   else
     clusterChanged(voxels, changed, r);
-  r.halt = r.danger_clusters > 0;
+  r.halt = r.danger_clusters + r.unseen_clusters > 0;
   return r;
 }
 
@@ -115,7 +104,7 @@ void PclBaseline::clusterAll(const Cloud::Ptr& voxels, const std::vector<int>& c
                              BaselineResult& r) {
   Lap lap;
   std::vector<pcl::PointIndices> segments;
-  extract(voxels, tolerance_, 1, segments);
+  euclideanClusters(voxels, tolerance_, 1, segments);
   r.steps_us.push_back({"segment_all", lap()});
   // A segment changed when at least min_size of its voxels are new; its new voxels are then
   // split into parts with the same tolerance, as a segment may have only partly changed (the
@@ -139,7 +128,7 @@ void PclBaseline::clusterChanged(const Cloud::Ptr& voxels, const std::vector<int
   Cloud::Ptr cloud(new Cloud);
   pcl::copyPointCloud(*voxels, changed, *cloud);
   std::vector<pcl::PointIndices> clusters;
-  extract(cloud, tolerance_, min_size_, clusters);
+  euclideanClusters(cloud, tolerance_, min_size_, clusters);
   r.steps_us.push_back({"cluster", lap()});
   for (const pcl::PointIndices& c : clusters) zoneTest(scene_, *cloud, c.indices, r);
   r.steps_us.push_back({"zone_test", lap()});

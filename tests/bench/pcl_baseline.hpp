@@ -2,13 +2,15 @@
 
 // Baseline A: the plain PCL pipeline (DESIGN "Numbers to reach"): transform, crop and
 // self-filter, VoxelGrid, OctreePointCloudChangeDetector against the background cloud,
-// EuclideanClusterExtraction with a kd-tree, zone test. Two variants of the clustering:
+// cellguard's change rules on the new voxels (BaselineScene::isChange, keepWide: at a 1 cm leaf a
+// voxel is a cell's column), EuclideanClusterExtraction with a kd-tree, zone test. Two variants
+// of the clustering:
 //   kAllPoints   (bench name "pcl"): the whole voxelised frame is segmented into Euclidean
-//                clusters (PCL's object segmentation); the new voxels of each segment with at
+//                clusters (PCL's object segmentation); the changes of each segment with at
 //                least min_cluster_size of them are then clustered into changed parts;
-//   kChangedOnly ("pcl_changed_only", A'): only the new voxels are clustered.
-// Either way a changed part of at least min_cluster_size voxels with a point over Z_d halts, so
-// both variants decide alike; "pcl" shows what clustering the whole frame costs.
+//   kChangedOnly ("pcl_changed_only", A'): only the changes are clustered.
+// Either way a changed part of at least min_cluster_size voxels that the zone test halts on
+// halts, so both variants decide alike; "pcl" shows what clustering the whole frame costs.
 
 #include <memory>
 
