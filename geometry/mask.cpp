@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -21,14 +22,31 @@ void requireSameSize(const Mask& a, const Mask& b, const char* op) {
 template <typename Op>
 Mask& combine(Mask& a, const Mask& b, const char* name, Op op) {
   requireSameSize(a, b, name);
-  std::vector<std::uint8_t>& d = a.data();
-  const std::vector<std::uint8_t>& o = b.data();
-  // Bitwise on 0/1 bytes, without short-circuits, so that the loop vectorises (the monitor
-  // combines its zone masks every frame).
-  for (size_t i = 0; i < d.size(); ++i) {
+  // Raw pointers: a store through a byte pointer may alias the vector's own members, which would
+  // make the compiler reload them every cell and keep the loop from vectorising.
+  std::uint8_t* d = a.data().data();
+  const std::uint8_t* o = b.data().data();
+  const size_t n = a.data().size();
+  for (size_t i = 0; i < n; ++i) {
     d[i] = op(static_cast<std::uint8_t>(d[i] != 0), static_cast<std::uint8_t>(o[i] != 0));
   }
   return a;
+}
+
+// Scans the cells in blocks of 64, testing `f(i)` (a byte, nonzero = hit) without a branch inside a
+// block, so that the test vectorises; true at the first block with a hit.
+template <typename F>
+bool anyCell(size_t n, F f) {
+  constexpr size_t kBlock = 64;
+  size_t i = 0;
+  for (; i + kBlock <= n; i += kBlock) {
+    std::uint8_t hit = 0;
+    for (size_t j = i; j < i + kBlock; ++j) hit |= f(j);
+    if (hit != 0) return true;
+  }
+  std::uint8_t hit = 0;
+  for (; i < n; ++i) hit |= f(i);
+  return hit != 0;
 }
 
 // gap[i] = rows between cell i and the nearest set cell of its column (capped at `cap`).
@@ -104,6 +122,18 @@ int floodFill(const Mask& mask, int start, int label, bool eight_connected,
 
 }  // namespace
 
+void CellBox::extend(const CellBox& other) {
+  if (other.empty()) return;
+  if (empty()) {
+    *this = other;
+    return;
+  }
+  x0 = std::min(x0, other.x0);
+  y0 = std::min(y0, other.y0);
+  x1 = std::max(x1, other.x1);
+  y1 = std::max(y1, other.y1);
+}
+
 Mask::Mask(int width, int height, bool value) : width_(width), height_(height) {
   if (width < 0 || height < 0) {
     throw std::invalid_argument("Mask: negative size " + std::to_string(width) + "x" +
@@ -113,15 +143,35 @@ Mask::Mask(int width, int height, bool value) : width_(width), height_(height) {
 }
 
 int Mask::count() const {
-  return static_cast<int>(
-      std::count_if(data_.begin(), data_.end(), [](std::uint8_t v) { return v != 0; }));
+  const std::uint8_t* d = data_.data();
+  int n = 0;
+  for (size_t i = 0, size = data_.size(); i < size; ++i) n += d[i] != 0 ? 1 : 0;
+  return n;
 }
 
 bool Mask::any() const {
-  return std::any_of(data_.begin(), data_.end(), [](std::uint8_t v) { return v != 0; });
+  const std::uint8_t* d = data_.data();
+  return anyCell(data_.size(), [d](size_t i) -> std::uint8_t { return d[i]; });
 }
 
-void Mask::fill(bool value) { std::fill(data_.begin(), data_.end(), value ? 1 : 0); }
+void Mask::fill(bool value) {
+  if (!data_.empty()) std::memset(data_.data(), value ? 1 : 0, data_.size());
+}
+
+CellBox Mask::bounds() const {
+  CellBox box;
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* row = data_.data() + static_cast<size_t>(y) * static_cast<size_t>(width_);
+    if (!anyCell(static_cast<size_t>(width_), [row](size_t x) -> std::uint8_t { return row[x]; })) {
+      continue;
+    }
+    int first = 0, last = width_ - 1;
+    while (!row[first]) ++first;
+    while (!row[last]) --last;
+    box.extend({first, y, last + 1, y + 1});
+  }
+  return box;
+}
 
 Mask& Mask::operator|=(const Mask& other) {
   return combine(*this, other, "|", [](std::uint8_t a, std::uint8_t b) { return a | b; });
@@ -142,24 +192,25 @@ Mask Mask::operator-(const Mask& other) const { return Mask(*this) -= other; }
 
 Mask Mask::operator~() const {
   Mask out(*this);
-  for (std::uint8_t& v : out.data_) v = v != 0 ? 0 : 1;
+  std::uint8_t* d = out.data_.data();
+  for (size_t i = 0, n = out.data_.size(); i < n; ++i) d[i] = d[i] != 0 ? 0 : 1;
   return out;
 }
 
 bool Mask::operator==(const Mask& other) const {
   if (width_ != other.width_ || height_ != other.height_) return false;
-  for (size_t i = 0; i < data_.size(); ++i) {
-    if ((data_[i] != 0) != (other.data_[i] != 0)) return false;
-  }
-  return true;
+  const std::uint8_t* a = data_.data();
+  const std::uint8_t* b = other.data_.data();
+  return !anyCell(data_.size(),
+                  [a, b](size_t i) -> std::uint8_t { return (a[i] != 0) != (b[i] != 0); });
 }
 
 bool Mask::intersects(const Mask& other) const {
   requireSameSize(*this, other, "intersects");
-  for (size_t i = 0; i < data_.size(); ++i) {
-    if (data_[i] != 0 && other.data_[i] != 0) return true;
-  }
-  return false;
+  const std::uint8_t* a = data_.data();
+  const std::uint8_t* b = other.data_.data();
+  return anyCell(data_.size(),
+                 [a, b](size_t i) -> std::uint8_t { return (a[i] != 0) & (b[i] != 0); });
 }
 
 Mask Mask::dilated(double radius_cells) const {

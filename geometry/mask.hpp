@@ -6,6 +6,18 @@
 
 namespace cellguard::geometry {
 
+/// A rectangle of grid cells: columns [x0, x1), rows [y0, y1). Empty when x0 >= x1 or y0 >= y1.
+struct CellBox {
+  int x0 = 0;
+  int y0 = 0;
+  int x1 = 0;
+  int y1 = 0;
+
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+  /// Grows this box to the smallest one holding both (an empty box adds nothing).
+  void extend(const CellBox& other);
+};
+
 /// A W×H binary raster on the workspace grid (row-major, index = y * width + x), with the set
 /// operations of the paper's zone model. Binary operations require equal sizes and throw
 /// std::invalid_argument otherwise.
@@ -44,6 +56,8 @@ class Mask {
   bool operator==(const Mask& other) const;
   /// True when some cell is set in both masks.
   bool intersects(const Mask& other) const;
+  /// The smallest box holding every set cell; an empty box when none is set.
+  CellBox bounds() const;
 
   /// Every cell within Euclidean distance radius_cells (in cells, centre to centre) of a set cell.
   /// A relative tolerance of ~1e-12 absorbs rounding (0.29 / 0.01 still reaches 29 cells).

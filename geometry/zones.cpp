@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -131,22 +132,99 @@ Disks objectDisks(const WorkspaceGrid& grid, const RobotBody& body, double margi
   return d;
 }
 
+// Leftmost and rightmost boundary crossings of the rows row_first + i (centre y = row + 0.5),
+// into lo[i], hi[i]: fillConvexPolygon's row spans, with the same test and interpolation per
+// edge, but each edge visits only the rows it crosses instead of every row visiting every edge.
+void rowExtents(const Polygon& polygon, int row_first, std::vector<double>& lo,
+                std::vector<double>& hi) {
+  const int row_last = row_first + static_cast<int>(lo.size()) - 1;
+  for (size_t i = 0, n = polygon.size(); i < n; ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % n];
+    // One row of slack either side: the exact test below decides.
+    const double first = std::ceil(std::min(a.y(), b.y()) - 0.5) - 1.0;
+    const double last = std::floor(std::max(a.y(), b.y()) - 0.5) + 1.0;
+    const int y0 = static_cast<int>(std::clamp<double>(first, row_first, row_last + 1));
+    const int y1 = static_cast<int>(std::clamp<double>(last, row_first - 1, row_last));
+    for (int y = y0; y <= y1; ++y) {
+      const double yc = y + 0.5;
+      if ((yc < a.y() && yc < b.y()) || (yc > a.y() && yc > b.y())) continue;
+      double& l = lo[static_cast<size_t>(y - row_first)];
+      double& r = hi[static_cast<size_t>(y - row_first)];
+      if (a.y() == b.y()) {
+        l = std::min({l, a.x(), b.x()});
+        r = std::max({r, a.x(), b.x()});
+        continue;
+      }
+      const Eigen::Vector2d& p = a.y() < b.y() ? a : b;
+      const Eigen::Vector2d& q = a.y() < b.y() ? b : a;
+      const double t = (yc - p.y()) / (q.y() - p.y());
+      const double x = t <= 0.0 ? p.x() : (t >= 1.0 ? q.x() : p.x() + t * (q.x() - p.x()));
+      l = std::min(l, x);
+      r = std::max(r, x);
+    }
+  }
+}
+
+// fillConvexPolygon, cell for cell, in time proportional to the rows the polygon covers. Grows
+// `box` by the cells it sets.
+void fillPolygon(const Polygon& polygon, Mask& mask, CellBox& box) {
+  if (polygon.size() < 3 || mask.size() == 0) return;
+  double y_min = std::numeric_limits<double>::infinity();
+  double y_max = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : polygon) {
+    if (!p.allFinite()) return;
+    y_min = std::min(y_min, p.y());
+    y_max = std::max(y_max, p.y());
+  }
+  const double w = mask.width(), h = mask.height();
+  const int row_first = static_cast<int>(std::clamp(std::ceil(y_min - 0.5), 0.0, h));
+  const int row_last = static_cast<int>(std::clamp(std::floor(y_max - 0.5), -1.0, h - 1.0));
+  if (row_first > row_last) return;
+  std::vector<double> lo(static_cast<size_t>(row_last - row_first + 1),
+                         std::numeric_limits<double>::infinity());
+  std::vector<double> hi(lo.size(), -std::numeric_limits<double>::infinity());
+  rowExtents(polygon, row_first, lo, hi);
+  std::uint8_t* data = mask.data().data();
+  for (int y = row_first; y <= row_last; ++y) {
+    const double l = lo[static_cast<size_t>(y - row_first)];
+    const double r = hi[static_cast<size_t>(y - row_first)];
+    if (!(l <= r)) continue;
+    const double first = std::max(0.0, std::ceil(l - 0.5));
+    const double last = std::min(w - 1.0, std::floor(r - 0.5));
+    if (first > last) continue;
+    std::uint8_t* row = data + static_cast<size_t>(y) * static_cast<size_t>(mask.width());
+    std::fill(row + static_cast<int>(first), row + static_cast<int>(last) + 1, std::uint8_t{1});
+    box.extend({static_cast<int>(first), y, static_cast<int>(last) + 1, y + 1});
+  }
+}
+
 Mask hullMask(const WorkspaceGrid& grid, const Disks& disks, int segments) {
   Mask mask(grid.width(), grid.height());
   if (disks.size() == 0) return mask;
   const Disks kept = pruneCovered(disks);
-  fillConvexPolygon(convexHullOfDisks(kept.centers, kept.radii, segments), mask);
+  CellBox box;
+  fillPolygon(convexHullOfDisks(kept.centers, kept.radii, segments), mask, box);
   return mask;
 }
 
 // Renders the hull of the disks into `inner` and the hull of the disks grown by `by` into
-// `outer`. fillConvexPolygon only sets cells, so several calls build a union.
-void fillBoth(const Disks& disks, double by, int segments, Mask& inner, Mask& outer) {
+// `outer`. Filling only sets cells, so several calls build a union; `box` grows by both.
+void fillBoth(const Disks& disks, double by, int segments, Mask& inner, Mask& outer, CellBox& box) {
   if (disks.size() == 0) return;
   const Disks kept = pruneCovered(disks);
   const Polygon hull = convexHullOfDisks(kept.centers, kept.radii, segments);
-  fillConvexPolygon(hull, inner);
-  fillConvexPolygon(grownHull(kept, hull, by, segments), outer);
+  fillPolygon(hull, inner, box);
+  fillPolygon(grownHull(kept, hull, by, segments), outer, box);
+}
+
+// An all-false mask of the grid's size, reusing the storage of `mask`.
+void clearMask(const WorkspaceGrid& grid, Mask& mask) {
+  if (mask.width() != grid.width() || mask.height() != grid.height()) {
+    mask = Mask(grid.width(), grid.height());
+  } else {
+    mask.fill(false);
+  }
 }
 
 void requireValid(const ZoneConfig& config) {
@@ -169,28 +247,40 @@ Mask objectMask(const WorkspaceGrid& grid, const RobotBody& body, double margin,
 }
 
 Zones computeZones(const WorkspaceGrid& grid, const RobotBody& body, const ZoneConfig& config) {
+  Zones zones;
+  computeZones(grid, body, config, zones);
+  return zones;
+}
+
+void computeZones(const WorkspaceGrid& grid, const RobotBody& body, const ZoneConfig& config,
+                  Zones& zones) {
   requireValid(config);
   const int n = config.disk_segments;
   const double ring = config.danger_margin / grid.cellSize();
-  Zones zones;
-  zones.robot = Mask(grid.width(), grid.height());
-  Mask reach(grid.width(), grid.height());  // M_r(ω+Δω) ∪ M_obj(ω+Δω)
-  fillBoth(robotDisks(grid, body, config.robot_margin), ring, n, zones.robot, reach);
-  fillBoth(objectDisks(grid, body, config.robot_margin), ring, n, zones.robot, reach);
-  // Z_d = reach \ Z_r and Z_h = grid \ (Z_r ∪ Z_d), fused into one pass over the cells.
-  zones.danger = Mask(grid.width(), grid.height());
-  zones.human = Mask(grid.width(), grid.height());
+  clearMask(grid, zones.robot);
+  clearMask(grid, zones.danger);  // first M_r(ω+Δω) ∪ M_obj(ω+Δω), then Z_d
+  if (zones.human.width() != grid.width() || zones.human.height() != grid.height()) {
+    zones.human = Mask(grid.width(), grid.height());
+  }
+  zones.bounds = CellBox{};
+  fillBoth(robotDisks(grid, body, config.robot_margin), ring, n, zones.robot, zones.danger,
+           zones.bounds);
+  fillBoth(objectDisks(grid, body, config.robot_margin), ring, n, zones.robot, zones.danger,
+           zones.bounds);
+  // Z_d = reach \ Z_r and Z_h = grid \ (Z_r ∪ Z_d): only the rows of the box hold either.
+  const size_t w = static_cast<size_t>(grid.width());
+  const size_t begin = zones.bounds.empty() ? 0 : static_cast<size_t>(zones.bounds.y0) * w;
+  const size_t end = zones.bounds.empty() ? 0 : static_cast<size_t>(zones.bounds.y1) * w;
   const std::uint8_t* r = zones.robot.data().data();
-  const std::uint8_t* o = reach.data().data();
   std::uint8_t* d = zones.danger.data().data();
   std::uint8_t* h = zones.human.data().data();
-  for (size_t i = 0, size = zones.robot.data().size(); i < size; ++i) {
-    const bool in_robot = r[i] != 0;
-    const bool in_reach = o[i] != 0;
-    d[i] = in_reach && !in_robot ? 1 : 0;
-    h[i] = in_reach || in_robot ? 0 : 1;
+  std::fill(h, h + begin, std::uint8_t{1});
+  for (size_t i = begin; i < end; ++i) {
+    const std::uint8_t in_robot = r[i], in_reach = d[i];
+    d[i] = in_reach & (in_robot ^ 1);
+    h[i] = (in_reach | in_robot) ^ 1;
   }
-  return zones;
+  std::fill(h + end, h + zones.human.data().size(), std::uint8_t{1});
 }
 
 }  // namespace cellguard::geometry

@@ -10,6 +10,7 @@ add_library(cellguard_perception
   change_detection.cpp
   deprojection.cpp
   fail_safe.cpp
+  grid_clusterer.cpp
   height_raster.cpp
   joint_history.cpp
   mixed_pixels.cpp

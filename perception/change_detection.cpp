@@ -2,63 +2,175 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace cellguard::perception {
 
-int markChanges(const std::vector<float>& model, const std::vector<float>& current, float tau,
-                std::vector<std::uint8_t>& changed, const std::vector<std::uint8_t>* observed) {
-  const size_t n = current.size();
-  changed.resize(n);
+namespace {
+
+// One loop per case, branch-free with quiet comparisons (a comparison that may trap on NaN
+// keeps the compiler from if-converting), so that both vectorise.
+template <bool kWithObserved>
+int markChangesLoop(const float* model, const float* current, float tau,
+                    const std::uint8_t* observed, std::uint8_t* changed, size_t n) {
   int count = 0;
   for (size_t c = 0; c < n; ++c) {
     const float now = current[c];
-    const float ref = model[c];
-    // NaN in `now` fails both tests; NaN in `ref` with a valid `now` must count as a change.
+    const float rise = now - model[c];
+    // NaN in `now` fails both tests; NaN in the model with a valid `now` must count as a change.
     // A never-observed cell's model is an upper bound: only a rise of τ above it is a change.
-    const float diff = (observed && !(*observed)[c]) ? now - ref : std::abs(ref - now);
-    const bool is_changed = (now == now) && !(diff < tau);
+    const bool moved = !std::isless(std::abs(rise), tau);
+    const bool rose = !std::isless(rise, tau);
+    const bool is_changed =
+        !std::isunordered(now, now) & (kWithObserved && !observed[c] ? rose : moved);
     changed[c] = is_changed ? 1 : 0;
     count += is_changed ? 1 : 0;
   }
   return count;
 }
 
+}  // namespace
+
+int markChanges(const std::vector<float>& model, const std::vector<float>& current, float tau,
+                std::vector<std::uint8_t>& changed, const std::vector<std::uint8_t>* observed) {
+  const size_t n = current.size();
+  changed.resize(n);
+  if (observed) {
+    return markChangesLoop<true>(model.data(), current.data(), tau, observed->data(),
+                                 changed.data(), n);
+  }
+  return markChangesLoop<false>(model.data(), current.data(), tau, nullptr, changed.data(), n);
+}
+
 namespace {
 
-// In place, on a row-major width × height mask: erode keeps cell (x, y) when the k cells from it
-// forward along the axis are all set (anchors past the end are cleared); dilate sets it when
-// any of the k cells from it backward is set. Flat loops over bytes with fixed offsets, so that
-// they vectorise.
-void erode(std::uint8_t* m, std::uint8_t* tmp, int width, int height, int k, bool horizontal) {
-  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
-  const size_t step = horizontal ? 1 : static_cast<size_t>(width);
-  std::copy(m, m + n, tmp);
-  for (int j = 1; j < k; ++j) {
-    const size_t off = static_cast<size_t>(j) * step;
-    for (size_t i = 0; i + off < n; ++i) tmp[i] &= m[i + off];
-    for (size_t i = n - std::min(n, off); i < n; ++i) tmp[i] = 0;
+// The opening works on the mask packed to one bit per cell, `words` 64-bit words per row (cell x
+// is bit x % 64 of word x / 64; bits past the row's end stay 0), so that each operation covers
+// 64 cells. The words live in the caller's byte scratch, read and written through memcpy.
+struct BitRows {
+  std::uint8_t* bytes;
+  int words;
+
+  std::uint64_t get(int row, int j) const {
+    std::uint64_t v;
+    std::memcpy(&v, bytes + 8 * (static_cast<size_t>(row) * words + j), sizeof v);
+    return v;
   }
-  if (horizontal) {
-    for (int y = 0; y < height; ++y) {
-      for (int x = std::max(0, width - k + 1); x < width; ++x) {
-        tmp[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = 0;
+  void put(int row, int j, std::uint64_t v) {
+    std::memcpy(bytes + 8 * (static_cast<size_t>(row) * words + j), &v, sizeof v);
+  }
+};
+
+constexpr std::uint64_t kByteLsb = 0x0101010101010101ull;
+
+// Eight cells (bytes, nonzero = set) to eight bits, the byte at the lowest address to bit 0.
+std::uint64_t packEight(std::uint64_t v) {
+  const std::uint64_t low7 = 0x7f7f7f7f7f7f7f7full;
+  const std::uint64_t set = ((((v & low7) + low7) | v) >> 7) & kByteLsb;
+  return (set * 0x0102040810204080ull) >> 56;
+}
+
+// The inverse: eight bits to eight 0/1 bytes.
+struct Spread {
+  std::uint64_t bytes[256];
+  Spread() {
+    for (unsigned b = 0; b < 256; ++b) {
+      bytes[b] = 0;
+      for (unsigned i = 0; i < 8; ++i)
+        bytes[b] |= static_cast<std::uint64_t>((b >> i) & 1u) << (8 * i);
+    }
+  }
+};
+
+std::uint64_t fromBytes(const std::uint8_t* p) {
+  std::uint64_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+void pack(const std::uint8_t* mask, int width, int height, BitRows& m) {
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* row = mask + static_cast<size_t>(y) * static_cast<size_t>(width);
+    for (int j = 0; j < m.words; ++j) {
+      const int x0 = 64 * j, x1 = std::min(width, x0 + 64);
+      std::uint64_t word = 0;
+      int x = x0;
+      for (; x + 8 <= x1; x += 8) word |= packEight(fromBytes(row + x)) << (x - x0);
+      for (; x < x1; ++x) word |= static_cast<std::uint64_t>(row[x] != 0) << (x - x0);
+      m.put(y, j, word);
+    }
+  }
+}
+
+// Writes the bits back as 0/1 bytes; returns the number of set cells.
+int unpack(const BitRows& m, int width, int height, std::uint8_t* mask) {
+  static const Spread spread;
+  int count = 0;
+  for (int y = 0; y < height; ++y) {
+    std::uint8_t* row = mask + static_cast<size_t>(y) * static_cast<size_t>(width);
+    for (int j = 0; j < m.words; ++j) {
+      const std::uint64_t word = m.get(y, j);
+      count += __builtin_popcountll(word);
+      const int x0 = 64 * j, x1 = std::min(width, x0 + 64);
+      for (int x = x0; x < x1; x += 8) {
+        const std::uint64_t v = spread.bytes[(word >> (x - x0)) & 0xffu];
+        std::memcpy(row + x, &v, static_cast<size_t>(std::min(8, x1 - x)));
       }
     }
   }
-  std::copy(tmp, tmp + n, m);
+  return count;
 }
 
-void dilate(std::uint8_t* m, std::uint8_t* tmp, int width, int height, int k, bool horizontal) {
-  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
-  const size_t step = horizontal ? 1 : static_cast<size_t>(width);
-  std::copy(m, m + n, tmp);
-  // Horizontally, reaching back past x = 0 reads the previous row's last k - 1 cells, which the
-  // erosion cleared.
-  for (int j = 1; j < k; ++j) {
-    const size_t off = static_cast<size_t>(j) * step;
-    for (size_t i = off; i < n; ++i) tmp[i] |= m[i - off];
+// Bit x of the result is bit x + s of the row (s >= 0; past the row's end reads 0).
+std::uint64_t bitsFrom(const BitRows& m, int row, int j, int s) {
+  const int q = j + s / 64, r = s % 64;
+  const std::uint64_t lo = q < m.words ? m.get(row, q) : 0;
+  if (r == 0) return lo;
+  const std::uint64_t hi = q + 1 < m.words ? m.get(row, q + 1) : 0;
+  return (lo >> r) | (hi << (64 - r));
+}
+
+// Bit x of the result is bit x - s of the row (s >= 0; before x = 0 reads 0).
+std::uint64_t bitsBefore(const BitRows& m, int row, int j, int s) {
+  const int q = j - s / 64, r = s % 64;
+  const std::uint64_t hi = q >= 0 ? m.get(row, q) : 0;
+  if (r == 0) return hi;
+  const std::uint64_t lo = q >= 1 ? m.get(row, q - 1) : 0;
+  return (hi << r) | (lo >> (64 - r));
+}
+
+// Opening = erosion to the anchors (top-left cells) of the wholly set k × k squares, then
+// dilation back to their cells. Each step runs in place, in the order in which every word is
+// read before it is overwritten.
+void open(BitRows& m, int height, int k) {
+  for (int y = 0; y < height; ++y) {
+    for (int j = 0; j < m.words; ++j) {
+      std::uint64_t v = m.get(y, j);
+      for (int s = 1; s < k; ++s) v &= bitsFrom(m, y, j, s);
+      m.put(y, j, v);
+    }
   }
-  std::copy(tmp, tmp + n, m);
+  for (int y = 0; y < height; ++y) {
+    for (int j = 0; j < m.words; ++j) {
+      std::uint64_t v = y + k <= height ? m.get(y, j) : 0;
+      for (int s = 1; s < k && v != 0; ++s) v &= m.get(y + s, j);
+      m.put(y, j, v);
+    }
+  }
+  for (int y = 0; y < height; ++y) {
+    for (int j = m.words - 1; j >= 0; --j) {
+      std::uint64_t v = m.get(y, j);
+      for (int s = 1; s < k; ++s) v |= bitsBefore(m, y, j, s);
+      m.put(y, j, v);
+    }
+  }
+  for (int y = height - 1; y >= 0; --y) {
+    for (int j = 0; j < m.words; ++j) {
+      std::uint64_t v = m.get(y, j);
+      for (int s = 1; s < k && s <= y; ++s) v |= m.get(y - s, j);
+      m.put(y, j, v);
+    }
+  }
 }
 
 }  // namespace
@@ -67,140 +179,19 @@ int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, i
                     std::vector<std::uint8_t>& scratch) {
   const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
   if (k > 1 && changed.size() == n && width >= k && height >= k) {
-    scratch.resize(2 * n);
-    std::uint8_t *a = scratch.data(), *tmp = scratch.data() + n;
-    std::copy(changed.begin(), changed.end(), a);
-    // Opening = erosion to the anchors of the k × k squares, then dilation back to their cells.
-    erode(a, tmp, width, height, k, true);
-    erode(a, tmp, width, height, k, false);
-    dilate(a, tmp, width, height, k, true);
-    dilate(a, tmp, width, height, k, false);
-    for (size_t i = 0; i < n; ++i) changed[i] &= a[i];
-  } else if (k > 1 && changed.size() == n) {
+    const int words = (width + 63) / 64;
+    scratch.resize(8 * static_cast<size_t>(words) * static_cast<size_t>(height));
+    BitRows m{scratch.data(), words};
+    pack(changed.data(), width, height, m);
+    open(m, height, k);
+    return unpack(m, width, height, changed.data());
+  }
+  if (k > 1 && changed.size() == n) {
     std::fill(changed.begin(), changed.end(), 0);  // no k × k square fits
   }
   int count = 0;
   for (const std::uint8_t v : changed) count += v;
   return count;
-}
-
-GridClusterer::GridClusterer(int width, int height, double cell_size,
-                             const ChangeDetectionConfig& config)
-    : width_(width),
-      height_(height),
-      window_(static_cast<int>(std::floor(config.cluster_tolerance / cell_size)) + 1),
-      tol2_(static_cast<float>(config.cluster_tolerance * config.cluster_tolerance)),
-      min_size_(config.min_cluster_size),
-      parent_(static_cast<size_t>(width) * static_cast<size_t>(height), -1),
-      root_size_(parent_.size(), 0),
-      root_label_(parent_.size(), -1) {}
-
-int GridClusterer::find(int a) {
-  while (parent_[static_cast<size_t>(a)] != a) {
-    int& p = parent_[static_cast<size_t>(a)];
-    p = parent_[static_cast<size_t>(p)];
-    a = p;
-  }
-  return a;
-}
-
-void GridClusterer::unite(int a, int b) {
-  a = find(a);
-  b = find(b);
-  if (a == b) return;
-  // The smaller index becomes the root, which keeps labels in row-major order of first cell.
-  if (a < b) {
-    parent_[static_cast<size_t>(b)] = a;
-  } else {
-    parent_[static_cast<size_t>(a)] = b;
-  }
-}
-
-void GridClusterer::windowPass(int c, const std::vector<std::uint8_t>& changed,
-                               const std::vector<Eigen::Vector3f>& points) {
-  const int r = window_;
-  const int ix = c % width_, iy = c / width_;
-  const int root = root_label_[static_cast<size_t>(c)];
-  const Eigen::Vector3f& p = points[static_cast<size_t>(c)];
-  for (int dy = 0; dy <= r && iy + dy < height_; ++dy) {
-    const int x0 = std::max(0, ix - r), x1 = std::min(width_ - 1, ix + r);
-    const size_t row = static_cast<size_t>((iy + dy) * width_);
-    const int first = dy == 0 ? ix + 2 : x0;
-    // Inside a blob every cell of the row already shares the root: a branch-free scan skips it.
-    bool any = false;
-    for (int nx = first; nx <= x1; ++nx) {
-      any |= changed[row + static_cast<size_t>(nx)] != 0 &&
-             root_label_[row + static_cast<size_t>(nx)] != root;
-    }
-    if (!any) continue;
-    for (int nx = first; nx <= x1; ++nx) {
-      if (dy <= 1 && nx >= ix - 1 && nx <= ix + 1) continue;  // done in the first pass
-      const size_t nc = row + static_cast<size_t>(nx);
-      if (!changed[nc] || root_label_[nc] == root) continue;
-      if ((points[nc] - p).squaredNorm() <= tol2_) unite(c, static_cast<int>(nc));
-    }
-  }
-}
-
-void GridClusterer::cluster(const std::vector<std::uint8_t>& changed,
-                            const std::vector<Eigen::Vector3f>& points, ChangeClusters& out) {
-  changed_cells_.clear();
-  for (size_t c = 0; c < changed.size(); ++c) {
-    if (changed[c]) {
-      changed_cells_.push_back(static_cast<int>(c));
-      parent_[c] = static_cast<int>(c);
-    }
-  }
-  const int r = window_;
-  // Pass 1: the 8-neighbourhood joins most pairs. Pass 2: the rest of the window, skipping pairs
-  // already known to share a root (components only ever merge, so a stale equal root is exact).
-  for (const int c : changed_cells_) {
-    const int ix = c % width_;
-    const Eigen::Vector3f& p = points[static_cast<size_t>(c)];
-    for (const int off : {1, width_ - 1, width_, width_ + 1}) {
-      const int nc = c + off;
-      const int nx = ix + (off == 1 || off == width_ + 1 ? 1 : off == width_ - 1 ? -1 : 0);
-      if (nc >= static_cast<int>(changed.size()) || nx < 0 || nx >= width_) continue;
-      if (changed[static_cast<size_t>(nc)] &&
-          (points[static_cast<size_t>(nc)] - p).squaredNorm() <= tol2_) {
-        unite(c, nc);
-      }
-    }
-  }
-  if (r > 1) {
-    for (const int c : changed_cells_) root_label_[static_cast<size_t>(c)] = find(c);
-    for (const int c : changed_cells_) windowPass(c, changed, points);
-    for (const int c : changed_cells_) root_label_[static_cast<size_t>(c)] = -1;
-  }
-  for (const int c : changed_cells_) ++root_size_[static_cast<size_t>(find(c))];
-  out.label.assign(changed.size(), -1);
-  out.count = 0;
-  for (const int c : changed_cells_) {
-    const int root = find(c);
-    if (root == c && root_size_[static_cast<size_t>(root)] >= min_size_) {
-      root_label_[static_cast<size_t>(root)] = out.count++;
-    }
-  }
-  out.start.assign(static_cast<size_t>(out.count) + 1, 0);
-  for (const int c : changed_cells_) {
-    const int k = root_label_[static_cast<size_t>(find(c))];
-    out.label[static_cast<size_t>(c)] = k;
-    if (k >= 0) ++out.start[static_cast<size_t>(k) + 1];
-  }
-  for (int k = 0; k < out.count; ++k)
-    out.start[static_cast<size_t>(k) + 1] += out.start[static_cast<size_t>(k)];
-  out.cells.resize(static_cast<size_t>(out.start[static_cast<size_t>(out.count)]));
-  cursor_.assign(out.start.begin(), out.start.end() - 1);
-  for (const int c : changed_cells_) {
-    const int k = out.label[static_cast<size_t>(c)];
-    if (k >= 0) out.cells[static_cast<size_t>(cursor_[static_cast<size_t>(k)]++)] = c;
-  }
-  // Leave the scratch arrays clean for the next frame.
-  for (const int c : changed_cells_) {
-    root_size_[static_cast<size_t>(c)] = 0;
-    root_label_[static_cast<size_t>(c)] = -1;
-    parent_[static_cast<size_t>(c)] = -1;
-  }
 }
 
 }  // namespace cellguard::perception

@@ -57,7 +57,9 @@ class GridClusterer {
  public:
   GridClusterer(int width, int height, double cell_size, const ChangeDetectionConfig& config);
 
-  /// `points` holds one point per grid cell [m]; only those of changed cells are read.
+  /// `points` holds one point per grid cell [m]; only those of changed cells are read. `out` is
+  /// reused: pass a fresh ChangeClusters or the previous result, unmodified (only the labels of
+  /// its clusters' cells are cleared).
   void cluster(const std::vector<std::uint8_t>& changed, const std::vector<Eigen::Vector3f>& points,
                ChangeClusters& out);
 
@@ -65,6 +67,7 @@ class GridClusterer {
 
  private:
   int find(int a);
+  void collect(const std::vector<std::uint8_t>& changed);  ///< changed_cells_, parent_
   void windowPass(int c, const std::vector<std::uint8_t>& changed,
                   const std::vector<Eigen::Vector3f>& points);
   void unite(int a, int b);

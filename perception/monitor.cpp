@@ -103,22 +103,26 @@ void Monitor::Impl::updateZones(double t) {
   }
   carried = pose.carried_object;
   carried_box = body.object;
-  zones = geometry::computeZones(grid, body, setup.zones);
-  if (footprint_cells.size() != grid.size()) {
-    footprint_cells = geometry::Mask(grid.width(), grid.height());
-  }
-  footprint_cells.fill(false);
+  geometry::computeZones(grid, body, setup.zones, zones);
   for (Footprint& f : footprints) {
     if (f.area.intersects(zones.robot)) f.until = t + setup.monitor.confirm.release_settle;
   }
   footprints.erase(std::remove_if(footprints.begin(), footprints.end(),
                                   [t](const Footprint& f) { return f.until <= t; }),
                    footprints.end());
+  // The union is rebuilt only while there are footprints, and cleared once after the last.
+  if (footprint_cells.size() != grid.size()) {
+    footprint_cells = geometry::Mask(grid.width(), grid.height());
+  } else if (!footprints.empty() || !footprint_box.empty()) {
+    footprint_cells.fill(false);
+  }
   for (const Footprint& f : footprints) footprint_cells |= f.area;
-  if (footprint_cells.any()) {
+  footprint_box = footprints.empty() ? geometry::CellBox{} : footprint_cells.bounds();
+  if (!footprint_box.empty()) {
     zones.robot |= footprint_cells;
     zones.danger -= footprint_cells;
     zones.human -= footprint_cells;
+    zones.bounds.extend(footprint_box);
   }
   self_filter.setBody(body, zones.robot);
 }

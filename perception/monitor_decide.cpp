@@ -8,41 +8,90 @@
 
 namespace cellguard::perception {
 
+namespace {
+
+// Cells of the whole grid with a known height, and cells set in `mask`: loops without branches,
+// which vectorise.
+int knownCells(const std::vector<float>& height) {
+  const float* h = height.data();
+  int n = 0;
+  for (size_t i = 0, size = height.size(); i < size; ++i) n += h[i] == h[i] ? 1 : 0;
+  return n;
+}
+
+int setCells(const std::vector<std::uint8_t>& mask) {
+  const std::uint8_t* m = mask.data();
+  int n = 0;
+  for (size_t i = 0, size = mask.size(); i < size; ++i) n += m[i];
+  return n;
+}
+
+}  // namespace
+
+void Monitor::Impl::resetStillness() {
+  // A cell's stillness clock stops only when it shows the background again: a frame in which
+  // it is unseen or drops out of its cluster (edge flicker, the thin-change filter) does not
+  // restart it. `changed` is the compare before that filter. Only cells with a running clock
+  // (still_cells) can stop.
+  size_t kept = 0;
+  for (const int c : still_cells) {
+    const size_t i = static_cast<size_t>(c);
+    if (clusters.label[i] < 0 && current.known(c) && !changed[i]) {
+      still_since[i] = NAN;
+    } else {
+      still_cells[kept++] = c;
+    }
+  }
+  still_cells.resize(kept);
+}
+
 CellCounts Monitor::Impl::scanCells() {
-  // One pass over the grid for everything that looks at every cell: unseen-danger seeds, the
-  // stillness reset of cells that left every cluster, and the counts for the scene checks.
+  // Everything that looks at every cell: unseen-danger seeds, the stillness reset of cells that
+  // left every cluster, and the counts for the scene checks. Z_d and Z_r lie within
+  // zones.bounds; outside it only the static counts need a look, which are whole-grid totals
+  // less those of Z_r.
   CellCounts n;
-  std::fill(unseen_danger.begin(), unseen_danger.end(), 0);
-  std::fill(human_changes.begin(), human_changes.end(), 0);
+  for (const int c : unseen_cells) unseen_danger[static_cast<size_t>(c)] = 0;
+  for (const int c : human_cells) human_changes[static_cast<size_t>(c)] = 0;
+  unseen_cells.clear();
+  human_cells.clear();
   stack.clear();
+  resetStillness();
   const std::uint8_t* danger = zones.danger.data().data();
   const std::uint8_t* robot = zones.robot.data().data();
   const std::uint8_t* observed = model->observed().data();
-  for (int c = 0; c < grid.size(); ++c) {
-    const size_t i = static_cast<size_t>(c);
-    const bool known = current.known(c);
-    // A cell's stillness clock stops only when it shows the background again: a frame in which
-    // it is unseen or drops out of its cluster (edge flicker, the thin-change filter) does not
-    // restart it. `changed` is the compare before that filter.
-    if (clusters.label[i] < 0 && known && !changed[i]) still_since[i] = NAN;
-    if (danger[i]) {
-      ++n.danger;
-      n.watchable += observed[i];
-      if (!known) {
-        unseen_danger[i] = 1;
-        stack.push_back(c);
-        // Blind means no depth where the camera should see this cell's surface. A cell hidden
-        // by the robot or by something else in front (its pixel reads a depth), or never seen
-        // while learning (the floor in the table's shadow), says nothing about the sensor; an
-        // intrusion there is caught where it is seen, or by the unseen-Z_d rule.
-        n.blind += (current.hidden[i] || current.occluded[i] || !observed[i]) ? 0 : 1;
+  const std::uint8_t* hidden = current.hidden.data();
+  const std::uint8_t* occluded = current.occluded.data();
+  const std::uint8_t* wide = wide_changes.data();
+  const float* height = current.height.data();
+  int robot_known = 0, robot_changed = 0;
+  const geometry::CellBox& box = zones.bounds;
+  for (int y = box.y0; y < box.y1; ++y) {
+    for (int c = y * grid.width() + box.x0, end = y * grid.width() + box.x1; c < end; ++c) {
+      const size_t i = static_cast<size_t>(c);
+      const bool known = height[i] == height[i];
+      if (danger[i]) {
+        ++n.danger;
+        n.watchable += observed[i];
+        if (!known) {
+          unseen_danger[i] = 1;
+          unseen_cells.push_back(c);
+          stack.push_back(c);
+          // Blind means no depth where the camera should see this cell's surface. A cell hidden
+          // by the robot or by something else in front (its pixel reads a depth), or never seen
+          // while learning (the floor in the table's shadow), says nothing about the sensor; an
+          // intrusion there is caught where it is seen, or by the unseen-Z_d rule.
+          n.blind += (hidden[i] || occluded[i] || !observed[i]) ? 0 : 1;
+        }
+      }
+      if (robot[i]) {
+        robot_known += known ? 1 : 0;
+        robot_changed += wide[i];
       }
     }
-    if (known && !robot[i]) {
-      ++n.static_known;
-      n.static_changed += wide_changes[i];
-    }
   }
+  n.static_known = knownCells(current.height) - robot_known;
+  n.static_changed = setCells(wide_changes) - robot_changed;
   return n;
 }
 
@@ -52,28 +101,35 @@ void Monitor::Impl::markUnseenDanger() {
   // flood runs through cells that are hidden now, not through those never seen (the floor in
   // the table's shadow), which would join every change along the table's edge to Z_d.
   const std::uint8_t* observed = model->observed().data();
+  const float* height = current.height.data();
+  std::uint8_t* unseen = unseen_danger.data();
   while (!stack.empty()) {
     const int c = stack.back();
     stack.pop_back();
     const int x = c % w, y = c / w;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = x + dx, ny = y + dy;
-        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-        const int n = ny * w + nx;
-        if (unseen_danger[static_cast<size_t>(n)] || current.known(n) ||
-            !observed[static_cast<size_t>(n)]) {
-          continue;
-        }
-        unseen_danger[static_cast<size_t>(n)] = 1;
-        stack.push_back(n);
+    for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+      for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+        const size_t n = static_cast<size_t>(ny * w + nx);
+        if (unseen[n] || height[n] == height[n] || !observed[n]) continue;
+        unseen[n] = 1;
+        unseen_cells.push_back(static_cast<int>(n));
+        stack.push_back(static_cast<int>(n));
       }
     }
   }
 }
 
+bool Monitor::Impl::nearUnseenDanger(int cell) const {
+  const int w = grid.width(), h = grid.height(), x = cell % w, y = cell / w;
+  for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+    for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+      if (unseen_danger[static_cast<size_t>(ny * w + nx)]) return true;
+    }
+  }
+  return false;
+}
+
 void Monitor::Impl::summariseClusters(FrameResult& r) {
-  const int w = grid.width(), h = grid.height();
   r.clusters.assign(static_cast<size_t>(clusters.count), {});
   for (int k = 0; k < clusters.count; ++k) {
     ClusterSummary& s = r.clusters[static_cast<size_t>(k)];
@@ -97,15 +153,7 @@ void Monitor::Impl::summariseClusters(FrameResult& r) {
       const Eigen::Vector2d centre = grid.center(grid.cellAt(c));
       sx += centre.x();
       sy += centre.y();
-      const int x = c % w, y = c / w;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const size_t n = static_cast<size_t>(ny * w + nx);
-          s.unseen_danger |= unseen_danger[n] != 0;
-        }
-      }
+      if (!s.unseen_danger && !unseen_cells.empty()) s.unseen_danger = nearUnseenDanger(c);
     }
     // Reaching into a footprint from outside Z_r is reaching where the robot just worked.
     s.in_danger |= !s.robot_zone_only && touches_footprint;
@@ -136,6 +184,7 @@ void Monitor::Impl::updateStillness(double t, FrameResult& r) {
       const size_t c = static_cast<size_t>(cell);
       const float height = current.height[c];
       if (std::isnan(still_since[c]) || std::abs(height - still_ref[c]) > tol) {
+        if (std::isnan(still_since[c]) && !std::isnan(t)) still_cells.push_back(cell);
         still_ref[c] = height;
         still_since[c] = t;
       }
@@ -145,7 +194,10 @@ void Monitor::Impl::updateStillness(double t, FrameResult& r) {
         any_inner = true;
         inner_still &= still;
       }
-      if (!s.press && zones.human.at(cell)) human_changes[c] = 1;
+      if (!s.press && zones.human.at(cell)) {
+        human_changes[c] = 1;
+        human_cells.push_back(cell);
+      }
     }
     s.still = any_inner ? inner_still : all_still;
   }

@@ -55,7 +55,9 @@ struct Monitor::Impl {
   void decide(const DepthFrame& frame, FrameResult& r);
   Assessment assess(double t, FrameResult& r);
   CellCounts scanCells();
+  void resetStillness();
   void markUnseenDanger();
+  bool nearUnseenDanger(int cell) const;  ///< it or one of its 8 neighbours is unseen danger
   void summariseClusters(FrameResult& r);
   void updateStillness(double t, FrameResult& r);
   bool interior(int cell, int label) const;  ///< its four neighbours are in cluster `label`
@@ -89,11 +91,14 @@ struct Monitor::Impl {
   geometry::RobotBody body;
   geometry::Zones zones;
   std::vector<std::uint8_t> unseen_danger;
+  std::vector<int> unseen_cells;  ///< the cells set in unseen_danger
   std::vector<int> stack;
   std::vector<std::uint8_t> human_changes;
+  std::vector<int> human_cells;  ///< the cells set in human_changes
   std::vector<std::uint8_t> cluster_is_press;
   std::vector<float> still_ref;
   std::vector<double> still_since;
+  std::vector<int> still_cells;  ///< the cells whose still_since is not NaN
   std::vector<int> accept_cells;
   std::vector<float> accept_heights;
   std::vector<float> rendered;
@@ -114,7 +119,8 @@ struct Monitor::Impl {
     double until = 0.0;  ///< [s]
   };
   std::vector<Footprint> footprints;
-  geometry::Mask footprint_cells;  ///< union of the live footprints, this frame
+  geometry::Mask footprint_cells;   ///< union of the live footprints, this frame
+  geometry::CellBox footprint_box;  ///< its bounds (empty: no footprint cells)
   std::uint64_t last_frame = 0;
   double last_time = 0.0;
   bool last_evaluated = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace cellguard::perception {
 
@@ -40,6 +41,8 @@ void SelfFilter::markColumns(double x0, double y0, double x1, double y1, double 
   const int iy0 = std::max(0, static_cast<int>(std::floor(lo.y())));
   const int ix1 = std::min(grid_.width() - 1, static_cast<int>(std::floor(hi.x())));
   const int iy1 = std::min(grid_.height() - 1, static_cast<int>(std::floor(hi.y())));
+  if (ix0 > ix1 || iy0 > iy1) return;
+  marked_.extend({ix0, iy0, ix1 + 1, iy1 + 1});
   for (int iy = iy0; iy <= iy1; ++iy) {
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int cell = iy * grid_.width() + ix;
@@ -52,7 +55,12 @@ void SelfFilter::markColumns(double x0, double y0, double x1, double y1, double 
 }
 
 void SelfFilter::setBody(const geometry::RobotBody& body, const geometry::Mask& robot_zone) {
-  std::fill(candidates_.begin(), candidates_.end(), Column{});
+  // Only the previous body's columns hold candidates.
+  for (int iy = marked_.y0; iy < marked_.y1; ++iy) {
+    const auto row = candidates_.begin() + static_cast<std::ptrdiff_t>(iy) * grid_.width();
+    std::fill(row + marked_.x0, row + marked_.x1, Column{});
+  }
+  marked_ = {};
   segments_.clear();
   const double pad = padding_;
   Eigen::AlignedBox3d bounds;  // empty

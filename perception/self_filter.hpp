@@ -67,6 +67,7 @@ class SelfFilter {
     float z_low = std::numeric_limits<float>::infinity();
   };
   std::vector<Column> candidates_;
+  geometry::CellBox marked_;                              // holds every cell with candidates
   Eigen::Vector3f lo_ = Eigen::Vector3f::Constant(1.0f);  // the padded body's bounding box [m];
   Eigen::Vector3f hi_ = Eigen::Vector3f::Zero();          // empty (lo > hi) for no body
 };

@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,7 +22,7 @@
 namespace cellguard::bench {
 namespace {
 
-constexpr int kCycles = 20;         // passes over each frame set
+constexpr int kCycles = 20;         // passes over each frame set (CELLGUARD_BENCH_CYCLES)
 constexpr int kScaledFrames = 600;  // frames per resolution
 constexpr int kCameraCycles = 300;  // cycles per camera count
 
@@ -160,6 +161,13 @@ void BM_MixedPixels(benchmark::State& state) {
   }
 }
 
+// Passes over each frame set; CELLGUARD_BENCH_CYCLES lowers it for runs under callgrind.
+int cycles() {
+  const char* env = std::getenv("CELLGUARD_BENCH_CYCLES");
+  const int n = env ? std::atoi(env) : 0;
+  return n > 0 ? n : kCycles;
+}
+
 }  // namespace
 
 void registerMonitorBenchmarks() {
@@ -175,7 +183,7 @@ void registerMonitorBenchmarks() {
     benchmark::RegisterBenchmark(("cellguard/" + s.name).c_str(), BM_Cellguard,
                                  std::string("cellguard"), s.name)
         ->Unit(us)
-        ->Iterations(static_cast<benchmark::IterationCount>(kCycles * s.frames.size()));
+        ->Iterations(static_cast<benchmark::IterationCount>(cycles() * s.frames.size()));
   }
   for (const FrameSet& s : benchData().scaled) {
     const std::string scale = s.name.substr(s.name.find('@') + 1);

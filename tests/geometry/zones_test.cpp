@@ -307,5 +307,38 @@ TEST(ZonesTest, RejectsBadConfig) {
   EXPECT_THROW(computeZones(grid, body, few_segments), std::invalid_argument);
 }
 
+// One Zones reused frame after frame (the monitor's way, no mask allocations) equals fresh zones,
+// starting from masks of another size, and its bounds hold every cell of Z_r and Z_d.
+TEST(ZonesTest, ReusedZonesEqualFreshOnesAndTheirBoundsHoldRobotAndDanger) {
+  std::mt19937 rng(41);
+  const WorkspaceGrid grid = centredGrid();
+  const RobotModel model(RobotConfig{});
+  ObjectConfig part;
+  part.size = Eigen::Vector3d(0.3, 0.2, 0.1);
+  part.T_tool_object = Eigen::Translation3d(0, 0, 0.15) * Eigen::AngleAxisd::Identity();
+  Zones reused;
+  reused.robot = Mask(7, 3, true);
+  reused.human = Mask(7, 3);
+  for (int trial = 0; trial < 40; ++trial) {
+    const RobotBody body =
+        trial % 9 == 8 ? RobotBody{} : model.bodyAt(randomJoints(rng), trial % 3 ? &part : nullptr);
+    computeZones(grid, body, ZoneConfig{}, reused);
+    const Zones fresh = computeZones(grid, body, ZoneConfig{});
+    EXPECT_TRUE(reused.robot == fresh.robot) << trial;
+    EXPECT_TRUE(reused.danger == fresh.danger) << trial;
+    EXPECT_TRUE(reused.human == fresh.human) << trial;
+    const CellBox& b = reused.bounds;
+    int outside = 0;
+    for (int y = 0; y < grid.height(); ++y) {
+      for (int x = 0; x < grid.width(); ++x) {
+        const bool in_box = x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1;
+        if (!in_box && !reused.human.get(x, y)) ++outside;
+      }
+    }
+    EXPECT_EQ(outside, 0) << trial;
+    EXPECT_EQ(b.empty(), !reused.robot.any() && !reused.danger.any()) << trial;
+  }
+}
+
 }  // namespace
 }  // namespace cellguard::geometry

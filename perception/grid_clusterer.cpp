@@ -1,0 +1,151 @@
+// Step 5: Euclidean clustering of the changed cells on the grid (change_detection.hpp).
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "perception/change_detection.hpp"
+
+namespace cellguard::perception {
+
+GridClusterer::GridClusterer(int width, int height, double cell_size,
+                             const ChangeDetectionConfig& config)
+    : width_(width),
+      height_(height),
+      window_(static_cast<int>(std::floor(config.cluster_tolerance / cell_size)) + 1),
+      tol2_(static_cast<float>(config.cluster_tolerance * config.cluster_tolerance)),
+      min_size_(config.min_cluster_size),
+      parent_(static_cast<size_t>(width) * static_cast<size_t>(height), -1),
+      root_size_(parent_.size(), 0),
+      root_label_(parent_.size(), -1) {}
+
+int GridClusterer::find(int a) {
+  while (parent_[static_cast<size_t>(a)] != a) {
+    int& p = parent_[static_cast<size_t>(a)];
+    p = parent_[static_cast<size_t>(p)];
+    a = p;
+  }
+  return a;
+}
+
+void GridClusterer::unite(int a, int b) {
+  a = find(a);
+  b = find(b);
+  if (a == b) return;
+  // The smaller index becomes the root, which keeps labels in row-major order of first cell.
+  if (a < b) {
+    parent_[static_cast<size_t>(b)] = a;
+  } else {
+    parent_[static_cast<size_t>(a)] = b;
+  }
+}
+
+void GridClusterer::windowPass(int c, const std::vector<std::uint8_t>& changed,
+                               const std::vector<Eigen::Vector3f>& points) {
+  const int r = window_;
+  const int ix = c % width_, iy = c / width_;
+  const int root = root_label_[static_cast<size_t>(c)];
+  const Eigen::Vector3f& p = points[static_cast<size_t>(c)];
+  for (int dy = 0; dy <= r && iy + dy < height_; ++dy) {
+    const int x0 = std::max(0, ix - r), x1 = std::min(width_ - 1, ix + r);
+    const size_t row = static_cast<size_t>((iy + dy) * width_);
+    const int first = dy == 0 ? ix + 2 : x0;
+    // Inside a blob every cell of the row already shares the root: a branch-free scan skips it.
+    bool any = false;
+    for (int nx = first; nx <= x1; ++nx) {
+      any |= changed[row + static_cast<size_t>(nx)] != 0 &&
+             root_label_[row + static_cast<size_t>(nx)] != root;
+    }
+    if (!any) continue;
+    for (int nx = first; nx <= x1; ++nx) {
+      if (dy <= 1 && nx >= ix - 1 && nx <= ix + 1) continue;  // done in the first pass
+      const size_t nc = row + static_cast<size_t>(nx);
+      if (!changed[nc] || root_label_[nc] == root) continue;
+      if ((points[nc] - p).squaredNorm() <= tol2_) unite(c, static_cast<int>(nc));
+    }
+  }
+}
+
+void GridClusterer::collect(const std::vector<std::uint8_t>& changed) {
+  changed_cells_.clear();
+  const std::uint8_t* m = changed.data();
+  const size_t n = changed.size();
+  size_t c = 0;
+  // Eight cells at a time: most of the grid is unchanged.
+  for (; c + 8 <= n; c += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, m + c, sizeof word);
+    if (word == 0) continue;
+    for (size_t i = c; i < c + 8; ++i) {
+      if (m[i]) changed_cells_.push_back(static_cast<int>(i));
+    }
+  }
+  for (; c < n; ++c) {
+    if (m[c]) changed_cells_.push_back(static_cast<int>(c));
+  }
+  for (const int i : changed_cells_) parent_[static_cast<size_t>(i)] = i;
+}
+
+void GridClusterer::cluster(const std::vector<std::uint8_t>& changed,
+                            const std::vector<Eigen::Vector3f>& points, ChangeClusters& out) {
+  collect(changed);
+  const int r = window_;
+  // Pass 1: the 8-neighbourhood joins most pairs. Pass 2: the rest of the window, skipping pairs
+  // already known to share a root (components only ever merge, so a stale equal root is exact).
+  for (const int c : changed_cells_) {
+    const int ix = c % width_;
+    const Eigen::Vector3f& p = points[static_cast<size_t>(c)];
+    for (const int off : {1, width_ - 1, width_, width_ + 1}) {
+      const int nc = c + off;
+      const int nx = ix + (off == 1 || off == width_ + 1 ? 1 : off == width_ - 1 ? -1 : 0);
+      if (nc >= static_cast<int>(changed.size()) || nx < 0 || nx >= width_) continue;
+      if (changed[static_cast<size_t>(nc)] &&
+          (points[static_cast<size_t>(nc)] - p).squaredNorm() <= tol2_) {
+        unite(c, nc);
+      }
+    }
+  }
+  if (r > 1) {
+    for (const int c : changed_cells_) root_label_[static_cast<size_t>(c)] = find(c);
+    for (const int c : changed_cells_) windowPass(c, changed, points);
+    for (const int c : changed_cells_) root_label_[static_cast<size_t>(c)] = -1;
+  }
+  for (const int c : changed_cells_) ++root_size_[static_cast<size_t>(find(c))];
+  // Only the cells of the previous result's clusters hold a label.
+  if (out.label.size() == changed.size() &&
+      out.start.size() == static_cast<size_t>(out.count) + 1 &&
+      out.cells.size() == static_cast<size_t>(out.start.back())) {
+    for (const int c : out.cells) out.label[static_cast<size_t>(c)] = -1;
+  } else {
+    out.label.assign(changed.size(), -1);
+  }
+  out.count = 0;
+  for (const int c : changed_cells_) {
+    const int root = find(c);
+    if (root == c && root_size_[static_cast<size_t>(root)] >= min_size_) {
+      root_label_[static_cast<size_t>(root)] = out.count++;
+    }
+  }
+  out.start.assign(static_cast<size_t>(out.count) + 1, 0);
+  for (const int c : changed_cells_) {
+    const int k = root_label_[static_cast<size_t>(find(c))];
+    out.label[static_cast<size_t>(c)] = k;
+    if (k >= 0) ++out.start[static_cast<size_t>(k) + 1];
+  }
+  for (int k = 0; k < out.count; ++k)
+    out.start[static_cast<size_t>(k) + 1] += out.start[static_cast<size_t>(k)];
+  out.cells.resize(static_cast<size_t>(out.start[static_cast<size_t>(out.count)]));
+  cursor_.assign(out.start.begin(), out.start.end() - 1);
+  for (const int c : changed_cells_) {
+    const int k = out.label[static_cast<size_t>(c)];
+    if (k >= 0) out.cells[static_cast<size_t>(cursor_[static_cast<size_t>(k)]++)] = c;
+  }
+  // Leave the scratch arrays clean for the next frame.
+  for (const int c : changed_cells_) {
+    root_size_[static_cast<size_t>(c)] = 0;
+    root_label_[static_cast<size_t>(c)] = -1;
+    parent_[static_cast<size_t>(c)] = -1;
+  }
+}
+
+}  // namespace cellguard::perception
