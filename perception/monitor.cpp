@@ -58,6 +58,7 @@ Monitor::Impl::Impl(const MonitorSetup& s)
   const size_t cells = static_cast<size_t>(grid.size());
   still_ref.assign(cells, 0.0f);
   still_since.assign(cells, NAN);
+  background_run.assign(cells, 0);
   human_changes.assign(cells, 0);
   unseen_danger.assign(cells, 0);
   current.height.assign(cells, NAN);

@@ -29,15 +29,19 @@ int setCells(const std::vector<std::uint8_t>& mask) {
 }  // namespace
 
 void Monitor::Impl::resetStillness() {
-  // A cell's stillness clock stops only when it shows the background again: a frame in which
-  // it is unseen or drops out of its cluster (edge flicker, the thin-change filter) does not
-  // restart it. `changed` is the compare before that filter. Only cells with a running clock
-  // (still_cells) can stop.
+  // A cell's stillness clock stops only when it shows the background again, for
+  // kBackgroundFrames frames in a row: a frame in which it is unseen or drops out of its cluster
+  // (the thin-change filter) does not restart it, and neither does the rim of a still object
+  // that flickers between it and the table behind. `changed` is the compare before the thin
+  // filter. Only cells with a running clock (still_cells) can stop.
   size_t kept = 0;
   for (const int c : still_cells) {
     const size_t i = static_cast<size_t>(c);
-    if (clusters.label[i] < 0 && current.known(c) && !changed[i]) {
+    const bool background = clusters.label[i] < 0 && current.known(c) && !changed[i];
+    background_run[i] = background ? static_cast<std::uint8_t>(background_run[i] + 1) : 0;
+    if (background_run[i] >= kBackgroundFrames) {
       still_since[i] = NAN;
+      background_run[i] = 0;
     } else {
       still_cells[kept++] = c;
     }

@@ -99,6 +99,9 @@ struct Monitor::Impl {
   std::vector<float> still_ref;
   std::vector<double> still_since;
   std::vector<int> still_cells;  ///< the cells whose still_since is not NaN
+  /// Per cell with a running clock, the frames in a row it showed the background.
+  std::vector<std::uint8_t> background_run;
+  static constexpr int kBackgroundFrames = 3;
   std::vector<int> accept_cells;
   std::vector<float> accept_heights;
   std::vector<float> rendered;

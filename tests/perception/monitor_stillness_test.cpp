@@ -150,5 +150,39 @@ TEST(Stillness, AFrameInWhichTheThinFilterDropsTheCellsDoesNotRestartTheClock) {
   EXPECT_EQ(k, base);
 }
 
+/// As firstConfirmFrame, but in the frames listed the box is gone (its cells show the table).
+int firstConfirmFrameWithGaps(const std::vector<int>& gone) {
+  MonitorSetup setup = test::engineSetup();
+  setup.monitor.confirm.still_time = 0.5;
+  MonitorHarness h(setup);
+  h.startRunning(kHome);
+  const Eigen::Vector2d spot = h.dangerSpot();
+  Scene box;
+  box.boxes.push_back(test::handBox(spot.x(), spot.y() - 0.02, 0.1, 0.1));
+  for (int k = 0; k < 50; ++k) {
+    const bool absent = std::find(gone.begin(), gone.end(), k) != gone.end();
+    const FrameResult r = h.step(absent ? Scene{} : box, kHome);
+    if (absent) {
+      EXPECT_TRUE(r.clusters.empty()) << "frame " << k;
+    }
+    if (!r.confirm_requests.empty()) return k;
+  }
+  return -1;
+}
+
+// The rim of a still object flickers between it and the table behind (depth edges), so a cell's
+// clock restarts only when it has shown the background for kBackgroundFrames (3) frames in a
+// row: one or two frames in which the whole box reads as table change nothing, three restart
+// every clock, and the request comes a still_time after the box is back. (The static_object
+// scenario halted on one corner cell of a confirm-requested box: its clock had restarted after
+// a single frame of table.)
+TEST(Stillness, TheClockRestartsOnlyAfterThreeFramesOfBackground) {
+  const int base = baseFrame();
+  EXPECT_EQ(firstConfirmFrameWithGaps({kPerturbed}), base);
+  EXPECT_EQ(firstConfirmFrameWithGaps({kPerturbed, kPerturbed + 1}), base);
+  EXPECT_GE(firstConfirmFrameWithGaps({kPerturbed, kPerturbed + 1, kPerturbed + 2}),
+            kPerturbed + 3 + 15);
+}
+
 }  // namespace
 }  // namespace cellguard::perception
