@@ -22,27 +22,27 @@ bool rowSpan(const std::vector<Eigen::Vector2d>& polygon, double y, double& lo, 
   lo = std::numeric_limits<double>::infinity();
   hi = -std::numeric_limits<double>::infinity();
   const size_t n = polygon.size();
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[(i + 1) % n];
-    if ((y < a.y() && y < b.y()) || (y > a.y() && y > b.y())) continue;
-    if (a.y() == b.y()) {
-      lo = std::min({lo, a.x(), b.x()});
-      hi = std::max({hi, a.x(), b.x()});
-      continue;
-    }
-    // Interpolating from the lower end makes an edge give the same x whichever way it runs.
-    const Eigen::Vector2d& p = a.y() < b.y() ? a : b;
-    const Eigen::Vector2d& q = a.y() < b.y() ? b : a;
-    const double t = (y - p.y()) / (q.y() - p.y());
-    const double x = t <= 0.0 ? p.x() : (t >= 1.0 ? q.x() : p.x() + t * (q.x() - p.x()));
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-  }
+  for (size_t i = 0; i < n; ++i) widenByEdge(polygon[i], polygon[(i + 1) % n], y, lo, hi);
   return lo <= hi;
 }
 
 }  // namespace
+
+void widenByEdge(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double y, double& lo,
+                 double& hi) {
+  if ((y < a.y() && y < b.y()) || (y > a.y() && y > b.y())) return;
+  if (a.y() == b.y()) {
+    lo = std::min({lo, a.x(), b.x()});
+    hi = std::max({hi, a.x(), b.x()});
+    return;
+  }
+  const Eigen::Vector2d& p = a.y() < b.y() ? a : b;
+  const Eigen::Vector2d& q = a.y() < b.y() ? b : a;
+  const double t = (y - p.y()) / (q.y() - p.y());
+  const double x = t <= 0.0 ? p.x() : (t >= 1.0 ? q.x() : p.x() + t * (q.x() - p.x()));
+  lo = std::min(lo, x);
+  hi = std::max(hi, x);
+}
 
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points) {
   // NaN would break the sort's strict weak ordering.

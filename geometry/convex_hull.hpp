@@ -25,4 +25,11 @@ std::vector<Eigen::Vector2d> convexHullOfDisks(const std::vector<Eigen::Vector2d
 /// boundary crossings.
 void fillConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, Mask& mask);
 
+/// Widens [lo, hi] to take in where the edge a-b meets the horizontal line at `y` (both end
+/// points' x for a horizontal edge on the line); leaves them alone when the edge does not reach
+/// `y`. The x is interpolated from the edge's lower end, so an edge gives the same x whichever
+/// way it runs. fillConvexPolygon's row spans are made of these.
+void widenByEdge(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double y, double& lo,
+                 double& hi);
+
 }  // namespace cellguard::geometry

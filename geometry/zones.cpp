@@ -141,27 +141,14 @@ void rowExtents(const Polygon& polygon, int row_first, std::vector<double>& lo,
   for (size_t i = 0, n = polygon.size(); i < n; ++i) {
     const Eigen::Vector2d& a = polygon[i];
     const Eigen::Vector2d& b = polygon[(i + 1) % n];
-    // One row of slack either side: the exact test below decides.
+    // One row of slack either side: widenByEdge decides.
     const double first = std::ceil(std::min(a.y(), b.y()) - 0.5) - 1.0;
     const double last = std::floor(std::max(a.y(), b.y()) - 0.5) + 1.0;
     const int y0 = static_cast<int>(std::clamp<double>(first, row_first, row_last + 1));
     const int y1 = static_cast<int>(std::clamp<double>(last, row_first - 1, row_last));
     for (int y = y0; y <= y1; ++y) {
-      const double yc = y + 0.5;
-      if ((yc < a.y() && yc < b.y()) || (yc > a.y() && yc > b.y())) continue;
-      double& l = lo[static_cast<size_t>(y - row_first)];
-      double& r = hi[static_cast<size_t>(y - row_first)];
-      if (a.y() == b.y()) {
-        l = std::min({l, a.x(), b.x()});
-        r = std::max({r, a.x(), b.x()});
-        continue;
-      }
-      const Eigen::Vector2d& p = a.y() < b.y() ? a : b;
-      const Eigen::Vector2d& q = a.y() < b.y() ? b : a;
-      const double t = (yc - p.y()) / (q.y() - p.y());
-      const double x = t <= 0.0 ? p.x() : (t >= 1.0 ? q.x() : p.x() + t * (q.x() - p.x()));
-      l = std::min(l, x);
-      r = std::max(r, x);
+      widenByEdge(a, b, y + 0.5, lo[static_cast<size_t>(y - row_first)],
+                  hi[static_cast<size_t>(y - row_first)]);
     }
   }
 }
