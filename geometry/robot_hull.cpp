@@ -74,12 +74,30 @@ RobotHull& RobotHull::operator=(RobotHull&&) noexcept = default;
 
 double RobotHull::distance(const std::vector<Eigen::Vector3d>& points) const {
   if (!impl_ || points.empty() || impl_->objects.empty()) return kInf;
-  // One analytic pass finds the nearest point; only the candidates go through FCL.
-  std::vector<double> analytic(points.size());
+  // One analytic pass finds the nearest point; only the candidates go through FCL. The analytic
+  // distance is 1-Lipschitz, so a run of points within R of its first point p0 lies at least
+  // d(p0) - R from the body: runs that cannot beat the best so far are skipped whole (a change
+  // cluster's cells come in runs of neighbours; a board over the table is 16,000 of them).
+  constexpr size_t kRun = 16;
+  std::vector<double> analytic(points.size(), kInf);
+  std::vector<double> bound((points.size() + kRun - 1) / kRun);
   double best_analytic = kInf;
-  for (size_t i = 0; i < points.size(); ++i) {
-    analytic[i] = impl_->body.signedDistance(points[i]);
-    best_analytic = std::min(best_analytic, analytic[i]);
+  for (size_t r = 0; r < bound.size(); ++r) {
+    const size_t first = r * kRun, last = std::min(points.size(), first + kRun);
+    double radius = 0.0;
+    for (size_t i = first + 1; i < last; ++i) {
+      radius = std::max(radius, (points[i] - points[first]).squaredNorm());
+    }
+    analytic[first] = impl_->body.signedDistance(points[first]);
+    bound[r] = analytic[first] - std::sqrt(radius);
+    best_analytic = std::min(best_analytic, analytic[first]);
+  }
+  for (size_t r = 0; r < bound.size(); ++r) {
+    if (bound[r] > best_analytic + kCandidateSlack) continue;
+    for (size_t i = r * kRun + 1; i < std::min(points.size(), (r + 1) * kRun); ++i) {
+      analytic[i] = impl_->body.signedDistance(points[i]);
+      best_analytic = std::min(best_analytic, analytic[i]);
+    }
   }
   if (best_analytic <= 0.0) return 0.0;
   double best = kInf;

@@ -82,6 +82,31 @@ TEST(RobotHullTest, DistanceOfManyPointsIsTheSmallest) {
   }
 }
 
+// Points in runs of neighbours, as a change cluster gives them (a board over the arm, hands next
+// to it, a scatter): skipping the runs that cannot hold the nearest point gives exactly the
+// smallest distance of all points, with and without a carried object.
+TEST(RobotHullTest, DistanceOfClusteredPointsIsTheSmallest) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> coord(-1.0, 1.0), step(-0.02, 0.02);
+  const RobotModel model(RobotConfig{});
+  const ObjectConfig part = crate();
+  for (int trial = 0; trial < 30; ++trial) {
+    const RobotBody body = model.bodyAt(randomJoints(rng), trial % 2 == 0 ? &part : nullptr);
+    const RobotHull hull(body);
+    std::vector<Eigen::Vector3d> points;
+    double expected = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d p(coord(rng), coord(rng), coord(rng) + 0.5);
+    for (int i = 0; i < 1000 + trial * 37; ++i) {
+      // A walk of 1-2 cm steps with a jump now and then: runs of near and far points.
+      p = i % 53 == 0 ? Eigen::Vector3d(coord(rng), coord(rng), coord(rng) + 0.5)
+                      : Eigen::Vector3d(p + Eigen::Vector3d(step(rng), step(rng), step(rng)));
+      points.push_back(p);
+      expected = std::min(expected, std::max(body.signedDistance(p), 0.0));
+    }
+    EXPECT_NEAR(hull.distance(points), expected, 1e-6) << "trial " << trial;
+  }
+}
+
 TEST(RobotHullTest, PointInsideGivesZero) {
   const RobotModel model(RobotConfig{});
   const JointVector q = {0.3, -1.2, 0.9, 0.1, -0.4, 1.0};
