@@ -15,6 +15,7 @@ add_library(cellguard_perception
   joint_history.cpp
   mixed_pixels.cpp
   monitor.cpp
+  monitor_confirm.cpp
   monitor_decide.cpp
   safety_state.cpp
   self_filter.cpp
