@@ -92,20 +92,26 @@ std::vector<Eigen::Vector2d> convexHullOfDisks(const std::vector<Eigen::Vector2d
   return convexHull(std::move(points));
 }
 
-void fillConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, Mask& mask) {
-  if (polygon.size() < 3 || mask.size() == 0) return;
+bool polygonRows(const std::vector<Eigen::Vector2d>& polygon, int height, int& first, int& last) {
+  if (polygon.size() < 3 || height <= 0) return false;
   double y_min = std::numeric_limits<double>::infinity();
   double y_max = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& p : polygon) {
-    if (!p.allFinite()) return;
+    if (!p.allFinite()) return false;
     y_min = std::min(y_min, p.y());
     y_max = std::max(y_max, p.y());
   }
-  // Row y has its centre at y + 0.5; clamp in double before converting to int.
+  // Clamp in double before converting to int.
+  const double h = height;
+  first = static_cast<int>(std::clamp(std::ceil(y_min - 0.5), 0.0, h));
+  last = static_cast<int>(std::clamp(std::floor(y_max - 0.5), -1.0, h - 1.0));
+  return first <= last;
+}
+
+void fillConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, Mask& mask) {
+  int row_first = 0, row_last = -1;
+  if (mask.size() == 0 || !polygonRows(polygon, mask.height(), row_first, row_last)) return;
   const double w = mask.width();
-  const double h = mask.height();
-  const int row_first = static_cast<int>(std::clamp(std::ceil(y_min - 0.5), 0.0, h));
-  const int row_last = static_cast<int>(std::clamp(std::floor(y_max - 0.5), -1.0, h - 1.0));
   std::uint8_t* data = mask.data().data();
   for (int y = row_first; y <= row_last; ++y) {
     double lo = 0.0;

@@ -25,6 +25,11 @@ std::vector<Eigen::Vector2d> convexHullOfDisks(const std::vector<Eigen::Vector2d
 /// boundary crossings.
 void fillConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, Mask& mask);
 
+/// The rows [first, last] of a mask `height` rows high whose centres (row + 0.5) lie within the
+/// polygon's y extent (cell coordinates). False when there is none, or the polygon has fewer
+/// than 3 points or a non-finite vertex: fillConvexPolygon sets nothing then.
+bool polygonRows(const std::vector<Eigen::Vector2d>& polygon, int height, int& first, int& last);
+
 /// Widens [lo, hi] to take in where the edge a-b meets the horizontal line at `y` (both end
 /// points' x for a horizontal edge on the line); leaves them alone when the edge does not reach
 /// `y`. The x is interpolated from the edge's lower end, so an edge gives the same x whichever

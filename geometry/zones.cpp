@@ -156,18 +156,9 @@ void rowExtents(const Polygon& polygon, int row_first, std::vector<double>& lo,
 // fillConvexPolygon, cell for cell, in time proportional to the rows the polygon covers. Grows
 // `box` by the cells it sets.
 void fillPolygon(const Polygon& polygon, Mask& mask, CellBox& box) {
-  if (polygon.size() < 3 || mask.size() == 0) return;
-  double y_min = std::numeric_limits<double>::infinity();
-  double y_max = -std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& p : polygon) {
-    if (!p.allFinite()) return;
-    y_min = std::min(y_min, p.y());
-    y_max = std::max(y_max, p.y());
-  }
-  const double w = mask.width(), h = mask.height();
-  const int row_first = static_cast<int>(std::clamp(std::ceil(y_min - 0.5), 0.0, h));
-  const int row_last = static_cast<int>(std::clamp(std::floor(y_max - 0.5), -1.0, h - 1.0));
-  if (row_first > row_last) return;
+  int row_first = 0, row_last = -1;
+  if (mask.size() == 0 || !polygonRows(polygon, mask.height(), row_first, row_last)) return;
+  const double w = mask.width();
   std::vector<double> lo(static_cast<size_t>(row_last - row_first + 1),
                          std::numeric_limits<double>::infinity());
   std::vector<double> hi(lo.size(), -std::numeric_limits<double>::infinity());
