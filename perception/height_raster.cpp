@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "perception/mixed_pixels.hpp"
@@ -271,7 +272,11 @@ void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) con
   }
   // Most of the span sees the floor around the table: only [first, last] can be kept.
   int first = span_first, last = span_last;
+  // Eight flags at a time over the runs of floor pixels (they are 0 or 1 bytes).
+  std::uint64_t word = 0;
+  while (first + 7 <= last && (std::memcpy(&word, in + first, 8), word == 0)) first += 8;
   while (first <= last && !in[first]) ++first;
+  while (last - 7 >= first && (std::memcpy(&word, in + last - 7, 8), word == 0)) last -= 8;
   while (last >= first && !in[last]) --last;
   if (last < first) return;
   if (gap_mm_ > 0) {
