@@ -192,6 +192,32 @@ int count(const Mask8& m) {
   return n;
 }
 
+// Grids wider than one 64-cell word (squares straddling word boundaries), k from 2 to 5, and
+// one k wider than a word.
+TEST(KeepWideChangesWords, WideGridsGiveTheOpening) {
+  std::mt19937 rng(99);
+  std::vector<std::uint8_t> scratch;
+  for (int trial = 0; trial < 40; ++trial) {
+    const bool wide_k = trial == 39;
+    const int w = wide_k ? 150 : std::uniform_int_distribution<int>(60, 230)(rng);
+    const int h = wide_k ? 70 : std::uniform_int_distribution<int>(5, 40)(rng);
+    const int k = wide_k ? 66 : 2 + trial % 4;
+    std::bernoulli_distribution on(0.5 + 0.45 * (trial % 3) / 2.0);
+    Mask8 in(static_cast<size_t>(w * h));
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const bool block = wide_k && x >= 20 && x < 140 && y >= 1 && y < 69;
+        in[static_cast<size_t>(y * w + x)] = block || on(rng) ? 1 : 0;
+      }
+    }
+    Mask8 m = in;
+    const int left = keepWideChanges(m, w, h, k, scratch);
+    const Mask8 expected = openingByHand(in, w, h, k);
+    ASSERT_EQ(m, expected) << "trial " << trial << " " << w << "x" << h << " k " << k;
+    EXPECT_EQ(left, count(expected)) << trial;
+  }
+}
+
 // Lines one or two cells wide, horizontal, vertical or diagonal, of any length, are removed
 // whole with k = 3 (the return value counts what is left: nothing).
 TEST(KeepWideChanges, RemovesLinesOneAndTwoCellsWide) {

@@ -1,6 +1,7 @@
-// Steps 4 and 5 as the monitor runs them every frame: the vectorised compare, the opening on
-// 64-cell words, and the clusterer reusing its output, each against a straightforward reference
-// on random inputs (fixed seeds).
+// Steps 4 and 5 as the monitor runs them every frame: the vectorised compare and the clusterer
+// reusing its output, each against a straightforward reference on random inputs (fixed seeds).
+// The opening on 64-cell words is tested against the written-out opening in
+// change_detection_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -55,57 +56,6 @@ TEST(MarkChangesWords, MatchesTheReferenceOnRandomRastersWithUnknownCells) {
       EXPECT_EQ(markChanges(model, current, 0.04f, actual, obs), want) << trial;
       EXPECT_EQ(actual, expected) << trial;
     }
-  }
-}
-
-// The opening written out: a cell stays when some k × k square inside the grid holds it and is
-// wholly set.
-Mask8 referenceOpening(const Mask8& in, int w, int h, int k) {
-  Mask8 out(in.size(), 0);
-  for (int y0 = 0; y0 + k <= h; ++y0) {
-    for (int x0 = 0; x0 + k <= w; ++x0) {
-      bool full = true;
-      for (int y = y0; y < y0 + k && full; ++y) {
-        for (int x = x0; x < x0 + k && full; ++x) full = in[static_cast<size_t>(y * w + x)] != 0;
-      }
-      if (!full) continue;
-      for (int y = y0; y < y0 + k; ++y) {
-        for (int x = x0; x < x0 + k; ++x) out[static_cast<size_t>(y * w + x)] = 1;
-      }
-    }
-  }
-  return out;
-}
-
-int count(const Mask8& m) {
-  int n = 0;
-  for (const auto v : m) n += v;
-  return n;
-}
-
-// Grids wider than one 64-cell word (squares straddling word boundaries), k from 2 to 5, and
-// one k wider than a word.
-TEST(KeepWideChangesWords, WideGridsGiveTheOpening) {
-  std::mt19937 rng(99);
-  std::vector<std::uint8_t> scratch;
-  for (int trial = 0; trial < 40; ++trial) {
-    const bool wide_k = trial == 39;
-    const int w = wide_k ? 150 : std::uniform_int_distribution<int>(60, 230)(rng);
-    const int h = wide_k ? 70 : std::uniform_int_distribution<int>(5, 40)(rng);
-    const int k = wide_k ? 66 : 2 + trial % 4;
-    std::bernoulli_distribution on(0.5 + 0.45 * (trial % 3) / 2.0);
-    Mask8 in(static_cast<size_t>(w * h));
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const bool block = wide_k && x >= 20 && x < 140 && y >= 1 && y < 69;
-        in[static_cast<size_t>(y * w + x)] = block || on(rng) ? 1 : 0;
-      }
-    }
-    Mask8 m = in;
-    const int left = keepWideChanges(m, w, h, k, scratch);
-    const Mask8 expected = referenceOpening(in, w, h, k);
-    ASSERT_EQ(m, expected) << "trial " << trial << " " << w << "x" << h << " k " << k;
-    EXPECT_EQ(left, count(expected)) << trial;
   }
 }
 
