@@ -58,7 +58,8 @@ void describeCamera(V& v, geometry::CameraConfig& c) {
   v.pose("pose", c.T_robot_camera, "T_robot_camera: camera (x right, y down, z forward) to robot",
          true);
   v.field("min_range", c.min_range, greaterThan(0), "m, nearest valid depth");
-  v.field("max_range", c.max_range, greaterThan(0), "m, farthest valid depth");
+  v.field("max_range", c.max_range, between(0, 32.767),
+          "m, farthest valid depth (at most 32.767: depths are compared as 16-bit mm)");
   v.field("rate_hz", c.rate_hz, between(1, 1000), "Hz, nominal frame rate");
 }
 

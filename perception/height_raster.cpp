@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "perception/mixed_pixels.hpp"
 
@@ -56,6 +58,12 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
       gap_mm_(millimetres(mixed_pixel_gap)),
       min_mm_(millimetres(camera.config().min_range)),
       max_mm_(millimetres(camera.config().max_range)) {
+  // The cell file refuses this too; a setup built in code must not slip past.
+  if (camera.config().max_range > 32.767) {
+    throw std::invalid_argument("rasteriser: camera max_range " +
+                                std::to_string(camera.config().max_range) +
+                                " m exceeds 32.767 m (depths are compared as 16-bit mm)");
+  }
   const auto& rays = camera.robotRays();
   const Eigen::Vector3d& o = camera.origin();
   table_cell_.assign(rays.size(), -1);

@@ -7,8 +7,6 @@ namespace cellguard::perception {
 
 namespace {
 
-constexpr int kMaxWidth = 4096;
-
 // Order-keeping 16-bit keys for the minimum over non-zero depths: key(d) = d - 32769 for
 // 1 <= d <= 32767, and key(0) = 32767 (above every key of a depth), so the minimum key over a
 // window is the nearest depth's key, or key(0) when the window holds no depth. Differences of two
@@ -17,7 +15,7 @@ inline std::int16_t key(std::uint16_t d) {
   return static_cast<std::int16_t>(static_cast<std::uint16_t>(d - 1u) ^ 0x8000u);
 }
 
-// Signed, so that maxima are one SSE2 op (depths stay below 32768).
+// Signed, so that maxima are one SSE2 op; 32768 and more read negative, never the farthest.
 inline std::int16_t raw(std::uint16_t d) { return static_cast<std::int16_t>(d); }
 
 // Pixel u's flag from the nearest (as a key) and farthest depth of each window.
@@ -60,7 +58,7 @@ void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, s
   std::memset(flags, 0, static_cast<size_t>(width));
   first = std::max(first, 0);
   last = std::min(last, width - 1);
-  if (gap_mm == 0 || width > kMaxWidth || last < first) return;
+  if (gap_mm == 0 || last < first) return;
   const std::int16_t gap = static_cast<std::int16_t>(std::min<int>(gap_mm, 32767));
   // Rows v-2 .. v+2; a row outside the image is replaced by row v, which changes no minimum or
   // maximum (the window is clipped).

@@ -14,8 +14,9 @@ namespace cellguard::perception {
 /// over the table) is never flagged: nothing is nearer than it. Windows are clipped at the image
 /// border; 0 means "no depth" and is ignored.
 ///
-/// `depth` is the whole image (row-major, width × height, mm, values below 32768). Writes
-/// `width` flags for row `v` into `flags` (1 = mixed). gap_mm = 0 flags nothing.
+/// `depth` is the whole image (row-major, width × height, mm; 32768 or more counts as no depth,
+/// like 0, for the pixels around it). Writes `width` flags for row `v` into `flags` (1 = mixed).
+/// gap_mm = 0 flags nothing.
 void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, std::uint16_t gap_mm,
                      std::uint8_t* flags);
 

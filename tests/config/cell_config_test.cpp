@@ -144,6 +144,8 @@ TEST(CellConfig, CrossFieldRules) {
               HasSubstr("buttons[0].kind: must be one of: go, stop, confirm, enable"));
   EXPECT_THAT(errorOf(replaced("    pose:", "    min_range: 3\n    max_range: 2\n    pose:")),
               HasSubstr("cameras[0].max_range: must be greater than min_range"));
+  EXPECT_THAT(errorOf(replaced("    pose:", "    max_range: 40\n    pose:")),
+              HasSubstr("cameras[0].max_range"));
   EXPECT_THAT(errorOf(replaced("cameras:\n  - name: cam", "cameras: []\nx:\n  - name: cam")),
               HasSubstr("unknown key"));
 }

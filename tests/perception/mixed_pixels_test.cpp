@@ -267,6 +267,31 @@ TEST(MixedPixels, MatchesTheRuleOnRandomImages) {
   }
 }
 
+// A reading of 32768 mm or more (no camera's range) counts as no depth for the pixels around it:
+// the flags of every other pixel are those of the same image with 0 there.
+TEST(MixedPixels, HugeReadingsCountAsNoDepthForTheirNeighbours) {
+  std::mt19937 rng(123);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int w = std::uniform_int_distribution<int>(3, 50)(rng);
+    const int h = std::uniform_int_distribution<int>(1, 9)(rng);
+    std::uniform_int_distribution<int> level(500, 4500), pct(0, 99);
+    Image zero(static_cast<size_t>(w * h)), huge;
+    for (auto& x : zero) x = static_cast<std::uint16_t>(pct(rng) < 15 ? 0 : level(rng));
+    huge = zero;
+    std::vector<bool> replaced(zero.size(), false);
+    for (size_t i = 0; i < huge.size(); ++i) {
+      if (huge[i] != 0 || pct(rng) < 30) continue;
+      huge[i] = static_cast<std::uint16_t>(pct(rng) < 50 ? 32768 : 65535);
+      replaced[i] = true;
+    }
+    const Flags a = flagAll(zero, w, h, 20), b = flagAll(huge, w, h, 20);
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (replaced[i]) continue;
+      ASSERT_EQ(a[i], b[i]) << "trial " << trial << " pixel " << i;
+    }
+  }
+}
+
 // Judging only [first, last] of a row gives the full row's flags there (windows still reach
 // outside the range) and 0 elsewhere.
 TEST(MixedPixels, ARangeOfARowMatchesTheFullRow) {
