@@ -17,6 +17,7 @@ add_library(cellguard_perception
   monitor.cpp
   monitor_confirm.cpp
   monitor_decide.cpp
+  row_locate.cpp
   safety_state.cpp
   self_filter.cpp
 )

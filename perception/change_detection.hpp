@@ -71,6 +71,17 @@ class GridClusterer {
   void windowPass(int c, const std::vector<std::uint8_t>& changed,
                   const std::vector<Eigen::Vector3f>& points);
   void unite(int a, int b);
+  /// True when ids[first..last] holds another component's cell (an id neither 0 nor own).
+  static bool otherComponent(const std::uint16_t* id, int first, int last, std::uint16_t own);
+  /// Pass 2: the window pass for the cells that lie near another component.
+  void joinNearComponents(const std::vector<std::uint8_t>& changed,
+                          const std::vector<Eigen::Vector3f>& points);
+
+  struct Box {
+    int x0, y0, x1, y1;  // cells, inclusive
+  };
+  static constexpr size_t kMaxBoxTests = 16;
+  static constexpr std::uint16_t kManyComponents = 0xFFFF;  // the id of components past 65534
 
   int width_;
   int height_;
@@ -82,6 +93,10 @@ class GridClusterer {
   std::vector<int> root_size_;
   std::vector<int> root_label_;
   std::vector<int> cursor_;
+  std::vector<int> component_;  // per root cell, its index in boxes_ during pass 2; else -1
+  std::vector<Box> boxes_;
+  std::vector<std::uint16_t> component_id_;  // per changed cell in pass 2: component + 1, else 0
+                                             // (4 more entries of 0, read by otherComponent)
 };
 
 }  // namespace cellguard::perception

@@ -17,7 +17,9 @@ GridClusterer::GridClusterer(int width, int height, double cell_size,
       min_size_(config.min_cluster_size),
       parent_(static_cast<size_t>(width) * static_cast<size_t>(height), -1),
       root_size_(parent_.size(), 0),
-      root_label_(parent_.size(), -1) {}
+      root_label_(parent_.size(), -1),
+      component_(parent_.size(), -1),
+      component_id_(parent_.size() + 4, 0) {}
 
 int GridClusterer::find(int a) {
   while (parent_[static_cast<size_t>(a)] != a) {
@@ -40,29 +42,96 @@ void GridClusterer::unite(int a, int b) {
   }
 }
 
+namespace {
+
+// The high bit of each 16-bit lane of x is set when the lane is not 0.
+inline std::uint64_t nonZeroLanes(std::uint64_t x) {
+  constexpr std::uint64_t kLow = 0x7FFF7FFF7FFF7FFFull;
+  return (((x & kLow) + kLow) | x) & ~kLow;
+}
+
+}  // namespace
+
+bool GridClusterer::otherComponent(const std::uint16_t* id, int first, int last,
+                                   std::uint16_t own) {
+  // Four ids at a time (the array is padded for the last word's overhang).
+  const std::uint64_t mine = own * 0x0001000100010001ull;
+  std::uint64_t found = 0;
+  for (int nx = first; nx <= last; nx += 4) {
+    std::uint64_t word;
+    std::memcpy(&word, id + nx, sizeof word);
+    std::uint64_t lanes = nonZeroLanes(word) & nonZeroLanes(word ^ mine);
+    const int valid = last - nx + 1;
+    if (valid < 4) lanes &= (1ull << (16 * valid)) - 1;
+    found |= lanes;
+  }
+  return found != 0;
+}
+
 void GridClusterer::windowPass(int c, const std::vector<std::uint8_t>& changed,
                                const std::vector<Eigen::Vector3f>& points) {
   const int r = window_;
   const int ix = c % width_, iy = c / width_;
   const int root = root_label_[static_cast<size_t>(c)];
+  const std::uint16_t own = component_id_[static_cast<size_t>(c)];
   const Eigen::Vector3f& p = points[static_cast<size_t>(c)];
   for (int dy = 0; dy <= r && iy + dy < height_; ++dy) {
     const int x0 = std::max(0, ix - r), x1 = std::min(width_ - 1, ix + r);
     const size_t row = static_cast<size_t>((iy + dy) * width_);
     const int first = dy == 0 ? ix + 2 : x0;
-    // Inside a blob every cell of the row already shares the root: a branch-free scan skips it.
-    bool any = false;
-    for (int nx = first; nx <= x1; ++nx) {
-      any |= changed[row + static_cast<size_t>(nx)] != 0 &&
-             root_label_[row + static_cast<size_t>(nx)] != root;
+    // Inside a blob every cell of the row belongs to the same component: a branch-free scan of
+    // the 16-bit ids skips it (a component past the id range is never skipped).
+    if (own != kManyComponents && !otherComponent(component_id_.data() + row, first, x1, own)) {
+      continue;
     }
-    if (!any) continue;
     for (int nx = first; nx <= x1; ++nx) {
       if (dy <= 1 && nx >= ix - 1 && nx <= ix + 1) continue;  // done in the first pass
       const size_t nc = row + static_cast<size_t>(nx);
       if (!changed[nc] || root_label_[nc] == root) continue;
       if ((points[nc] - p).squaredNorm() <= tol2_) unite(c, static_cast<int>(nc));
     }
+  }
+}
+
+void GridClusterer::joinNearComponents(const std::vector<std::uint8_t>& changed,
+                                       const std::vector<Eigen::Vector3f>& points) {
+  // The 8-neighbourhood pass's components, with their cell boxes.
+  boxes_.clear();
+  for (const int c : changed_cells_) {
+    const size_t root = static_cast<size_t>(root_label_[static_cast<size_t>(c)]);
+    const int x = c % width_, y = c / width_;
+    if (component_[root] < 0) {
+      component_[root] = static_cast<int>(boxes_.size());
+      boxes_.push_back({x, y, x, y});
+    } else {
+      Box& b = boxes_[static_cast<size_t>(component_[root])];
+      b.x0 = std::min(b.x0, x), b.x1 = std::max(b.x1, x), b.y1 = std::max(b.y1, y);
+    }
+    component_id_[static_cast<size_t>(c)] =
+        static_cast<std::uint16_t>(std::min<int>(component_[root] + 1, kManyComponents));
+  }
+  // windowPass(c) looks at cells in rows y..y+r within r columns, and only pairs from two
+  // components can still join. So a cell needs it only when another component's box, grown by r
+  // columns and r rows upwards, holds it: one component (the usual arm or hand) needs none. With
+  // many components the box tests would cost more than they save.
+  const int r = window_;
+  const bool all = boxes_.size() > kMaxBoxTests;
+  if (boxes_.size() > 1) {
+    for (const int c : changed_cells_) {
+      const int own = component_[static_cast<size_t>(root_label_[static_cast<size_t>(c)])];
+      const int x = c % width_, y = c / width_;
+      bool near = all;
+      for (size_t k = 0; k < boxes_.size() && !near; ++k) {
+        const Box& b = boxes_[k];
+        near = static_cast<int>(k) != own && x >= b.x0 - r && x <= b.x1 + r && y >= b.y0 - r &&
+               y <= b.y1;
+      }
+      if (near) windowPass(c, changed, points);
+    }
+  }
+  for (const int c : changed_cells_) {
+    component_[static_cast<size_t>(root_label_[static_cast<size_t>(c)])] = -1;
+    component_id_[static_cast<size_t>(c)] = 0;
   }
 }
 
@@ -107,7 +176,7 @@ void GridClusterer::cluster(const std::vector<std::uint8_t>& changed,
   }
   if (r > 1) {
     for (const int c : changed_cells_) root_label_[static_cast<size_t>(c)] = find(c);
-    for (const int c : changed_cells_) windowPass(c, changed, points);
+    joinNearComponents(changed, points);
     for (const int c : changed_cells_) root_label_[static_cast<size_t>(c)] = -1;
   }
   for (const int c : changed_cells_) ++root_size_[static_cast<size_t>(find(c))];

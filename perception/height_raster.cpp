@@ -8,6 +8,7 @@
 #include <string>
 
 #include "perception/mixed_pixels.hpp"
+#include "perception/row_locate.hpp"
 
 namespace cellguard::perception {
 
@@ -64,6 +65,11 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
                                 std::to_string(camera.config().max_range) +
                                 " m exceeds 32.767 m (depths are compared as 16-bit mm)");
   }
+  // locateRow computes cell indices in floats.
+  if (grid.size() >= (1 << 24)) {
+    throw std::invalid_argument("rasteriser: the grid has " + std::to_string(grid.size()) +
+                                " cells; at most 2^24 - 1 are supported");
+  }
   const auto& rays = camera.robotRays();
   const Eigen::Vector3d& o = camera.origin();
   table_cell_.assign(rays.size(), -1);
@@ -87,6 +93,14 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
   }
   inbox_.assign(static_cast<size_t>(camera.width()) + 8, 0);
   mixed_.assign(static_cast<size_t>(camera.width()), 0);
+  for (const Eigen::Vector3f& r : rays) {
+    ray_x_.push_back(r.x());
+    ray_y_.push_back(r.y());
+    ray_z_.push_back(r.z());
+  }
+  row_cell_.assign(static_cast<size_t>(camera.width()), -1);
+  row_z_.assign(static_cast<size_t>(camera.width()), 0.0f);
+  row_near_body_.assign(static_cast<size_t>(camera.width()), 0);
   setBackground({});
 }
 
@@ -162,6 +176,22 @@ struct Rasteriser::Pass {
     width = r.grid_.width();
     z_min = r.z_min_;
     z_max = r.z_max_;
+    lo = f.boundsLo();
+    hi = f.boundsHi();
+    const Eigen::Vector3f o = r.camera_.origin().cast<float>();
+    locate = {o.x(),
+              o.y(),
+              o.z(),
+              ox,
+              oy,
+              inv,
+              w,
+              h,
+              width,
+              z_min,
+              z_max,
+              {lo.x(), lo.y(), lo.z()},
+              {hi.x(), hi.y(), hi.z()}};
   }
 
   // Keeps point p of pixel i unless it lies outside the kept box or is the robot; returns its
@@ -173,17 +203,24 @@ struct Rasteriser::Pass {
       return -1;
     }
     const int cell = static_cast<int>(gy) * width + static_cast<int>(gx);
-    if (filter.isRobot(cell, p)) {
-      ++robot;
-      robot_pixel[i] = 1;
-      robot_list.push_back(i);
-      hidden[cell] = 1;
-      const int shadow = table_cell[i];
-      if (shadow >= 0) hidden[shadow] = 1;
+    // The body's box is tested here, on copies in registers: most points lie outside it.
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all() &&
+        filter.isRobotWithinBounds(cell, p)) {
+      robotPoint(i, cell);
       return -1;
     }
     keep(cell, p.z(), i);
     return cell;
+  }
+
+  // Out of line: the robot covers a small part of the image, and the hot loop stays small.
+  __attribute__((noinline)) void robotPoint(int i, int cell) {
+    ++robot;
+    robot_pixel[i] = 1;
+    robot_list.push_back(i);
+    hidden[cell] = 1;
+    const int shadow = table_cell[i];
+    if (shadow >= 0) hidden[shadow] = 1;
   }
 
   void keep(int cell, float z, int i) {
@@ -203,8 +240,10 @@ struct Rasteriser::Pass {
   std::uint8_t* robot_pixel;
   std::vector<int>& robot_list;
   float ox, oy, inv, w, h, z_min, z_max;
+  Eigen::Vector3f lo, hi;
   int width;
   int robot = 0;
+  RowLocateParams locate;
 };
 
 void Rasteriser::begin(HeightRaster& out) const {
@@ -290,12 +329,34 @@ void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) con
   if (gap_mm_ > 0) {
     flagMixedPixels(depth, image_width_, camera_.height(), v, gap_mm_, first, last, mixed_.data());
   }
-  const Eigen::Vector3f* rays = camera_.robotRays().data() + row;
-  const Eigen::Vector3f o = camera_.origin().cast<float>();
+  const float* rx = ray_x_.data() + row;
+  const float* ry = ray_y_.data() + row;
+  const float* rz = ray_z_.data() + row;
+  locateRow(pass.locate, d, rx, ry, rz, in, mixed_.data(), first, last, row_cell_.data(),
+            row_z_.data(), row_near_body_.data());
+  // A local copy: stores into the cell arrays could alias the members of a Pass in memory, so
+  // the compiler would reload every constant once per pixel.
+  Pass local = pass;
+  const int* cells = row_cell_.data();
+  const float* z = row_z_.data();
+  const std::int32_t* near_body = row_near_body_.data();
   for (int u = first; u <= last; ++u) {
-    if (!in[u] || mixed_[static_cast<size_t>(u)]) continue;
-    pass.add(row + u, o + (static_cast<float>(d[u]) * 0.001f) * rays[u]);
+    const int cell = cells[u];
+    if (cell < 0) continue;
+    if (near_body[u] && local.filter.isRobotWithinBounds(cell, pointOf(row + u, d[u]))) {
+      local.robotPoint(row + u, cell);
+      continue;
+    }
+    local.keep(cell, z[u], row + u);
   }
+  pass.robot = local.robot;
+}
+
+Eigen::Vector3f Rasteriser::pointOf(int pixel, std::uint16_t depth_mm) const {
+  const float s = static_cast<float>(depth_mm) * 0.001f;
+  const Eigen::Vector3f o = camera_.origin().cast<float>();
+  const size_t i = static_cast<size_t>(pixel);
+  return {o.x() + s * ray_x_[i], o.y() + s * ray_y_[i], o.z() + s * ray_z_[i]};
 }
 
 void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,

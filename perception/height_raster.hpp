@@ -89,6 +89,7 @@ class Rasteriser {
   int surfacePixel(int cell, float height) const;
   Reach reachOf(const Eigen::Vector3f& ray) const;
   void rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) const;
+  Eigen::Vector3f pointOf(int pixel, std::uint16_t depth_mm) const;
 
   geometry::WorkspaceGrid grid_;
   geometry::PinholeCamera camera_;
@@ -108,6 +109,12 @@ class Rasteriser {
   mutable std::vector<std::uint8_t> robot_pixel_;  // per pixel, this frame: the robot is seen
   mutable std::vector<int> robot_list_;            // the pixels set in robot_pixel_
   mutable std::vector<std::uint8_t> mixed_;        // one image row of mixed-pixel flags
+  // The camera's robot-frame rays, one array per axis (vector loads), and for one image row the
+  // kept pixels' cells (-1 = dropped), heights [m] and whether they lie in the body's box.
+  std::vector<float> ray_x_, ray_y_, ray_z_;
+  mutable std::vector<int> row_cell_;
+  mutable std::vector<float> row_z_;
+  mutable std::vector<std::int32_t> row_near_body_;
   int image_width_ = 0;
   // Per image row, the pixels [first, last] whose ray can cross the grid at a kept height; the
   // rest of the image (about half of it in the reference cell) is never looked at.

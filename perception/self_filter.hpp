@@ -31,9 +31,19 @@ class SelfFilter {
     // The padded body's bounding box first: most points lie outside it, and this test needs no
     // memory (the per-cell lists are a 4-byte load per point).
     if ((p.array() < lo_.array()).any() || (p.array() > hi_.array()).any()) return false;
+    return isRobotWithinBounds(cell, p);
+  }
+
+  /// isRobot() for a point already known to lie within [boundsLo(), boundsHi()].
+  bool isRobotWithinBounds(int cell, const Eigen::Vector3f& p) const {
     const Column& column = candidates_[static_cast<size_t>(cell)];
     return column.parts != 0 && p.z() >= column.z_low && testParts(column.parts, p);
   }
+
+  /// A box [m, robot frame] that holds the whole padded body (empty, lo > hi, for no body): no
+  /// point outside it is the robot.
+  const Eigen::Vector3f& boundsLo() const { return lo_; }
+  const Eigen::Vector3f& boundsHi() const { return hi_; }
 
   double padding() const { return padding_; }
 

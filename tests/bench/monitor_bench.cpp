@@ -43,6 +43,8 @@ void recordSteps(const perception::StepTimes& t, SetRecord& r) {
 
 void setCounters(benchmark::State& state, const SetRecord& r) {
   for (const auto& [name, v] : r.steps_us) {
+    // p10: the percentile that contention on a shared machine disturbs least, for A/B runs.
+    state.counters[name + "_p10"] = percentile(v, 0.1);
     state.counters[name + "_p50"] = percentile(v, 0.5);
     state.counters[name + "_p99"] = percentile(v, 0.99);
   }

@@ -40,14 +40,15 @@ TEST(MarkChanges, NeverObservedCellsOnlyChangeUpwards) {
 }
 
 // A scene on a 60x60 grid of 1 cm: a raised "hand" blob next to the table-level changes, a gap
-// of two cells, isolated specks. Returns the point per cell and the changed mask.
+// of two cells, isolated specks (a share `specks` of the cells). Returns the point per cell and
+// the changed mask.
 struct GridScene {
   int w = 60, h = 60;
   std::vector<std::uint8_t> changed;
   std::vector<Eigen::Vector3f> points;
 };
 
-GridScene randomScene(unsigned seed) {
+GridScene randomScene(unsigned seed, float specks = 0.03f) {
   GridScene s;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> jitter(0.0f, 0.01f), u(0.0f, 1.0f);
@@ -61,7 +62,7 @@ GridScene randomScene(unsigned seed) {
       if (x >= 5 && x < 20 && y >= 5 && y < 20) on = true, z = 0.30f + 0.01f * u(rng);  // hand
       if (x >= 20 && x < 30 && y >= 5 && y < 20) on = true, z = 0.05f;  // box beside it
       if (x >= 32 && x < 40 && y >= 5 && y < 20) on = true, z = 0.05f;  // 2-cell gap
-      if (u(rng) < 0.03f) on = true, z = u(rng) * 0.5f;                 // specks
+      if (u(rng) < specks) on = true, z = u(rng) * 0.5f;                // specks
       s.changed[c] = on ? 1 : 0;
       s.points[c] = {x * 0.01f + jitter(rng), y * 0.01f + jitter(rng), z};
     }
@@ -111,16 +112,21 @@ std::set<std::set<int>> pcls(const GridScene& s, const ChangeDetectionConfig& cf
 }
 
 TEST(GridClusterer, SamePartitionAsPclEuclideanClusterExtraction) {
-  for (const double tol : {0.008, 0.015, 0.04}) {
-    for (unsigned seed = 1; seed <= 5; ++seed) {
-      ChangeDetectionConfig cfg;
-      cfg.cluster_tolerance = tol;
-      cfg.min_cluster_size = 15;
-      const GridScene s = randomScene(seed);
-      const auto a = ours(s, cfg);
-      EXPECT_EQ(a, pcls(s, cfg)) << "tolerance " << tol << " seed " << seed;
-      if (tol >= 0.015) {
-        EXPECT_GE(a.size(), 2u);
+  // Many specks: more components than the clusterer tests boxes for, so every cell gets the
+  // window pass. Few or none: only the cells near another component's box get it.
+  for (const float specks : {0.03f, 0.002f, 0.0f}) {
+    for (const double tol : {0.008, 0.015, 0.04}) {
+      for (unsigned seed = 1; seed <= 5; ++seed) {
+        ChangeDetectionConfig cfg;
+        cfg.cluster_tolerance = tol;
+        cfg.min_cluster_size = 15;
+        const GridScene s = randomScene(seed, specks);
+        const auto a = ours(s, cfg);
+        EXPECT_EQ(a, pcls(s, cfg))
+            << "tolerance " << tol << " seed " << seed << " specks " << specks;
+        if (tol >= 0.015) {
+          EXPECT_GE(a.size(), 2u);
+        }
       }
     }
   }

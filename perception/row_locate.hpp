@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstdint>
+
+namespace cellguard::perception {
+
+/// The constants of locateRow(): the camera origin, the grid and the kept box, all in the robot
+/// frame [m], and the padded robot body's bounding box.
+struct RowLocateParams {
+  float cx = 0, cy = 0, cz = 0;        ///< camera origin [m]
+  float ox = 0, oy = 0, inv_cell = 1;  ///< grid origin [m] and 1 / cell size [1/m]
+  float w = 0, h = 0;                  ///< grid size [cells], as floats
+  int width = 0;                       ///< grid width [cells]
+  float z_min = 0, z_max = 0;          ///< kept heights [m]
+  float lo[3] = {1, 1, 1};             ///< the body's box [m]; lo > hi for no body
+  float hi[3] = {0, 0, 0};
+};
+
+/// Part of steps 1-3: for the pixels u in [first, last] of one image row, the point
+/// p = c + (depth[u] / 1000) · ray[u] and where it falls. cells[u] is p's grid cell, or -1 when
+/// keep[u] is 0, mixed[u] is 1 or p lies outside the grid's columns between z_min and z_max;
+/// heights[u] = p.z; near_body[u] = -1 when p lies in the body's box, else 0. The float
+/// operations are those of Deprojector and Rasteriser::Pass, in the same order, so the results
+/// are theirs bit for bit; four pixels at a time where the CPU has SSE2. The grid must have
+/// fewer than 2^24 cells (Rasteriser checks this).
+void locateRow(const RowLocateParams& k, const std::uint16_t* depth, const float* ray_x,
+               const float* ray_y, const float* ray_z, const std::uint8_t* keep,
+               const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
+               std::int32_t* near_body);
+
+}  // namespace cellguard::perception
