@@ -257,21 +257,30 @@ void Rasteriser::begin(HeightRaster& out) const {
 
 void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) const {
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  constexpr float kNone = -std::numeric_limits<float>::infinity();
   const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
-  for (size_t c = 0; c < out.height.size(); ++c) {
-    if (out.height[c] == -std::numeric_limits<float>::infinity()) {
-      out.height[c] = kNaN;
-      out.source[c] = -1;
-      const int pixel = surface_pixel_[c];
-      if (pixel < 0) continue;
-      if (robot_pixel_[static_cast<size_t>(pixel)]) {
-        out.hidden[c] = 1;
-      } else if (depth) {
-        const std::uint16_t d = depth[pixel];
-        out.occluded[c] = d != 0 && d >= min_mm_ && d <= max_mm_;
-      }
-    } else {
-      out.hidden[c] = 0;
+  // Plain pointers: stores through them could alias the vectors' own members.
+  float* height = out.height.data();
+  int* source = out.source.data();
+  std::uint8_t* hidden = out.hidden.data();
+  std::uint8_t* occluded = out.occluded.data();
+  const int* surface = surface_pixel_.data();
+  const std::uint8_t* robot_pixel = robot_pixel_.data();
+  const std::uint16_t min_mm = min_mm_, max_mm = max_mm_;
+  for (size_t c = 0, n = out.height.size(); c < n; ++c) {
+    if (height[c] != kNone) {
+      hidden[c] = 0;
+      continue;
+    }
+    height[c] = kNaN;
+    source[c] = -1;
+    const int pixel = surface[c];
+    if (pixel < 0) continue;
+    if (robot_pixel[pixel]) {
+      hidden[c] = 1;
+    } else if (depth) {
+      const std::uint16_t d = depth[pixel];
+      occluded[c] = d != 0 && d >= min_mm && d <= max_mm;
     }
   }
   out.robot_points = robot;
@@ -283,12 +292,18 @@ void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint
                             HeightRaster& out) const {
   out.point.resize(out.height.size());
   const std::uint16_t* depth = frame.depth_mm.data();
-  const Eigen::Vector3f* rays = camera_.robotRays().data();
-  const Eigen::Vector3f o = camera_.origin().cast<float>();
-  for (size_t c = 0; c < cells.size() && c < out.source.size(); ++c) {
+  const std::uint8_t* wanted = cells.data();
+  const size_t n = std::min(cells.size(), out.source.size());
+  for (size_t c = 0; c < n; ++c) {
+    // Eight cells at a time past the unwanted ones (most of the grid).
+    std::uint64_t word = 0;
+    if (c % 8 == 0 && c + 8 <= n && (std::memcpy(&word, wanted + c, 8), word == 0)) {
+      c += 7;
+      continue;
+    }
     const int i = out.source[c];
-    if (!cells[c] || i < 0) continue;
-    out.point[c] = o + (static_cast<float>(depth[i]) * 0.001f) * rays[i];
+    if (!wanted[c] || i < 0) continue;
+    out.point[c] = pointOf(i, depth[i]);
   }
 }
 
