@@ -93,6 +93,9 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
   }
   inbox_.assign(static_cast<size_t>(camera.width()) + 8, 0);
   mixed_.assign(static_cast<size_t>(camera.width()), 0);
+  ray_x_.reserve(rays.size());
+  ray_y_.reserve(rays.size());
+  ray_z_.reserve(rays.size());
   for (const Eigen::Vector3f& r : rays) {
     ray_x_.push_back(r.x());
     ray_y_.push_back(r.y());

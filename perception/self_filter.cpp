@@ -20,15 +20,27 @@ bool SelfFilter::testParts(std::uint32_t bits, const Eigen::Vector3f& p) const {
     }
   }
   bits &= ~kObjectBit;
+  // Points come in image order, and neighbours mostly lie on the same link: the link that held
+  // the last robot point is tried first. The answer is the same in any order.
+  const std::uint32_t last = 1u << last_hit_;
+  if ((bits & last) && inSegment(last_hit_, p)) return true;
+  bits &= ~last;
   while (bits != 0) {
     const int k = __builtin_ctz(bits);
     bits &= bits - 1;
-    const Segment& s = segments_[static_cast<size_t>(k)];
-    const Eigen::Vector3f ap = p - s.a;
-    const float t = std::clamp(ap.dot(s.d) * s.inv_len2, 0.0f, 1.0f);
-    if ((ap - t * s.d).squaredNorm() <= s.r2) return true;
+    if (inSegment(k, p)) {
+      last_hit_ = k;
+      return true;
+    }
   }
   return false;
+}
+
+bool SelfFilter::inSegment(int k, const Eigen::Vector3f& p) const {
+  const Segment& s = segments_[static_cast<size_t>(k)];
+  const Eigen::Vector3f ap = p - s.a;
+  const float t = std::clamp(ap.dot(s.d) * s.inv_len2, 0.0f, 1.0f);
+  return (ap - t * s.d).squaredNorm() <= s.r2;
 }
 
 void SelfFilter::markColumns(double x0, double y0, double x1, double y1, double z0,
@@ -62,6 +74,7 @@ void SelfFilter::setBody(const geometry::RobotBody& body, const geometry::Mask& 
   }
   marked_ = {};
   segments_.clear();
+  last_hit_ = 0;
   const double pad = padding_;
   Eigen::AlignedBox3d bounds;  // empty
   for (const geometry::Capsule& c : body.links) {

@@ -16,6 +16,7 @@ namespace cellguard::perception {
 /// A point is the robot when it lies inside the body grown by `padding` (see selfFilterPadding()).
 /// Only points in cells of the robot zone whose column some body part can reach are tested, each
 /// against just those parts: the body lies inside Z_r, so nothing else can be the robot.
+/// One filter must not be used from two threads at once (it keeps a hint between calls).
 class SelfFilter {
  public:
   /// `padding` [m] >= 0; it must not exceed the zone margin ω, or padded body parts would stick
@@ -62,6 +63,7 @@ class SelfFilter {
   static constexpr std::uint32_t kObjectBit = 1u << 31;
 
   bool testParts(std::uint32_t bits, const Eigen::Vector3f& p) const;
+  bool inSegment(int k, const Eigen::Vector3f& p) const;
   void setBounds(const Eigen::AlignedBox3d& bounds);
   void markColumns(double x0, double y0, double x1, double y1, double z0, std::uint32_t bit,
                    const geometry::Mask& robot_zone);
@@ -80,6 +82,9 @@ class SelfFilter {
   geometry::CellBox marked_;                              // holds every cell with candidates
   Eigen::Vector3f lo_ = Eigen::Vector3f::Constant(1.0f);  // the padded body's bounding box [m];
   Eigen::Vector3f hi_ = Eigen::Vector3f::Zero();          // empty (lo > hi) for no body
+  // The segment that held the last robot point, tried first (a hint only: every answer is
+  // exact). It makes isRobot() unsafe to call from two threads at once on one filter.
+  mutable int last_hit_ = 0;
 };
 
 }  // namespace cellguard::perception
