@@ -50,27 +50,30 @@ CellCounts Monitor::Impl::scanCells() {
   int robot_known = 0, robot_changed = 0;
   const geometry::CellBox& box = zones.bounds;
   for (int y = box.y0; y < box.y1; ++y) {
-    for (int c = y * grid.width() + box.x0, end = y * grid.width() + box.x1; c < end; ++c) {
+    const int begin = y * grid.width() + box.x0, end = y * grid.width() + box.x1;
+    // The counts, without branches (they vectorise).
+    for (int c = begin; c < end; ++c) {
       const size_t i = static_cast<size_t>(c);
-      const bool known = height[i] == height[i];
-      if (danger[i]) {
-        ++n.danger;
-        n.watchable += observed[i];
-        if (!known) {
-          unseen_danger[i] = 1;
-          unseen_cells.push_back(c);
-          stack.push_back(c);
-          // Blind means no depth where the camera should see this cell's surface. A cell hidden
-          // by the robot or by something else in front (its pixel reads a depth), or never seen
-          // while learning (the floor in the table's shadow), says nothing about the sensor; an
-          // intrusion there is caught where it is seen, or by the unseen-Z_d rule.
-          n.blind += (hidden[i] || occluded[i] || !observed[i]) ? 0 : 1;
-        }
-      }
-      if (robot[i]) {
-        robot_known += known ? 1 : 0;
-        robot_changed += wide[i];
-      }
+      const int known = height[i] == height[i] ? 1 : 0;
+      const int in_danger = danger[i], in_robot = robot[i], seen_before = observed[i];
+      n.danger += in_danger;
+      n.watchable += in_danger & seen_before;
+      // Blind means no depth where the camera should see this cell's surface. A cell hidden by
+      // the robot or by something else in front (its pixel reads a depth), or never seen while
+      // learning (the floor in the table's shadow), says nothing about the sensor; an
+      // intrusion there is caught where it is seen, or by the unseen-Z_d rule.
+      const int excused = hidden[i] | occluded[i] | (seen_before ^ 1);
+      n.blind += in_danger & (known ^ 1) & (excused ^ 1);
+      robot_known += in_robot & known;
+      robot_changed += in_robot & wide[i];
+    }
+    // The seeds of the unseen-danger flood: unseen cells of Z_d.
+    for (int c = begin; c < end; ++c) {
+      const size_t i = static_cast<size_t>(c);
+      if (!danger[i] || height[i] == height[i]) continue;
+      unseen_danger[i] = 1;
+      unseen_cells.push_back(c);
+      stack.push_back(c);
     }
   }
   n.static_known = knownCells(current.height) - robot_known;
