@@ -77,8 +77,12 @@ class GridClusterer {
   void joinNearComponents(const std::vector<std::uint8_t>& changed,
                           const std::vector<Eigen::Vector3f>& points);
 
+  void clearComponents();  ///< resets component_ and component_id_ for the changed cells
+
   struct Box {
-    int x0, y0, x1, y1;  // cells, inclusive
+    int x0, y0, x1, y1;          // cells, inclusive
+    float z0, z1;                // the points' heights [m]
+    std::uint32_t joinable = 0;  // bit k: component k's heights come within the tolerance
   };
   static constexpr size_t kMaxBoxTests = 16;
   static constexpr std::uint16_t kManyComponents = 0xFFFF;  // the id of components past 65534

@@ -100,35 +100,55 @@ void GridClusterer::joinNearComponents(const std::vector<std::uint8_t>& changed,
   for (const int c : changed_cells_) {
     const size_t root = static_cast<size_t>(root_label_[static_cast<size_t>(c)]);
     const int x = c % width_, y = c / width_;
+    const float z = points[static_cast<size_t>(c)].z();
     if (component_[root] < 0) {
       component_[root] = static_cast<int>(boxes_.size());
-      boxes_.push_back({x, y, x, y});
+      boxes_.push_back({x, y, x, y, z, z});
     } else {
       Box& b = boxes_[static_cast<size_t>(component_[root])];
       b.x0 = std::min(b.x0, x), b.x1 = std::max(b.x1, x), b.y1 = std::max(b.y1, y);
+      b.z0 = std::min(b.z0, z), b.z1 = std::max(b.z1, z);
     }
     component_id_[static_cast<size_t>(c)] =
         static_cast<std::uint16_t>(std::min<int>(component_[root] + 1, kManyComponents));
   }
   // windowPass(c) looks at cells in rows y..y+r within r columns, and only pairs from two
   // components can still join. So a cell needs it only when another component's box, grown by r
-  // columns and r rows upwards, holds it: one component (the usual arm or hand) needs none. With
-  // many components the box tests would cost more than they save.
+  // columns and r rows upwards, holds it, and the two components' heights come within the
+  // tolerance (an arm over the table never joins the table-level changes beside it). One
+  // component (the usual arm or hand) needs none. With many components the box tests would cost
+  // more than they save.
   const int r = window_;
-  const bool all = boxes_.size() > kMaxBoxTests;
-  if (boxes_.size() > 1) {
-    for (const int c : changed_cells_) {
-      const int own = component_[static_cast<size_t>(root_label_[static_cast<size_t>(c)])];
-      const int x = c % width_, y = c / width_;
-      bool near = all;
-      for (size_t k = 0; k < boxes_.size() && !near; ++k) {
-        const Box& b = boxes_[k];
-        near = static_cast<int>(k) != own && x >= b.x0 - r && x <= b.x1 + r && y >= b.y0 - r &&
-               y <= b.y1;
+  const size_t k_count = boxes_.size();
+  const bool all = k_count > kMaxBoxTests;
+  if (k_count < 2) {
+    clearComponents();
+    return;
+  }
+  if (!all) {
+    for (size_t a = 0; a < k_count; ++a) {
+      boxes_[a].joinable = 0;
+      for (size_t b = 0; b < k_count; ++b) {
+        const float gap = std::max(boxes_[b].z0 - boxes_[a].z1, boxes_[a].z0 - boxes_[b].z1);
+        if (b != a && (gap <= 0.0f || gap * gap <= tol2_)) boxes_[a].joinable |= 1u << b;
       }
-      if (near) windowPass(c, changed, points);
     }
   }
+  for (const int c : changed_cells_) {
+    const int own = component_[static_cast<size_t>(root_label_[static_cast<size_t>(c)])];
+    const int x = c % width_, y = c / width_;
+    bool near = all;
+    for (std::uint32_t bits = all ? 0 : boxes_[static_cast<size_t>(own)].joinable;
+         bits != 0 && !near; bits &= bits - 1) {
+      const Box& b = boxes_[static_cast<size_t>(__builtin_ctz(bits))];
+      near = x >= b.x0 - r && x <= b.x1 + r && y >= b.y0 - r && y <= b.y1;
+    }
+    if (near) windowPass(c, changed, points);
+  }
+  clearComponents();
+}
+
+void GridClusterer::clearComponents() {
   for (const int c : changed_cells_) {
     component_[static_cast<size_t>(root_label_[static_cast<size_t>(c)])] = -1;
     component_id_[static_cast<size_t>(c)] = 0;
