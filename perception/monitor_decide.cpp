@@ -67,13 +67,14 @@ CellCounts Monitor::Impl::scanCells() {
       robot_known += in_robot & known;
       robot_changed += in_robot & wide[i];
     }
-    // The seeds of the unseen-danger flood: unseen cells of Z_d.
+    // The seeds of the unseen-danger flood: unseen cells of Z_d. Only those next to a cell
+    // outside Z_d can spread it: every unseen cell of Z_d is a seed already.
     for (int c = begin; c < end; ++c) {
       const size_t i = static_cast<size_t>(c);
       if (!danger[i] || height[i] == height[i]) continue;
       unseen_danger[i] = 1;
       unseen_cells.push_back(c);
-      stack.push_back(c);
+      if (!insideDanger(c)) stack.push_back(c);
     }
   }
   n.static_known = knownCells(current.height) - robot_known;
@@ -103,6 +104,16 @@ void Monitor::Impl::markUnseenDanger() {
       }
     }
   }
+}
+
+bool Monitor::Impl::insideDanger(int cell) const {
+  const int w = grid.width(), h = grid.height(), x = cell % w, y = cell / w;
+  for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+    for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+      if (!zones.danger.at(ny * w + nx)) return false;
+    }
+  }
+  return true;
 }
 
 bool Monitor::Impl::nearUnseenDanger(int cell) const {

@@ -58,6 +58,7 @@ struct Monitor::Impl {
   void resetStillness();
   void markUnseenDanger();
   bool nearUnseenDanger(int cell) const;  ///< it or one of its 8 neighbours is unseen danger
+  bool insideDanger(int cell) const;      ///< it and its 8 neighbours (in the grid) are in Z_d
   void summariseClusters(FrameResult& r);
   void updateStillness(double t, FrameResult& r);
   bool interior(int cell, int label) const;  ///< its four neighbours are in cluster `label`
