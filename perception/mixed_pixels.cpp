@@ -52,6 +52,11 @@ void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, s
   flagMixedPixels(depth, width, height, v, gap_mm, 0, width - 1, flags);
 }
 
+// Built twice, for AVX2 (sixteen 16-bit lanes) and for the baseline x86-64 (SSE2, eight), and
+// chosen when the program loads; integer operations only, so both give the same flags.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, std::uint16_t gap_mm,
                      int first, int last, std::uint8_t* flags) {
   if (width < 1) return;

@@ -4,10 +4,6 @@
 #include <cmath>
 #include <cstring>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace cellguard::perception {
 
 namespace {
@@ -35,72 +31,116 @@ void locateScalar(const RowLocateParams& k, const std::uint16_t* d, const float*
   }
 }
 
-#if defined(__SSE2__)
-// Four bytes of flags as four 32-bit lanes, all ones where the byte is not 0.
-inline __m128i byteFlags(const std::uint8_t* p) {
-  std::int32_t word;
-  std::memcpy(&word, p, sizeof word);
-  const __m128i zero = _mm_setzero_si128();
-  const __m128i bytes = _mm_cvtsi32_si128(word);
-  const __m128i lanes = _mm_unpacklo_epi16(_mm_unpacklo_epi8(bytes, zero), zero);
-  return _mm_xor_si128(_mm_cmpeq_epi32(lanes, zero), _mm_set1_epi32(-1));
+#if defined(__GNUC__)
+// Eight pixels at a time in GCC's portable vectors. Built for AVX2 (one 8-lane register per
+// vector) and for the baseline (two SSE2 registers on x86-64), chosen when the program loads.
+// Neither build contracts a multiply and an add (-ffp-contract=off, and AVX2 alone has no FMA).
+// The helpers below pass 8-lane vectors by value; they are internal to this file and inlined,
+// so the note that AVX changes how such vectors are passed between functions does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+using F8 = float __attribute__((vector_size(32)));
+using I8 = std::int32_t __attribute__((vector_size(32)));
+using U16x8 = std::uint16_t __attribute__((vector_size(16)));
+using U8x8 = std::uint8_t __attribute__((vector_size(8)));
+
+template <typename V, typename T>
+inline V load(const T* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
 
-inline __m128 within(__m128 x, float lo, float hi) {
-  return _mm_and_ps(_mm_cmpge_ps(x, _mm_set1_ps(lo)), _mm_cmple_ps(x, _mm_set1_ps(hi)));
+template <typename V>
+inline void store(V v, void* p) {
+  std::memcpy(p, &v, sizeof v);
 }
 
-int locateSse2(const RowLocateParams& k, const std::uint16_t* d, const float* rx, const float* ry,
-               const float* rz, const std::uint8_t* keep, const std::uint8_t* mixed, int first,
-               int last, int* cells, float* heights, std::int32_t* near_body) {
-  const __m128 mm = _mm_set1_ps(0.001f), zero = _mm_setzero_ps();
-  const __m128 w = _mm_set1_ps(k.w), h = _mm_set1_ps(k.h);
-  const __m128 w_top = _mm_set1_ps(std::nextafter(k.w, 0.0f));
-  const __m128 h_top = _mm_set1_ps(std::nextafter(k.h, 0.0f));
-  const __m128 width = _mm_set1_ps(static_cast<float>(k.width));
-  const __m128i none = _mm_set1_epi32(-1);
+inline F8 splat(float x) { return F8{} + x; }
+
+inline I8 within(F8 x, float lo, float hi) { return (x >= splat(lo)) & (x <= splat(hi)); }
+
+// The kernel, inlined into one function per instruction set below.
+inline __attribute__((always_inline)) int locateVector(
+    const RowLocateParams& k, const std::uint16_t* d, const float* rx, const float* ry,
+    const float* rz, const std::uint8_t* keep, const std::uint8_t* mixed, int first, int last,
+    int* cells, float* heights, std::int32_t* near_body) {
+  const F8 zero{}, w_top = splat(std::nextafter(k.w, 0.0f));
+  const F8 h_top = splat(std::nextafter(k.h, 0.0f)), width = splat(static_cast<float>(k.width));
   int u = first;
-  for (; u + 3 <= last; u += 4) {
-    const __m128i depth16 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(d + u));
-    const __m128 s =
-        _mm_mul_ps(_mm_cvtepi32_ps(_mm_unpacklo_epi16(depth16, _mm_setzero_si128())), mm);
-    const __m128 px = _mm_add_ps(_mm_set1_ps(k.cx), _mm_mul_ps(s, _mm_loadu_ps(rx + u)));
-    const __m128 py = _mm_add_ps(_mm_set1_ps(k.cy), _mm_mul_ps(s, _mm_loadu_ps(ry + u)));
-    const __m128 pz = _mm_add_ps(_mm_set1_ps(k.cz), _mm_mul_ps(s, _mm_loadu_ps(rz + u)));
-    const __m128 gx = _mm_mul_ps(_mm_sub_ps(px, _mm_set1_ps(k.ox)), _mm_set1_ps(k.inv_cell));
-    const __m128 gy = _mm_mul_ps(_mm_sub_ps(py, _mm_set1_ps(k.oy)), _mm_set1_ps(k.inv_cell));
-    const __m128 in_grid = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(gx, zero), _mm_cmplt_ps(gx, w)),
-                                      _mm_and_ps(_mm_cmpge_ps(gy, zero), _mm_cmplt_ps(gy, h)));
-    const __m128i kept =
-        _mm_and_si128(_mm_castps_si128(_mm_and_ps(in_grid, within(pz, k.z_min, k.z_max))),
-                      _mm_andnot_si128(byteFlags(mixed + u), byteFlags(keep + u)));
-    // iy · width + ix in floats: exact, as both and the sum stay below 2^24.
-    const __m128 ix = _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(gx, zero), w_top)));
-    const __m128 iy = _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(gy, zero), h_top)));
-    const __m128i cell = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(iy, width), ix));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(cells + u),
-                     _mm_or_si128(_mm_and_si128(kept, cell), _mm_andnot_si128(kept, none)));
-    _mm_storeu_ps(heights + u, pz);
-    const __m128 body =
-        _mm_and_ps(_mm_and_ps(within(px, k.lo[0], k.hi[0]), within(py, k.lo[1], k.hi[1])),
-                   within(pz, k.lo[2], k.hi[2]));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(near_body + u), _mm_castps_si128(body));
+  for (; u + 7 <= last; u += 8) {
+    const F8 s = __builtin_convertvector(load<U16x8>(d + u), F8) * splat(0.001f);
+    const F8 px = splat(k.cx) + s * load<F8>(rx + u);
+    const F8 py = splat(k.cy) + s * load<F8>(ry + u);
+    const F8 pz = splat(k.cz) + s * load<F8>(rz + u);
+    const F8 gx = (px - splat(k.ox)) * splat(k.inv_cell);
+    const F8 gy = (py - splat(k.oy)) * splat(k.inv_cell);
+    const I8 flags_on = __builtin_convertvector(load<U8x8>(keep + u), I8) != 0;
+    const I8 mixed_on = __builtin_convertvector(load<U8x8>(mixed + u), I8) != 0;
+    const I8 kept = (gx >= zero) & (gx < splat(k.w)) & (gy >= zero) & (gy < splat(k.h)) &
+                    within(pz, k.z_min, k.z_max) & flags_on & ~mixed_on;
+    // Clamped before the conversions; iy · width + ix in floats is exact below 2^24 cells.
+    const F8 cx = gx < zero ? zero : (gx > w_top ? w_top : gx);
+    const F8 cy = gy < zero ? zero : (gy > h_top ? h_top : gy);
+    const F8 ix = __builtin_convertvector(__builtin_convertvector(cx, I8), F8);
+    const F8 iy = __builtin_convertvector(__builtin_convertvector(cy, I8), F8);
+    const I8 cell = __builtin_convertvector(iy * width + ix, I8);
+    store((cell & kept) | ~kept, cells + u);
+    store(pz, heights + u);
+    store(
+        within(px, k.lo[0], k.hi[0]) & within(py, k.lo[1], k.hi[1]) & within(pz, k.lo[2], k.hi[2]),
+        near_body + u);
   }
   return u;
 }
+
+int locateBaseline(const RowLocateParams& k, const std::uint16_t* d, const float* rx,
+                   const float* ry, const float* rz, const std::uint8_t* keep,
+                   const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
+                   std::int32_t* near_body) {
+  return locateVector(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
+}
+
+#if defined(__x86_64__)
+#define CELLGUARD_HAVE_AVX2_LOCATE 1
+__attribute__((target("avx2"))) int locateAvx2(const RowLocateParams& k, const std::uint16_t* d,
+                                               const float* rx, const float* ry, const float* rz,
+                                               const std::uint8_t* keep, const std::uint8_t* mixed,
+                                               int first, int last, int* cells, float* heights,
+                                               std::int32_t* near_body) {
+  return locateVector(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
+}
 #endif
+#endif
+
+bool useAvx2() {
+#if defined(CELLGUARD_HAVE_AVX2_LOCATE)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
+#else
+  return false;
+#endif
+}
 
 }  // namespace
 
 void locateRow(const RowLocateParams& k, const std::uint16_t* depth, const float* ray_x,
                const float* ray_y, const float* ray_z, const std::uint8_t* keep,
                const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
-               std::int32_t* near_body) {
-#if defined(__SSE2__)
-  first = locateSse2(k, depth, ray_x, ray_y, ray_z, keep, mixed, first, last, cells, heights,
-                     near_body);
+               std::int32_t* near_body, LocateUnit unit) {
+#if defined(__GNUC__)
+  if (unit == LocateUnit::kBest && useAvx2()) {
+#if defined(CELLGUARD_HAVE_AVX2_LOCATE)
+    first = locateAvx2(k, depth, ray_x, ray_y, ray_z, keep, mixed, first, last, cells, heights,
+                       near_body);
+#endif
+  } else if (unit != LocateUnit::kScalar) {
+    first = locateBaseline(k, depth, ray_x, ray_y, ray_z, keep, mixed, first, last, cells, heights,
+                           near_body);
+  }
 #endif
   locateScalar(k, depth, ray_x, ray_y, ray_z, keep, mixed, first, last, cells, heights, near_body);
 }
+
+bool locateUsesAvx2() { return useAvx2(); }
 
 }  // namespace cellguard::perception
