@@ -5,21 +5,25 @@
 namespace cellguard::perception {
 
 std::uint64_t hashDepth(const DepthFrame& frame) {
+  // Eight independent FNV-style lanes: each multiply waits for its lane's last one, so more
+  // lanes keep the multiplier busy.
   constexpr std::uint64_t kPrime = 0x100000001b3ull;
-  std::uint64_t lane[4] = {0xcbf29ce484222325ull, 0x84222325cbf29ce4ull, 0x9e3779b97f4a7c15ull,
-                           0x7f4a7c159e3779b9ull};
+  std::uint64_t lane[8];
+  for (int k = 0; k < 8; ++k) lane[k] = 0xcbf29ce484222325ull + 0x9e3779b97f4a7c15ull * k;
   const std::uint16_t* data = frame.depth_mm.data();
   const size_t n = frame.depth_mm.size();
   size_t i = 0;
-  for (; i + 16 <= n; i += 16) {
-    for (int k = 0; k < 4; ++k) {
+  for (; i + 32 <= n; i += 32) {
+    for (int k = 0; k < 8; ++k) {
       std::uint64_t word;
       std::memcpy(&word, data + i + 4 * static_cast<size_t>(k), sizeof(word));
       lane[k] = (lane[k] ^ word) * kPrime;
     }
   }
   for (; i < n; ++i) lane[0] = (lane[0] ^ data[i]) * kPrime;
-  return lane[0] ^ (lane[1] * 3) ^ (lane[2] * 5) ^ (lane[3] * 7) ^ n;
+  std::uint64_t h = n;
+  for (int k = 0; k < 8; ++k) h ^= lane[k] * (2 * k + 1);
+  return h;
 }
 
 FrameGuard::FrameGuard(const FailSafeConfig& config, double frame_period, int width, int height)
