@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "perception/monitor_impl.hpp"
 
@@ -49,9 +51,12 @@ CellCounts Monitor::Impl::scanCells() {
   const float* height = current.height.data();
   int robot_known = 0, robot_changed = 0;
   const geometry::CellBox& box = zones.bounds;
+  seed_row.resize(static_cast<size_t>(std::max(0, box.x1 - box.x0)) + 8);
+  std::uint8_t* seed = seed_row.data();
   for (int y = box.y0; y < box.y1; ++y) {
     const int begin = y * grid.width() + box.x0, end = y * grid.width() + box.x1;
-    // The counts, without branches (they vectorise).
+    // The counts, without branches (they vectorise), and the seeds of the unseen-danger flood:
+    // the unseen cells of Z_d.
     for (int c = begin; c < end; ++c) {
       const size_t i = static_cast<size_t>(c);
       const int known = height[i] == height[i] ? 1 : 0;
@@ -66,13 +71,18 @@ CellCounts Monitor::Impl::scanCells() {
       n.blind += in_danger & (known ^ 1) & (excused ^ 1);
       robot_known += in_robot & known;
       robot_changed += in_robot & wide[i];
+      seed[c - begin] = static_cast<std::uint8_t>(in_danger & (known ^ 1));
     }
-    // The seeds of the unseen-danger flood: unseen cells of Z_d. Only those next to a cell
-    // outside Z_d can spread it: every unseen cell of Z_d is a seed already.
+    // Eight at a time past the cells that are no seed (most). Only seeds next to a cell outside
+    // Z_d can spread the flood: every unseen cell of Z_d is a seed already.
     for (int c = begin; c < end; ++c) {
-      const size_t i = static_cast<size_t>(c);
-      if (!danger[i] || height[i] == height[i]) continue;
-      unseen_danger[i] = 1;
+      std::uint64_t word = 0;
+      if (c + 8 <= end && (std::memcpy(&word, seed + (c - begin), 8), word == 0)) {
+        c += 7;
+        continue;
+      }
+      if (!seed[c - begin]) continue;
+      unseen_danger[static_cast<size_t>(c)] = 1;
       unseen_cells.push_back(c);
       if (!insideDanger(c)) stack.push_back(c);
     }

@@ -94,6 +94,7 @@ struct Monitor::Impl {
   std::vector<std::uint8_t> unseen_danger;
   std::vector<int> unseen_cells;  ///< the cells set in unseen_danger
   std::vector<int> stack;
+  std::vector<std::uint8_t> seed_row;  ///< scanCells: one row of the zones' box, 1 = flood seed
   std::vector<std::uint8_t> human_changes;
   std::vector<int> human_cells;  ///< the cells set in human_changes
   std::vector<std::uint8_t> cluster_is_press;
