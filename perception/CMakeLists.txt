@@ -20,6 +20,7 @@ add_library(cellguard_perception
   row_locate.cpp
   safety_state.cpp
   self_filter.cpp
+  unseen_flood.cpp
 )
 target_include_directories(cellguard_perception PUBLIC ${PROJECT_SOURCE_DIR})
 # pcl_common carries the headers of pcl::PointCloud, which deprojection.hpp exposes.

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "perception/monitor_impl.hpp"
+#include "perception/unseen_flood.hpp"
 
 namespace cellguard::perception {
 
@@ -93,27 +94,11 @@ CellCounts Monitor::Impl::scanCells() {
 }
 
 void Monitor::Impl::markUnseenDanger() {
-  const int w = grid.width(), h = grid.height();
   // Unseen cells joined to an unseen part of Z_d: a hand there may reach into Z_d unseen. The
   // flood runs through cells that are hidden now, not through those never seen (the floor in
   // the table's shadow), which would join every change along the table's edge to Z_d.
-  const std::uint8_t* observed = model->observed().data();
-  const float* height = current.height.data();
-  std::uint8_t* unseen = unseen_danger.data();
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    const int x = c % w, y = c / w;
-    for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
-      for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
-        const size_t n = static_cast<size_t>(ny * w + nx);
-        if (unseen[n] || height[n] == height[n] || !observed[n]) continue;
-        unseen[n] = 1;
-        unseen_cells.push_back(static_cast<int>(n));
-        stack.push_back(static_cast<int>(n));
-      }
-    }
-  }
+  floodUnseen(grid.width(), grid.height(), current.height.data(), model->observed().data(), stack,
+              unseen_danger.data(), unseen_cells, flood_runs);
 }
 
 bool Monitor::Impl::insideDanger(int cell) const {

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/camera.hpp"
@@ -94,6 +95,7 @@ struct Monitor::Impl {
   std::vector<std::uint8_t> unseen_danger;
   std::vector<int> unseen_cells;  ///< the cells set in unseen_danger
   std::vector<int> stack;
+  std::vector<std::pair<int, int>> flood_runs;  ///< markUnseenDanger: runs [first, last] of a row
   std::vector<std::uint8_t> seed_row;  ///< scanCells: one row of the zones' box, 1 = flood seed
   std::vector<std::uint8_t> human_changes;
   std::vector<int> human_cells;  ///< the cells set in human_changes
