@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "perception/row_locate.hpp"
 #include "tests/bench/bench_frames.hpp"
 #include "tests/bench/bench_report.hpp"
 #include "tests/bench/benchmarks.hpp"
@@ -67,13 +68,18 @@ int main(int argc, char** argv) {
   Report::get().print(stdout);
   Report::get().printSteps(stdout);
   const std::vector<double> load_after = loadAverage();
-  std::printf("load average (1 min) %.2f before, %.2f after, on %u CPUs; one thread per pipeline\n",
-              load_before[0], load_after[0], std::thread::hardware_concurrency());
+  const bool avx2 = cellguard::perception::locateUsesAvx2();
+  std::printf(
+      "load average (1 min) %.2f before, %.2f after, on %u CPUs; one thread per pipeline; "
+      "cellguard's raster pass built for %s\n",
+      load_before[0], load_after[0], std::thread::hardware_concurrency(),
+      avx2 ? "AVX2" : "the baseline CPU");
   nlohmann::json j = Report::get().json();
   j["machine"] = {{"load_average_before", load_before},
                   {"load_average_after", load_after},
                   {"cpus", std::thread::hardware_concurrency()},
                   {"threads", 1},
+                  {"raster_pass", avx2 ? "avx2" : "baseline"},
                   {"render_seconds", benchData().render_seconds}};
   if (!json_path.empty()) {
     std::ofstream(json_path) << j.dump(2) << "\n";
