@@ -23,6 +23,9 @@ add_library(cellguard_perception
   unseen_flood.cpp
 )
 target_include_directories(cellguard_perception PUBLIC ${PROJECT_SOURCE_DIR})
+# row_locate.cpp passes GCC vectors by value between inlined helpers of its own; GCC's note that
+# AVX changes how 32-byte vectors are passed between functions concerns calls across files.
+set_source_files_properties(row_locate.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 # pcl_common carries the headers of pcl::PointCloud, which deprojection.hpp exposes.
 target_link_libraries(cellguard_perception
   PUBLIC cellguard_geometry pcl_common

@@ -32,16 +32,21 @@ void locateScalar(const RowLocateParams& k, const std::uint16_t* d, const float*
 }
 
 #if defined(__GNUC__)
-// Eight pixels at a time in GCC's portable vectors. Built for AVX2 (one 8-lane register per
-// vector) and for the baseline (two SSE2 registers on x86-64), chosen when the program loads.
-// Neither build contracts a multiply and an add (-ffp-contract=off, and AVX2 alone has no FMA).
-// The helpers below pass 8-lane vectors by value; they are internal to this file and inlined,
-// so the note that AVX changes how such vectors are passed between functions does not apply.
-#pragma GCC diagnostic ignored "-Wpsabi"
-using F8 = float __attribute__((vector_size(32)));
-using I8 = std::int32_t __attribute__((vector_size(32)));
-using U16x8 = std::uint16_t __attribute__((vector_size(16)));
-using U8x8 = std::uint8_t __attribute__((vector_size(8)));
+// Several pixels at a time in GCC's portable vectors: eight for AVX2, four for the baseline
+// (SSE2 on x86-64); the build is chosen at run time (useAvx2). Neither contracts a multiply and
+// an add (-ffp-contract=off, and AVX2 alone has no FMA). The helpers below pass vectors by
+// value; they are internal to this file and inlined, so GCC's note that AVX changes how such
+// vectors are passed between functions does not apply (CMakeLists.txt turns it off here).
+
+// N lanes: 8 for AVX2 (one register per vector), 4 for the baseline (one SSE2 register: wider
+// vectors than the CPU's are split by the compiler, slowly).
+template <int N>
+struct Lanes {
+  typedef float F __attribute__((vector_size(4 * N)));
+  typedef std::int32_t I __attribute__((vector_size(4 * N)));
+  typedef std::uint16_t U16 __attribute__((vector_size(2 * N)));
+  typedef std::uint8_t U8 __attribute__((vector_size(N)));
+};
 
 template <typename V, typename T>
 inline V load(const T* p) {
@@ -55,35 +60,45 @@ inline void store(V v, void* p) {
   std::memcpy(p, &v, sizeof v);
 }
 
-inline F8 splat(float x) { return F8{} + x; }
+template <typename F>
+inline F splat(float x) {
+  return F{} + x;
+}
 
-inline I8 within(F8 x, float lo, float hi) { return (x >= splat(lo)) & (x <= splat(hi)); }
+template <typename F>
+inline auto within(F x, float lo, float hi) {
+  return (x >= splat<F>(lo)) & (x <= splat<F>(hi));
+}
 
-// The kernel, inlined into one function per instruction set below.
+// The kernel, N pixels per step, inlined into one function per instruction set below.
+template <int N>
 inline __attribute__((always_inline)) int locateVector(
     const RowLocateParams& k, const std::uint16_t* d, const float* rx, const float* ry,
     const float* rz, const std::uint8_t* keep, const std::uint8_t* mixed, int first, int last,
     int* cells, float* heights, std::int32_t* near_body) {
-  const F8 zero{}, w_top = splat(std::nextafter(k.w, 0.0f));
-  const F8 h_top = splat(std::nextafter(k.h, 0.0f)), width = splat(static_cast<float>(k.width));
+  using F = typename Lanes<N>::F;
+  using I = typename Lanes<N>::I;
+  const F zero{}, w_top = splat<F>(std::nextafter(k.w, 0.0f));
+  const F h_top = splat<F>(std::nextafter(k.h, 0.0f));
+  const F width = splat<F>(static_cast<float>(k.width));
   int u = first;
-  for (; u + 7 <= last; u += 8) {
-    const F8 s = __builtin_convertvector(load<U16x8>(d + u), F8) * splat(0.001f);
-    const F8 px = splat(k.cx) + s * load<F8>(rx + u);
-    const F8 py = splat(k.cy) + s * load<F8>(ry + u);
-    const F8 pz = splat(k.cz) + s * load<F8>(rz + u);
-    const F8 gx = (px - splat(k.ox)) * splat(k.inv_cell);
-    const F8 gy = (py - splat(k.oy)) * splat(k.inv_cell);
-    const I8 flags_on = __builtin_convertvector(load<U8x8>(keep + u), I8) != 0;
-    const I8 mixed_on = __builtin_convertvector(load<U8x8>(mixed + u), I8) != 0;
-    const I8 kept = (gx >= zero) & (gx < splat(k.w)) & (gy >= zero) & (gy < splat(k.h)) &
-                    within(pz, k.z_min, k.z_max) & flags_on & ~mixed_on;
+  for (; u + N - 1 <= last; u += N) {
+    const F s = __builtin_convertvector(load<typename Lanes<N>::U16>(d + u), F) * splat<F>(0.001f);
+    const F px = splat<F>(k.cx) + s * load<F>(rx + u);
+    const F py = splat<F>(k.cy) + s * load<F>(ry + u);
+    const F pz = splat<F>(k.cz) + s * load<F>(rz + u);
+    const F gx = (px - splat<F>(k.ox)) * splat<F>(k.inv_cell);
+    const F gy = (py - splat<F>(k.oy)) * splat<F>(k.inv_cell);
+    const I flags_on = __builtin_convertvector(load<typename Lanes<N>::U8>(keep + u), I) != 0;
+    const I mixed_on = __builtin_convertvector(load<typename Lanes<N>::U8>(mixed + u), I) != 0;
+    const I kept = (gx >= zero) & (gx < splat<F>(k.w)) & (gy >= zero) & (gy < splat<F>(k.h)) &
+                   within(pz, k.z_min, k.z_max) & flags_on & ~mixed_on;
     // Clamped before the conversions; iy · width + ix in floats is exact below 2^24 cells.
-    const F8 cx = gx < zero ? zero : (gx > w_top ? w_top : gx);
-    const F8 cy = gy < zero ? zero : (gy > h_top ? h_top : gy);
-    const F8 ix = __builtin_convertvector(__builtin_convertvector(cx, I8), F8);
-    const F8 iy = __builtin_convertvector(__builtin_convertvector(cy, I8), F8);
-    const I8 cell = __builtin_convertvector(iy * width + ix, I8);
+    const F cx = gx < zero ? zero : (gx > w_top ? w_top : gx);
+    const F cy = gy < zero ? zero : (gy > h_top ? h_top : gy);
+    const F ix = __builtin_convertvector(__builtin_convertvector(cx, I), F);
+    const F iy = __builtin_convertvector(__builtin_convertvector(cy, I), F);
+    const I cell = __builtin_convertvector(iy * width + ix, I);
     store((cell & kept) | ~kept, cells + u);
     store(pz, heights + u);
     store(
@@ -97,7 +112,7 @@ int locateBaseline(const RowLocateParams& k, const std::uint16_t* d, const float
                    const float* ry, const float* rz, const std::uint8_t* keep,
                    const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
                    std::int32_t* near_body) {
-  return locateVector(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
+  return locateVector<4>(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
 }
 
 #if defined(__x86_64__)
@@ -107,7 +122,7 @@ __attribute__((target("avx2"))) int locateAvx2(const RowLocateParams& k, const s
                                                const std::uint8_t* keep, const std::uint8_t* mixed,
                                                int first, int last, int* cells, float* heights,
                                                std::int32_t* near_body) {
-  return locateVector(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
+  return locateVector<8>(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
 }
 #endif
 #endif

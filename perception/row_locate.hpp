@@ -26,7 +26,7 @@ enum class LocateUnit { kBest, kBaseline, kScalar };
 /// keep[u] is 0, mixed[u] is 1 or p lies outside the grid's columns between z_min and z_max;
 /// heights[u] = p.z; near_body[u] = -1 when p lies in the body's box, else 0. The float
 /// operations are those of Deprojector and Rasteriser::Pass, in the same order, so the results
-/// are theirs bit for bit; eight pixels at a time with GCC's vectors. The grid must have fewer
+/// are theirs bit for bit; several pixels at a time with GCC's vectors. The grid must have fewer
 /// than 2^24 cells (Rasteriser checks this).
 void locateRow(const RowLocateParams& k, const std::uint16_t* depth, const float* ray_x,
                const float* ray_y, const float* ray_z, const std::uint8_t* keep,
