@@ -12,6 +12,7 @@ add_library(cellguard_perception
   fail_safe.cpp
   grid_clusterer.cpp
   height_raster.cpp
+  height_raster_setup.cpp
   joint_history.cpp
   mixed_pixels.cpp
   monitor.cpp
