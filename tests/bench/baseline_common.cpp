@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "perception/monitor_config.hpp"
+#include "perception/unseen_flood.hpp"
 
 namespace cellguard::bench {
 namespace {
@@ -64,43 +65,31 @@ void BaselineScene::setPose(const perception::RobotState& robot) {
 void BaselineScene::cropAndFilter(const Cloud& robot_frame, Cloud& out) {
   out.clear();
   out.reserve(robot_frame.size());
-  seen_.assign(static_cast<size_t>(grid_.size()), 0);
+  top_.assign(static_cast<size_t>(grid_.size()), std::numeric_limits<float>::quiet_NaN());
   for (const pcl::PointXYZ& p : robot_frame.points) {
     if (!std::isfinite(p.z) || p.z < box_min_.z() || p.z > box_max_.z()) continue;
     const auto cell = grid_.cellOf(p.x, p.y);
     if (!cell) continue;
     const int c = grid_.index(*cell);
     if (filter_.isRobot(c, p.getVector3fMap())) continue;
-    seen_[static_cast<size_t>(c)] = 1;
+    float& top = top_[static_cast<size_t>(c)];
+    top = std::isnan(top) ? p.z : std::max(top, p.z);
     out.push_back(p);
   }
 }
 
 void BaselineScene::findUnseenDanger() {
-  const int w = grid_.width(), h = grid_.height();
+  // The monitor's own flood (perception/unseen_flood), from the Z_d cells without a kept point,
+  // through cells without one that the empty-cell frames saw.
   unseen_danger_.assign(static_cast<size_t>(grid_.size()), 0);
-  std::vector<int> stack;
+  seeds_.clear();
   for (int c = 0; c < grid_.size(); ++c) {
-    if (!zones_.danger.at(c) || seen_[static_cast<size_t>(c)]) continue;
+    if (!zones_.danger.at(c) || !std::isnan(top_[static_cast<size_t>(c)])) continue;
     unseen_danger_[static_cast<size_t>(c)] = 1;
-    stack.push_back(c);
+    seeds_.push_back(c);
   }
-  // Through cells unseen now, not through cells never seen while learning (the floor in the
-  // table's shadow would join every change along the table's edge to Z_d).
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = c % w + dx, y = c / w + dy;
-        if (x < 0 || y < 0 || x >= w || y >= h) continue;
-        const size_t n = static_cast<size_t>(y * w + x);
-        if (unseen_danger_[n] || seen_[n] || !observed_[n]) continue;
-        unseen_danger_[n] = 1;
-        stack.push_back(static_cast<int>(n));
-      }
-    }
-  }
+  perception::floodUnseen(grid_.width(), grid_.height(), top_.data(), observed_.data(), seeds_,
+                          unseen_danger_.data(), flooded_, runs_);
 }
 
 bool BaselineScene::nextToUnseenDanger(const pcl::PointXYZ& p) const {

@@ -108,8 +108,10 @@ class BaselineScene {
   Eigen::Vector3f box_max_;
   std::vector<std::uint8_t> observed_;  ///< per cell: seen in enough of the empty-cell frames
   float upward_from_ = 0.0f;            ///< table + τ: where an unobserved cell starts to change
-  std::vector<std::uint8_t> seen_;      ///< per cell: a kept point this frame
+  std::vector<float> top_;  ///< per cell: the highest kept point's z this frame [m], NaN = none
   std::vector<std::uint8_t> unseen_danger_;
+  std::vector<int> seeds_, flooded_;  ///< scratch of findUnseenDanger
+  std::vector<std::pair<int, int>> runs_;
   int wide_square_;
   std::vector<std::uint8_t> wide_, scratch_;
 };

@@ -9,9 +9,11 @@
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "geometry/zones.hpp"
+#include "perception/unseen_flood.hpp"
 #include "tests/perception/monitor_fixture.hpp"
 
 namespace cellguard::perception {
@@ -164,30 +166,18 @@ TEST(UnseenDanger, TheFloodTravelsThroughTheShadowOfAnObject) {
   const auto& zones = h.monitor().zones();
   const auto& height = h.monitor().currentHeights();
   const auto& g = h.grid();
-  const int w = g.width();
   // The unseen cells joined to unseen Z_d cells, as the monitor floods them.
   std::vector<std::uint8_t> flood(static_cast<size_t>(g.size()), 0);
-  std::vector<int> stack;
+  std::vector<int> seeds, flooded;
+  std::vector<std::pair<int, int>> runs;
   for (int c = 0; c < g.size(); ++c) {
     if (zones.danger.at(c) && std::isnan(height[static_cast<size_t>(c)])) {
       flood[static_cast<size_t>(c)] = 1;
-      stack.push_back(c);
+      seeds.push_back(c);
     }
   }
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = c % w + dx, y = c / w + dy;
-        if (x < 0 || y < 0 || x >= w || y >= g.height()) continue;
-        const int n = y * w + x;
-        if (flood[static_cast<size_t>(n)] || !std::isnan(height[static_cast<size_t>(n)])) continue;
-        flood[static_cast<size_t>(n)] = 1;
-        stack.push_back(n);
-      }
-    }
-  }
+  floodUnseen(g.width(), g.height(), height.data(), h.monitor().background().observed().data(),
+              seeds, flood.data(), flooded, runs);
   // The shadow cell in Z_h farthest along +x (away from Z_d), and a seen Z_h cell beyond it.
   int far = -1;
   for (int c = 0; c < g.size(); ++c) {
