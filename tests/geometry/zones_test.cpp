@@ -32,6 +32,15 @@ JointVector randomJoints(std::mt19937& rng) {
   return q;
 }
 
+// A carried part of the given size [m], at `offset` [m] in the tool frame, turned by `turn`.
+ObjectConfig carriedPart(const Eigen::Vector3d& size, const Eigen::Vector3d& offset,
+                         const Eigen::AngleAxisd& turn = Eigen::AngleAxisd::Identity()) {
+  ObjectConfig part;
+  part.size = size;
+  part.T_tool_object = Eigen::Translation3d(offset) * turn;
+  return part;
+}
+
 RobotBody singleCapsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
   RobotBody body;
   body.links.push_back({a, b, radius});
@@ -95,9 +104,7 @@ TEST(ZonesTest, ZonesPartitionTheGrid) {
   std::mt19937 rng(17);
   const WorkspaceGrid grid = centredGrid();
   const RobotModel model(RobotConfig{});
-  ObjectConfig part;
-  part.size = Eigen::Vector3d(0.4, 0.1, 0.1);
-  part.T_tool_object = Eigen::Translation3d(0, 0, 0.2) * Eigen::AngleAxisd::Identity();
+  const ObjectConfig part = carriedPart({0.4, 0.1, 0.1}, {0, 0, 0.2});
   for (int trial = 0; trial < 50; ++trial) {
     const RobotBody body = model.bodyAt(randomJoints(rng), trial % 2 ? &part : nullptr);
     const Zones z = computeZones(grid, body, ZoneConfig{});
@@ -147,10 +154,9 @@ TEST(ZonesTest, ZonesEqualThePapersMaskAlgebra) {
   std::mt19937 rng(31);
   const WorkspaceGrid grid = centredGrid();
   const RobotModel model(RobotConfig{});
-  ObjectConfig part;
-  part.size = Eigen::Vector3d(0.25, 0.15, 0.3);
-  part.T_tool_object = Eigen::Translation3d(0.05, 0, 0.2) *
-                       Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized());
+  const ObjectConfig part =
+      carriedPart({0.25, 0.15, 0.3}, {0.05, 0, 0.2},
+                  Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()));
   ZoneConfig config;
   config.robot_margin = 0.08;
   config.danger_margin = 0.3;
@@ -313,9 +319,7 @@ TEST(ZonesTest, ReusedZonesEqualFreshOnesAndTheirBoundsHoldRobotAndDanger) {
   std::mt19937 rng(41);
   const WorkspaceGrid grid = centredGrid();
   const RobotModel model(RobotConfig{});
-  ObjectConfig part;
-  part.size = Eigen::Vector3d(0.3, 0.2, 0.1);
-  part.T_tool_object = Eigen::Translation3d(0, 0, 0.15) * Eigen::AngleAxisd::Identity();
+  const ObjectConfig part = carriedPart({0.3, 0.2, 0.1}, {0, 0, 0.15});
   Zones reused;
   reused.robot = Mask(7, 3, true);
   reused.human = Mask(7, 3);
