@@ -227,6 +227,13 @@ void checkCell(const CellConfig& c, const std::string& file) {
   }
   checkUnique(names, file, "cameras");
   names.clear();
+  // The rasteriser computes cell indices in floats, exact below 2^24.
+  const long long cells = static_cast<long long>(c.workspace.grid.width) * c.workspace.grid.height;
+  if (cells >= (1LL << 24)) {
+    throw ConfigError(
+        file, "workspace.height",
+        "width × height is " + std::to_string(cells) + " cells; at most 16777215 are supported");
+  }
   const geometry::WorkspaceGrid grid(c.workspace.grid);
   for (size_t i = 0; i < c.buttons.size(); ++i) {
     const auto& b = c.buttons[i].button;

@@ -146,6 +146,8 @@ TEST(CellConfig, CrossFieldRules) {
               HasSubstr("cameras[0].max_range: must be greater than min_range"));
   EXPECT_THAT(errorOf(replaced("    pose:", "    max_range: 40\n    pose:")),
               HasSubstr("cameras[0].max_range"));
+  EXPECT_THAT(errorOf(replaced("  width: 200\n  height: 200", "  width: 5000\n  height: 4000")),
+              HasSubstr("workspace.height: width × height is 20000000 cells"));
   EXPECT_THAT(errorOf(replaced("cameras:\n  - name: cam", "cameras: []\nx:\n  - name: cam")),
               HasSubstr("unknown key"));
 }

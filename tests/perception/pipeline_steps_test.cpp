@@ -107,6 +107,21 @@ TEST_F(Steps, SelfFilterQuickRejectionsNeverChangeTheAnswer) {
   }
 }
 
+// Set-ups built in code that the rasteriser cannot serve are refused, not half-served: depths
+// beyond 32.767 m (compared as 16-bit mm) and grids of 2^24 cells or more (cell indices in floats).
+TEST_F(Steps, RasteriserRefusesRangesAndGridsItCannotServe) {
+  geometry::CameraConfig far = setup.camera;
+  far.max_range = 40.0;
+  EXPECT_THROW(Rasteriser(grid, geometry::PinholeCamera(far), setup.table_height, setup.max_height),
+               std::invalid_argument);
+  geometry::GridConfig huge = setup.grid;
+  huge.width = 4096;
+  huge.height = 4096;
+  EXPECT_THROW(
+      Rasteriser(geometry::WorkspaceGrid(huge), camera, setup.table_height, setup.max_height),
+      std::invalid_argument);
+}
+
 TEST_F(Steps, RasterKeepsTheHighestPointAndMarksUnknownAndRobotHiddenCells) {
   test::Scene base;
   base.boxes.push_back(test::handBox(0.5, 0.6, 0.2, 0.1));
