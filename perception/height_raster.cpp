@@ -25,44 +25,38 @@ struct Rasteriser::Pass {
         robot_pixel(r.robot_pixel_.data()),
         robot_list(r.robot_list_) {
     const auto& cfg = r.grid_.config();
-    ox = static_cast<float>(cfg.origin_x);
-    oy = static_cast<float>(cfg.origin_y);
-    inv = static_cast<float>(1.0 / cfg.cell_size);
-    w = static_cast<float>(r.grid_.width());
-    h = static_cast<float>(r.grid_.height());
-    width = r.grid_.width();
-    z_min = r.z_min_;
-    z_max = r.z_max_;
-    lo = f.boundsLo();
-    hi = f.boundsHi();
     const Eigen::Vector3f o = r.camera_.origin().cast<float>();
-    locate = {o.x(),
-              o.y(),
-              o.z(),
-              ox,
-              oy,
-              inv,
-              w,
-              h,
-              width,
-              z_min,
-              z_max,
-              {lo.x(), lo.y(), lo.z()},
-              {hi.x(), hi.y(), hi.z()}};
+    const Eigen::Vector3f& lo = f.boundsLo();
+    const Eigen::Vector3f& hi = f.boundsHi();
+    k = {o.x(),
+         o.y(),
+         o.z(),
+         static_cast<float>(cfg.origin_x),
+         static_cast<float>(cfg.origin_y),
+         static_cast<float>(1.0 / cfg.cell_size),
+         static_cast<float>(r.grid_.width()),
+         static_cast<float>(r.grid_.height()),
+         r.grid_.width(),
+         r.z_min_,
+         r.z_max_,
+         {lo.x(), lo.y(), lo.z()},
+         {hi.x(), hi.y(), hi.z()}};
   }
 
   // Keeps point p of pixel i unless it lies outside the kept box or is the robot; returns its
-  // cell, or -1 when it was not kept.
+  // cell, or -1 when it was not kept. The same tests as locateRow, one point at a time.
   int add(int i, const Eigen::Vector3f& p) {
-    const float gx = (p.x() - ox) * inv, gy = (p.y() - oy) * inv;
+    const float gx = (p.x() - k.ox) * k.inv_cell, gy = (p.y() - k.oy) * k.inv_cell;
     // NaN points fail every comparison and are skipped here.
-    if (!(gx >= 0.0f && gx < w && gy >= 0.0f && gy < h && p.z() >= z_min && p.z() <= z_max)) {
+    if (!(gx >= 0.0f && gx < k.w && gy >= 0.0f && gy < k.h && p.z() >= k.z_min &&
+          p.z() <= k.z_max)) {
       return -1;
     }
-    const int cell = static_cast<int>(gy) * width + static_cast<int>(gx);
-    // The body's box is tested here, on copies in registers: most points lie outside it.
-    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all() &&
-        filter.isRobotWithinBounds(cell, p)) {
+    const int cell = static_cast<int>(gy) * k.width + static_cast<int>(gx);
+    // The body's box first: most points lie outside it.
+    bool near_body = true;
+    for (int a = 0; a < 3; ++a) near_body = near_body && p[a] >= k.lo[a] && p[a] <= k.hi[a];
+    if (near_body && filter.isRobotWithinBounds(cell, p)) {
       robotPoint(i, cell);
       return -1;
     }
@@ -96,11 +90,8 @@ struct Rasteriser::Pass {
   std::uint8_t* hidden;
   std::uint8_t* robot_pixel;
   std::vector<int>& robot_list;
-  float ox, oy, inv, w, h, z_min, z_max;
-  Eigen::Vector3f lo, hi;
-  int width;
+  RowLocateParams k;  // the camera origin, the grid, the kept box and the body's box
   int robot = 0;
-  RowLocateParams locate;
 };
 
 void Rasteriser::begin(HeightRaster& out) const {
@@ -204,8 +195,8 @@ void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) con
   const float* rx = ray_x_.data() + row;
   const float* ry = ray_y_.data() + row;
   const float* rz = ray_z_.data() + row;
-  locateRow(pass.locate, d, rx, ry, rz, in, mixed_.data(), first, last, row_cell_.data(),
-            row_z_.data(), row_near_body_.data());
+  locateRow(pass.k, d, rx, ry, rz, in, mixed_.data(), first, last, row_cell_.data(), row_z_.data(),
+            row_near_body_.data());
   // A local copy: stores into the cell arrays could alias the members of a Pass in memory, so
   // the compiler would reload every constant once per pixel.
   Pass local = pass;
