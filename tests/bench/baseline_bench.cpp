@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "tests/bench/bench_frames.hpp"
 #include "tests/bench/bench_report.hpp"
@@ -16,20 +17,37 @@
 namespace cellguard::bench {
 namespace {
 
-/// Every stride-th frame of a set is timed: all of them for pcl_changed_only, every second for
-/// pcl (about 0.5 s a frame), a few for OctoMap, which takes about a second or more per frame
-/// (the stride still picks frames before, during and after the intrusion).
-int strideOf(const std::string& baseline, const std::string& set) {
-  if (baseline == "pcl_changed_only") return 1;
-  if (baseline == "pcl") return 2;
+constexpr const char kCropped[] = "_cropped";
+
+/// The bench name's pipeline ("pcl", "pcl_changed_only", "octomap", "octomap_discretize") and
+/// extent (a "_cropped" suffix: the workspace only; none: the whole frame).
+std::pair<std::string, Extent> parseName(const std::string& name) {
+  const size_t n = sizeof kCropped - 1;
+  if (name.size() > n && name.compare(name.size() - n, n, kCropped) == 0)
+    return {name.substr(0, name.size() - n), Extent::kWorkspace};
+  return {name, Extent::kWholeFrame};
+}
+
+/// Every stride-th frame of a set is timed, so that each baseline takes some tens of seconds
+/// (the stride still picks frames before, during and after the intrusion). Per frame, about:
+/// pcl_changed_only 0.15 s (cropped 0.04 s), pcl 1.2 s (cropped 0.35 s), the OctoMap variants
+/// 2.5 s (cropped 0.5 s).
+int strideOf(const std::string& name, const std::string& set) {
+  const auto [pipeline, extent] = parseName(name);
+  const bool whole = extent == Extent::kWholeFrame;
+  if (pipeline == "pcl_changed_only") return 1;
+  if (pipeline == "pcl") return whole ? (set == "reach" ? 6 : set == "empty" ? 20 : 5) : 2;
+  if (whole) return set == "reach" ? 12 : set == "empty" ? 30 : 10;
   return set == "reach" ? 6 : set == "empty" ? 20 : 5;
 }
 
 std::unique_ptr<Baseline> makeBaseline(const std::string& name, const FrameSet& set) {
-  if (name == "pcl") return std::make_unique<PclBaseline>(set, PclBaseline::Clustering::kAllPoints);
-  if (name == "pcl_changed_only")
-    return std::make_unique<PclBaseline>(set, PclBaseline::Clustering::kChangedOnly);
-  return std::make_unique<OctomapBaseline>(set, name == "octomap_discretize");
+  const auto [pipeline, extent] = parseName(name);
+  if (pipeline == "pcl")
+    return std::make_unique<PclBaseline>(set, PclBaseline::Clustering::kAllPoints, extent);
+  if (pipeline == "pcl_changed_only")
+    return std::make_unique<PclBaseline>(set, PclBaseline::Clustering::kChangedOnly, extent);
+  return std::make_unique<OctomapBaseline>(set, pipeline == "octomap_discretize", extent);
 }
 
 std::string detail(const BaselineResult& r) {

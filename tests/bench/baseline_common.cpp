@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "perception/monitor_config.hpp"
 #include "perception/unseen_flood.hpp"
@@ -62,20 +63,36 @@ void BaselineScene::setPose(const perception::RobotState& robot) {
   filter_.setBody(body, zones_.robot);
 }
 
-void BaselineScene::cropAndFilter(const Cloud& robot_frame, Cloud& out) {
+void BaselineScene::filterPoints(const Cloud& robot_frame, Extent extent, Cloud& out) {
   out.clear();
   out.reserve(robot_frame.size());
   top_.assign(static_cast<size_t>(grid_.size()), std::numeric_limits<float>::quiet_NaN());
   for (const pcl::PointXYZ& p : robot_frame.points) {
-    if (!std::isfinite(p.z) || p.z < box_min_.z() || p.z > box_max_.z()) continue;
-    const auto cell = grid_.cellOf(p.x, p.y);
-    if (!cell) continue;
+    if (!std::isfinite(p.z)) continue;
+    const auto cell =
+        p.z < box_min_.z() || p.z > box_max_.z() ? std::nullopt : grid_.cellOf(p.x, p.y);
+    if (!cell) {
+      if (extent == Extent::kWholeFrame) out.push_back(p);
+      continue;
+    }
     const int c = grid_.index(*cell);
     if (filter_.isRobot(c, p.getVector3fMap())) continue;
     float& top = top_[static_cast<size_t>(c)];
     top = std::isnan(top) ? p.z : std::max(top, p.z);
     out.push_back(p);
   }
+}
+
+bool BaselineScene::inWorkspace(const pcl::PointXYZ& p) const {
+  return p.z >= box_min_.z() && p.z <= box_max_.z() && grid_.cellOf(p.x, p.y).has_value();
+}
+
+Eigen::Vector3f BaselineScene::rangeMin() const {
+  return camera_origin_ - Eigen::Vector3f::Constant(static_cast<float>(camera_.config().max_range));
+}
+
+Eigen::Vector3f BaselineScene::rangeMax() const {
+  return camera_origin_ + Eigen::Vector3f::Constant(static_cast<float>(camera_.config().max_range));
 }
 
 void BaselineScene::findUnseenDanger() {
@@ -112,6 +129,7 @@ bool BaselineScene::inDanger(const pcl::PointXYZ& p) const {
 }
 
 bool BaselineScene::isChange(const pcl::PointXYZ& p) const {
+  if (p.z < box_min_.z() || p.z > box_max_.z()) return false;
   const auto cell = grid_.cellOf(p.x, p.y);
   return cell && (observed_[static_cast<size_t>(grid_.index(*cell))] || p.z >= upward_from_);
 }
@@ -134,12 +152,12 @@ int BaselineScene::cellIndex(const pcl::PointXYZ& p) const {
   return cell ? grid_.index(*cell) : -1;
 }
 
-Cloud BaselineScene::backgroundPoints() {
+Cloud BaselineScene::backgroundPoints(Extent extent) {
   Cloud all, robot_frame, kept;
   for (const BenchFrame& frame : set_.background) {
     setPose(frame.robot);
     deprojector_.deproject(frame.depth, robot_frame);
-    cropAndFilter(robot_frame, kept);
+    filterPoints(robot_frame, extent, kept);
     all += kept;
   }
   return all;

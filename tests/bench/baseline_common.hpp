@@ -34,6 +34,15 @@ using perception::Cloud;
 
 using Lap = perception::LapTimer;
 
+/// Which points a baseline feeds to its costly steps (VoxelGrid, change detection, ray casting):
+///   kWholeFrame: every valid point that is not the robot, as the issue and DESIGN list the
+///                plain pipelines (and as MoveIt's occupancy map takes a cloud); changes outside
+///                the workspace are dropped after change detection, since no zone lies there;
+///   kWorkspace:  only the points in the workspace box (a crop first): the stronger baseline,
+///                bench names ending in "_cropped".
+/// Both reach the same decisions: what lies outside the workspace never reaches a zone test.
+enum class Extent { kWholeFrame, kWorkspace };
+
 /// What a baseline concluded from one frame, with its step times.
 struct BaselineResult {
   bool halt = false;
@@ -57,10 +66,13 @@ class BaselineScene {
   void driverCloud(const perception::DepthFrame& frame, Cloud& out) const;
   /// Body, zones and self-filter for a joint reading (as the monitor: Z_r, Z_d from the body).
   void setPose(const perception::RobotState& robot);
-  /// The points of `robot_frame` inside the workspace that are not the robot (dense); notes
-  /// the cells that got one (seen this frame).
-  void cropAndFilter(const Cloud& robot_frame, Cloud& out);
-  /// After cropAndFilter: the unseen part of Z_d, as cellguard's rule has it: Z_d cells without
+  /// The valid points of `robot_frame` that are not the robot (dense): all of them or only those
+  /// in the workspace box (`extent`); notes the cells that got one (seen this frame). The robot
+  /// lies over the grid, so a point outside the workspace is never the robot.
+  void filterPoints(const Cloud& robot_frame, Extent extent, Cloud& out);
+  /// True when p lies in the workspace box (over the grid, within its height band).
+  bool inWorkspace(const pcl::PointXYZ& p) const;
+  /// After filterPoints: the unseen part of Z_d, as cellguard's rule has it: Z_d cells without
   /// a point, grown through unseen cells that the empty-cell frames did see. A hand there may
   /// reach into Z_d unseen.
   void findUnseenDanger();
@@ -74,12 +86,14 @@ class BaselineScene {
   bool nextToUnseenDanger(const pcl::PointXYZ& p) const;
   /// True when p lies over a cell of Z_r.
   bool inRobotZone(const pcl::PointXYZ& p) const;
-  /// The empty cell: every kept point of every background frame (mixed pixels dropped).
-  Cloud backgroundPoints();
-  /// Whether a point that is not background is a change: in a cell the empty-cell frames saw too
-  /// rarely to model (under the resting robot, the floor in the table's shadow) only a point τ
-  /// or more above the table is. cellguard models such a cell as the table surface, an upper
-  /// bound, and lets it change only upwards; the mask is the learnt monitor's observed().
+  /// The empty cell: every point of every background frame that filterPoints keeps for `extent`
+  /// (mixed pixels dropped).
+  Cloud backgroundPoints(Extent extent);
+  /// Whether a point that is not background is a change: never outside the workspace; in a cell the
+  /// empty-cell frames saw too rarely to model (under the resting robot, the floor in the table's
+  /// shadow) only a point τ or more above the table is. cellguard models such a cell as the table
+  /// surface, an upper bound, and lets it change only upwards; the mask is the learnt monitor's
+  /// observed().
   bool isChange(const pcl::PointXYZ& p) const;
 
   const FrameSet& set() const { return set_; }
@@ -90,6 +104,9 @@ class BaselineScene {
   /// above it (what cellguard's rasteriser keeps).
   const Eigen::Vector3f& boxMin() const { return box_min_; }
   const Eigen::Vector3f& boxMax() const { return box_max_; }
+  /// Where any valid point can lie: the cube of half-edge max_range about the camera [m].
+  Eigen::Vector3f rangeMin() const;
+  Eigen::Vector3f rangeMax() const;
 
  private:
   /// Index of p's grid cell; p must lie over the grid (every kept point does).

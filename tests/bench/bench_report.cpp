@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <iterator>
 
 namespace cellguard::bench {
 
-const char* const kBaselines[4] = {"pcl", "pcl_changed_only", "octomap", "octomap_discretize"};
+const char* const kBaselines[8] = {
+    "pcl",         "pcl_changed_only",         "octomap",         "octomap_discretize",
+    "pcl_cropped", "pcl_changed_only_cropped", "octomap_cropped", "octomap_discretize_cropped"};
 const int kCameraCounts[3] = {1, 2, 4};
 
 namespace {
@@ -138,8 +141,9 @@ void Report::print(std::FILE* out) const {
   const double cg = median(pooled("cellguard"));
   std::fprintf(out, kHeader, "pipeline (512x424 frames)", "frames", "median ms", "p99 ms", "cpu ms",
                "frames/s", "x cg", "HALT agree", "median ms: reach / empty / changed");
-  for (const std::string name :
-       {"cellguard", "pcl", "pcl_changed_only", "octomap", "octomap_discretize"}) {
+  std::vector<std::string> names = {"cellguard"};
+  names.insert(names.end(), std::begin(kBaselines), std::end(kBaselines));
+  for (const std::string& name : names) {
     SetRecord all;
     all.frame_ms = pooled(name);
     all.cpu_ms = pooled(name, true);

@@ -69,7 +69,9 @@ class Report {
 double percentile(std::vector<double> v, double p);
 
 /// The pipelines of the table, in order, and the scaling runs.
-extern const char* const kBaselines[4];  // pcl, pcl_changed_only, octomap, octomap_discretize
-extern const int kCameraCounts[3];       // 1, 2, 4
+// pcl, pcl_changed_only, octomap, octomap_discretize (the whole frame), then the same with
+// "_cropped" (the workspace only)
+extern const char* const kBaselines[8];
+extern const int kCameraCounts[3];  // 1, 2, 4
 
 }  // namespace cellguard::bench

@@ -6,13 +6,14 @@
 
 namespace cellguard::bench {
 
-OctomapBaseline::OctomapBaseline(const FrameSet& set, bool discretize)
+OctomapBaseline::OctomapBaseline(const FrameSet& set, bool discretize, Extent extent)
     : scene_(set),
       discretize_(discretize),
+      extent_(extent),
       tree_(kResolution),
       min_size_(minClusterVoxels(set.setup, kResolution)),
       tolerance_(set.setup.detection.cluster_tolerance) {
-  for (const pcl::PointXYZ& p : scene_.backgroundPoints().points)
+  for (const pcl::PointXYZ& p : scene_.backgroundPoints(extent_).points)
     background_.insert(tree_.coordToKey(p.x, p.y, p.z));
 }
 
@@ -25,9 +26,9 @@ BaselineResult OctomapBaseline::process(const Cloud& driver_cloud,
   Cloud robot_frame, kept;
   pcl::transformPointCloud(driver_cloud, robot_frame, scene_.robotFromCamera());
   r.steps_us.push_back({"transform", lap()});
-  scene_.cropAndFilter(robot_frame, kept);
+  scene_.filterPoints(robot_frame, extent_, kept);
   r.points = static_cast<int>(kept.size());
-  r.steps_us.push_back({"crop_self_filter", lap()});
+  r.steps_us.push_back({"self_filter", lap()});
   scene_.findUnseenDanger();
   r.steps_us.push_back({"unseen_danger", lap()});
   octomap::Pointcloud scan;
@@ -72,8 +73,10 @@ void OctomapBaseline::changeRules(const Cloud& kept, const Cloud& fresh,
   std::vector<int> points, voxel(kept.size(), -1);
   for (size_t i = 0; i < kept.size(); ++i) {
     const pcl::PointXYZ& p = kept[i];
+    // isChange is false outside the workspace: no zone lies there.
+    if (!scene_.isChange(p)) continue;
     const auto it = voxel_of.find(tree_.coordToKey(p.x, p.y, p.z));
-    if (it == voxel_of.end() || !scene_.isChange(p)) continue;
+    if (it == voxel_of.end()) continue;
     points.push_back(static_cast<int>(i));
     voxel[i] = it->second;
   }

@@ -1,7 +1,8 @@
 #pragma once
 
 // Baseline B: OctoMap as the per-frame model, as MoveIt's occupancy map uses it. Each frame the
-// tree is cleared and the frame's kept points (cropped, self-filtered) are inserted with
+// tree is cleared and the frame's self-filtered points (the whole frame, or for
+// Extent::kWorkspace only those in the workspace) are inserted with
 // insertPointCloud from the camera origin (ray casting: the free space along every ray, the end
 // point occupied). Occupied voxels that are not background voxels are new; cellguard's change
 // rules then run on the kept points in them (on its 1 cm zone grid: a 2 cm voxel's centre lies on
@@ -22,8 +23,8 @@ namespace cellguard::bench {
 
 class OctomapBaseline : public Baseline {
  public:
-  /// Collects the background voxels (keys of the empty-cell frames' points).
-  OctomapBaseline(const FrameSet& set, bool discretize);
+  /// Collects the background voxels (keys of the empty-cell frames' points, over `extent`).
+  OctomapBaseline(const FrameSet& set, bool discretize, Extent extent);
 
   BaselineResult process(const Cloud& driver_cloud, const perception::RobotState& robot) override;
   const BaselineScene& scene() const override { return scene_; }
@@ -43,6 +44,7 @@ class OctomapBaseline : public Baseline {
 
   BaselineScene scene_;
   bool discretize_;
+  Extent extent_;
   octomap::OcTree tree_;
   octomap::KeySet background_;
   int min_size_;

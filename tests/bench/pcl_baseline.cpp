@@ -13,11 +13,10 @@ namespace cellguard::bench {
 namespace {
 
 /// Gives the octree a cube whose edge is a power of two times its resolution, with its min
-/// corner on the workspace's (a multiple of the resolution), so that PCL keeps that corner and
-/// the octree's voxels are VoxelGrid's voxels (both start at multiples of the leaf size).
+/// corner `lo` on a multiple of the resolution, so that PCL keeps that corner and the octree's
+/// voxels are VoxelGrid's voxels (both start at multiples of the leaf size).
 template <class Octree>
-void defineBox(Octree& octree, const BaselineScene& scene, double side) {
-  const Eigen::Vector3f& lo = scene.boxMin();
+void defineBox(Octree& octree, const Eigen::Vector3f& lo, double side) {
   octree.defineBoundingBox(lo.x(), lo.y(), lo.z(), lo.x() + side, lo.y() + side, lo.z() + side);
   double x0, y0, z0, x1, y1, z1;
   octree.getBoundingBox(x0, y0, z0, x1, y1, z1);
@@ -25,24 +24,36 @@ void defineBox(Octree& octree, const BaselineScene& scene, double side) {
     throw std::logic_error("bench: PCL moved the octree's corner; voxels would not align");
 }
 
-double cubeSide(const BaselineScene& scene, double voxel) {
-  const Eigen::Vector3f extent = scene.boxMax() - scene.boxMin();
-  const double cells = std::ceil(extent.maxCoeff() / voxel - 1e-6);
+/// The octree's min corner: the workspace's (a multiple of 1 cm), or for the whole frame the
+/// corner of the camera's range, moved down to a multiple of the voxel.
+Eigen::Vector3f cubeCorner(const BaselineScene& scene, Extent extent, double voxel) {
+  if (extent == Extent::kWorkspace) return scene.boxMin();
+  const Eigen::Vector3f lo = scene.rangeMin();
+  const auto snap = [voxel](float x) { return static_cast<float>(std::floor(x / voxel) * voxel); };
+  return {snap(lo.x()), snap(lo.y()), snap(lo.z())};
+}
+
+double cubeSide(const BaselineScene& scene, Extent extent, double voxel) {
+  const Eigen::Vector3f hi = extent == Extent::kWorkspace ? scene.boxMax() : scene.rangeMax();
+  const Eigen::Vector3f span = hi - cubeCorner(scene, extent, voxel);
+  const double cells = std::ceil(span.maxCoeff() / voxel - 1e-6);
   return voxel * std::exp2(std::ceil(std::log2(cells)));
 }
 
 }  // namespace
 
-PclBaseline::PclBaseline(const FrameSet& set, Clustering clustering)
+PclBaseline::PclBaseline(const FrameSet& set, Clustering clustering, Extent extent)
     : scene_(set),
       clustering_(clustering),
+      extent_(extent),
       background_(new Cloud),
-      side_(cubeSide(scene_, kVoxel)),
+      corner_(cubeCorner(scene_, extent, kVoxel)),
+      side_(cubeSide(scene_, extent, kVoxel)),
       min_size_(set.setup.detection.min_cluster_size),
       tolerance_(set.setup.detection.cluster_tolerance) {
-  Cloud::Ptr all(new Cloud(scene_.backgroundPoints()));
+  Cloud::Ptr all(new Cloud(scene_.backgroundPoints(extent_)));
   pcl::octree::OctreePointCloud<pcl::PointXYZ> octree(kVoxel);
-  defineBox(octree, scene_, side_);
+  defineBox(octree, corner_, side_);
   octree.setInputCloud(all);
   octree.addPointsFromInputCloud();
   pcl::octree::OctreePointCloud<pcl::PointXYZ>::AlignedPointTVector centres;
@@ -62,9 +73,9 @@ BaselineResult PclBaseline::process(const Cloud& driver_cloud,
   pcl::transformPointCloud(driver_cloud, robot_frame, scene_.robotFromCamera());
   r.steps_us.push_back({"transform", lap()});
   Cloud::Ptr kept(new Cloud);
-  scene_.cropAndFilter(robot_frame, *kept);
+  scene_.filterPoints(robot_frame, extent_, *kept);
   r.points = static_cast<int>(kept->size());
-  r.steps_us.push_back({"crop_self_filter", lap()});
+  r.steps_us.push_back({"self_filter", lap()});
   scene_.findUnseenDanger();
   r.steps_us.push_back({"unseen_danger", lap()});
   Cloud::Ptr voxels(new Cloud);
@@ -78,7 +89,7 @@ BaselineResult PclBaseline::process(const Cloud& driver_cloud,
   // the second. switchBuffers() makes the frame the reference, so the background is inserted
   // again every frame (deleteCurrentBuffer() does not restore it: tried, it loses the reference).
   pcl::octree::OctreePointCloudChangeDetector<pcl::PointXYZ> octree(kVoxel);
-  defineBox(octree, scene_, side_);
+  defineBox(octree, corner_, side_);
   octree.setInputCloud(background_);
   octree.addPointsFromInputCloud();
   octree.switchBuffers();
@@ -87,6 +98,7 @@ BaselineResult PclBaseline::process(const Cloud& driver_cloud,
   std::vector<int> fresh, changed;
   octree.getPointIndicesFromNewVoxels(fresh);
   r.steps_us.push_back({"change_detect", lap()});
+  // isChange is false outside the workspace: no zone lies there.
   for (const int i : fresh)
     if (scene_.isChange((*voxels)[static_cast<size_t>(i)])) changed.push_back(i);
   scene_.keepWide(*voxels, changed);
