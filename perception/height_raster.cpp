@@ -192,10 +192,16 @@ void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) con
   if (gap_mm_ > 0) {
     flagMixedPixels(depth, image_width_, camera_.height(), v, gap_mm_, first, last, mixed_.data());
   }
+  // One lane-wide flag per pixel for locateRow (this loop vectorises; byte flags would not load
+  // well into its lanes).
+  const std::uint8_t* mixed = mixed_.data();
+  std::int32_t* candidate = row_candidate_.data();
+  for (int u = first; u <= last; ++u)
+    candidate[u] = -static_cast<std::int32_t>(in[u] & ~mixed[u] & 1);
   const float* rx = ray_x_.data() + row;
   const float* ry = ray_y_.data() + row;
   const float* rz = ray_z_.data() + row;
-  locateRow(pass.k, d, rx, ry, rz, in, mixed_.data(), first, last, row_cell_.data(), row_z_.data(),
+  locateRow(pass.k, d, rx, ry, rz, candidate, first, last, row_cell_.data(), row_z_.data(),
             row_near_body_.data());
   // A local copy: stores into the cell arrays could alias the members of a Pass in memory, so
   // the compiler would reload every constant once per pixel.

@@ -105,10 +105,11 @@ class Rasteriser {
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;
   std::vector<std::int16_t> reach_hi_;
-  mutable std::vector<std::uint8_t> inbox_;        // one image row: the depth is within the reach
-  mutable std::vector<std::uint8_t> robot_pixel_;  // per pixel, this frame: the robot is seen
-  mutable std::vector<int> robot_list_;            // the pixels set in robot_pixel_
-  mutable std::vector<std::uint8_t> mixed_;        // one image row of mixed-pixel flags
+  mutable std::vector<std::uint8_t> inbox_;          // one image row: the depth is within the reach
+  mutable std::vector<std::uint8_t> robot_pixel_;    // per pixel, this frame: the robot is seen
+  mutable std::vector<int> robot_list_;              // the pixels set in robot_pixel_
+  mutable std::vector<std::uint8_t> mixed_;          // one image row of mixed-pixel flags
+  mutable std::vector<std::int32_t> row_candidate_;  // one image row: -1 = in reach, not mixed
   // The camera's robot-frame rays, one array per axis (vector loads), and for one image row the
   // kept pixels' cells (-1 = dropped), heights [m] and whether they lie in the body's box.
   std::vector<float> ray_x_, ray_y_, ray_z_;

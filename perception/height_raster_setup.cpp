@@ -92,6 +92,7 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
   }
   inbox_.assign(static_cast<size_t>(camera.width()) + 8, 0);
   mixed_.assign(static_cast<size_t>(camera.width()), 0);
+  row_candidate_.assign(static_cast<size_t>(camera.width()), 0);
   ray_x_.reserve(rays.size());
   ray_y_.reserve(rays.size());
   ray_z_.reserve(rays.size());

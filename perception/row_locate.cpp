@@ -9,15 +9,14 @@ namespace cellguard::perception {
 namespace {
 
 void locateScalar(const RowLocateParams& k, const std::uint16_t* d, const float* rx,
-                  const float* ry, const float* rz, const std::uint8_t* keep,
-                  const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
-                  std::int32_t* near_body) {
+                  const float* ry, const float* rz, const std::int32_t* candidate, int first,
+                  int last, int* cells, float* heights, std::int32_t* near_body) {
   const float w_top = std::nextafter(k.w, 0.0f), h_top = std::nextafter(k.h, 0.0f);
   for (int u = first; u <= last; ++u) {
     const float s = static_cast<float>(d[u]) * 0.001f;
     const float px = k.cx + s * rx[u], py = k.cy + s * ry[u], pz = k.cz + s * rz[u];
     const float gx = (px - k.ox) * k.inv_cell, gy = (py - k.oy) * k.inv_cell;
-    const bool kept = keep[u] && !mixed[u] && gx >= 0.0f && gx < k.w && gy >= 0.0f && gy < k.h &&
+    const bool kept = candidate[u] != 0 && gx >= 0.0f && gx < k.w && gy >= 0.0f && gy < k.h &&
                       pz >= k.z_min && pz <= k.z_max;
     // Clamped before the conversion, which is undefined for floats outside int's range.
     const int cell = static_cast<int>(std::clamp(gy, 0.0f, h_top)) * k.width +
@@ -45,7 +44,6 @@ struct Lanes {
   typedef float F __attribute__((vector_size(4 * N)));
   typedef std::int32_t I __attribute__((vector_size(4 * N)));
   typedef std::uint16_t U16 __attribute__((vector_size(2 * N)));
-  typedef std::uint8_t U8 __attribute__((vector_size(N)));
 };
 
 template <typename V, typename T>
@@ -65,64 +63,65 @@ inline F splat(float x) {
   return F{} + x;
 }
 
-template <typename F>
-inline auto within(F x, float lo, float hi) {
-  return (x >= splat<F>(lo)) & (x <= splat<F>(hi));
-}
-
-// The kernel, N pixels per step, inlined into one function per instruction set below.
+// The kernel, N pixels per step, inlined into one function per instruction set below. The
+// constants are splatted once, before the loop: read through `k` in the loop, they would be
+// reloaded after every store (the stores could alias them).
 template <int N>
-inline __attribute__((always_inline)) int locateVector(
-    const RowLocateParams& k, const std::uint16_t* d, const float* rx, const float* ry,
-    const float* rz, const std::uint8_t* keep, const std::uint8_t* mixed, int first, int last,
-    int* cells, float* heights, std::int32_t* near_body) {
+inline __attribute__((always_inline)) int locateVector(const RowLocateParams& k,
+                                                       const std::uint16_t* d, const float* rx,
+                                                       const float* ry, const float* rz,
+                                                       const std::int32_t* candidate, int first,
+                                                       int last, int* cells, float* heights,
+                                                       std::int32_t* near_body) {
   using F = typename Lanes<N>::F;
   using I = typename Lanes<N>::I;
   const F zero{}, w_top = splat<F>(std::nextafter(k.w, 0.0f));
   const F h_top = splat<F>(std::nextafter(k.h, 0.0f));
-  const F width = splat<F>(static_cast<float>(k.width));
+  const F width = splat<F>(static_cast<float>(k.width)), mm = splat<F>(0.001f);
+  const F cx = splat<F>(k.cx), cy = splat<F>(k.cy), cz = splat<F>(k.cz);
+  const F ox = splat<F>(k.ox), oy = splat<F>(k.oy), inv_cell = splat<F>(k.inv_cell);
+  const F w = splat<F>(k.w), h = splat<F>(k.h), z_min = splat<F>(k.z_min);
+  const F z_max = splat<F>(k.z_max);
+  const F lo_x = splat<F>(k.lo[0]), lo_y = splat<F>(k.lo[1]), lo_z = splat<F>(k.lo[2]);
+  const F hi_x = splat<F>(k.hi[0]), hi_y = splat<F>(k.hi[1]), hi_z = splat<F>(k.hi[2]);
   int u = first;
   for (; u + N - 1 <= last; u += N) {
-    const F s = __builtin_convertvector(load<typename Lanes<N>::U16>(d + u), F) * splat<F>(0.001f);
-    const F px = splat<F>(k.cx) + s * load<F>(rx + u);
-    const F py = splat<F>(k.cy) + s * load<F>(ry + u);
-    const F pz = splat<F>(k.cz) + s * load<F>(rz + u);
-    const F gx = (px - splat<F>(k.ox)) * splat<F>(k.inv_cell);
-    const F gy = (py - splat<F>(k.oy)) * splat<F>(k.inv_cell);
-    const I flags_on = __builtin_convertvector(load<typename Lanes<N>::U8>(keep + u), I) != 0;
-    const I mixed_on = __builtin_convertvector(load<typename Lanes<N>::U8>(mixed + u), I) != 0;
-    const I kept = (gx >= zero) & (gx < splat<F>(k.w)) & (gy >= zero) & (gy < splat<F>(k.h)) &
-                   within(pz, k.z_min, k.z_max) & flags_on & ~mixed_on;
+    const F s = __builtin_convertvector(load<typename Lanes<N>::U16>(d + u), F) * mm;
+    const F px = cx + s * load<F>(rx + u);
+    const F py = cy + s * load<F>(ry + u);
+    const F pz = cz + s * load<F>(rz + u);
+    const F gx = (px - ox) * inv_cell;
+    const F gy = (py - oy) * inv_cell;
+    const I kept = (gx >= zero) & (gx < w) & (gy >= zero) & (gy < h) & (pz >= z_min) &
+                   (pz <= z_max) & (load<I>(candidate + u) != 0);
     // Clamped before the conversions; iy · width + ix in floats is exact below 2^24 cells.
-    const F cx = gx < zero ? zero : (gx > w_top ? w_top : gx);
-    const F cy = gy < zero ? zero : (gy > h_top ? h_top : gy);
-    const F ix = __builtin_convertvector(__builtin_convertvector(cx, I), F);
-    const F iy = __builtin_convertvector(__builtin_convertvector(cy, I), F);
+    const F clamped_x = gx < zero ? zero : (gx > w_top ? w_top : gx);
+    const F clamped_y = gy < zero ? zero : (gy > h_top ? h_top : gy);
+    const F ix = __builtin_convertvector(__builtin_convertvector(clamped_x, I), F);
+    const F iy = __builtin_convertvector(__builtin_convertvector(clamped_y, I), F);
     const I cell = __builtin_convertvector(iy * width + ix, I);
     store((cell & kept) | ~kept, cells + u);
     store(pz, heights + u);
-    store(
-        within(px, k.lo[0], k.hi[0]) & within(py, k.lo[1], k.hi[1]) & within(pz, k.lo[2], k.hi[2]),
-        near_body + u);
+    store((px >= lo_x) & (px <= hi_x) & (py >= lo_y) & (py <= hi_y) & (pz >= lo_z) & (pz <= hi_z),
+          near_body + u);
   }
   return u;
 }
 
 int locateBaseline(const RowLocateParams& k, const std::uint16_t* d, const float* rx,
-                   const float* ry, const float* rz, const std::uint8_t* keep,
-                   const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
-                   std::int32_t* near_body) {
-  return locateVector<4>(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
+                   const float* ry, const float* rz, const std::int32_t* candidate, int first,
+                   int last, int* cells, float* heights, std::int32_t* near_body) {
+  return locateVector<4>(k, d, rx, ry, rz, candidate, first, last, cells, heights, near_body);
 }
 
 #if defined(__x86_64__)
 #define CELLGUARD_HAVE_AVX2_LOCATE 1
 __attribute__((target("avx2"))) int locateAvx2(const RowLocateParams& k, const std::uint16_t* d,
                                                const float* rx, const float* ry, const float* rz,
-                                               const std::uint8_t* keep, const std::uint8_t* mixed,
-                                               int first, int last, int* cells, float* heights,
+                                               const std::int32_t* candidate, int first, int last,
+                                               int* cells, float* heights,
                                                std::int32_t* near_body) {
-  return locateVector<8>(k, d, rx, ry, rz, keep, mixed, first, last, cells, heights, near_body);
+  return locateVector<8>(k, d, rx, ry, rz, candidate, first, last, cells, heights, near_body);
 }
 #endif
 #endif
@@ -139,21 +138,20 @@ bool useAvx2() {
 }  // namespace
 
 void locateRow(const RowLocateParams& k, const std::uint16_t* depth, const float* ray_x,
-               const float* ray_y, const float* ray_z, const std::uint8_t* keep,
-               const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
-               std::int32_t* near_body, LocateUnit unit) {
+               const float* ray_y, const float* ray_z, const std::int32_t* candidate, int first,
+               int last, int* cells, float* heights, std::int32_t* near_body, LocateUnit unit) {
 #if defined(__GNUC__)
   if (unit == LocateUnit::kBest && useAvx2()) {
 #if defined(CELLGUARD_HAVE_AVX2_LOCATE)
-    first = locateAvx2(k, depth, ray_x, ray_y, ray_z, keep, mixed, first, last, cells, heights,
+    first = locateAvx2(k, depth, ray_x, ray_y, ray_z, candidate, first, last, cells, heights,
                        near_body);
 #endif
   } else if (unit != LocateUnit::kScalar) {
-    first = locateBaseline(k, depth, ray_x, ray_y, ray_z, keep, mixed, first, last, cells, heights,
+    first = locateBaseline(k, depth, ray_x, ray_y, ray_z, candidate, first, last, cells, heights,
                            near_body);
   }
 #endif
-  locateScalar(k, depth, ray_x, ray_y, ray_z, keep, mixed, first, last, cells, heights, near_body);
+  locateScalar(k, depth, ray_x, ray_y, ray_z, candidate, first, last, cells, heights, near_body);
 }
 
 bool locateUsesAvx2() { return useAvx2(); }

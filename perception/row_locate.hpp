@@ -23,15 +23,16 @@ enum class LocateUnit { kBest, kBaseline, kScalar };
 
 /// Part of steps 1-3: for the pixels u in [first, last] of one image row, the point
 /// p = c + (depth[u] / 1000) · ray[u] and where it falls. cells[u] is p's grid cell, or -1 when
-/// keep[u] is 0, mixed[u] is 1 or p lies outside the grid's columns between z_min and z_max;
-/// heights[u] = p.z; near_body[u] = -1 when p lies in the body's box, else 0. The float
-/// operations are those of Deprojector and Rasteriser::Pass, in the same order, so the results
-/// are theirs bit for bit; several pixels at a time with GCC's vectors. The grid must have fewer
-/// than 2^24 cells (Rasteriser checks this).
+/// candidate[u] is 0 (the caller's own reasons to drop the pixel: depth out of reach, mixed) or
+/// p lies outside the grid's columns between z_min and z_max; heights[u] = p.z;
+/// near_body[u] = -1 when p lies in the body's box, else 0. The float operations are those of
+/// Deprojector and Rasteriser::Pass, in the same order, so the results are theirs bit for bit;
+/// several pixels at a time with GCC's vectors. The grid must have fewer than 2^24 cells
+/// (Rasteriser checks this).
 void locateRow(const RowLocateParams& k, const std::uint16_t* depth, const float* ray_x,
-               const float* ray_y, const float* ray_z, const std::uint8_t* keep,
-               const std::uint8_t* mixed, int first, int last, int* cells, float* heights,
-               std::int32_t* near_body, LocateUnit unit = LocateUnit::kBest);
+               const float* ray_y, const float* ray_z, const std::int32_t* candidate, int first,
+               int last, int* cells, float* heights, std::int32_t* near_body,
+               LocateUnit unit = LocateUnit::kBest);
 
 /// True when LocateUnit::kBest runs the AVX2 build on this CPU.
 bool locateUsesAvx2();

@@ -21,7 +21,7 @@ struct Row {
   RowLocateParams k;
   std::vector<std::uint16_t> depth;
   std::vector<float> rx, ry, rz;
-  std::vector<std::uint8_t> keep, mixed;
+  std::vector<std::int32_t> candidate;  // -1 or 0
 };
 
 Row randomRow(unsigned seed, int n) {
@@ -40,8 +40,7 @@ Row randomRow(unsigned seed, int n) {
     r.rx.push_back(lateral(rng));
     r.ry.push_back(lateral(rng));
     r.rz.push_back(-1.0f);
-    r.keep.push_back(coin(rng) < 8 ? 1 : 0);
-    r.mixed.push_back(coin(rng) < 1 ? 1 : 0);
+    r.candidate.push_back(coin(rng) < 8 ? -1 : 0);
   }
   return r;
 }
@@ -60,9 +59,8 @@ Expected expected(const Row& r, int u) {
                       k.cy + s * r.ry[static_cast<size_t>(u)],
                       k.cz + s * r.rz[static_cast<size_t>(u)]};
   const float gx = (p[0] - k.ox) * k.inv_cell, gy = (p[1] - k.oy) * k.inv_cell;
-  const bool kept = r.keep[static_cast<size_t>(u)] && !r.mixed[static_cast<size_t>(u)] &&
-                    gx >= 0.0f && gx < k.w && gy >= 0.0f && gy < k.h && p[2] >= k.z_min &&
-                    p[2] <= k.z_max;
+  const bool kept = r.candidate[static_cast<size_t>(u)] != 0 && gx >= 0.0f && gx < k.w &&
+                    gy >= 0.0f && gy < k.h && p[2] >= k.z_min && p[2] <= k.z_max;
   bool body = true;
   for (int a = 0; a < 3; ++a) body = body && p[a] >= k.lo[a] && p[a] <= k.hi[a];
   return {kept ? static_cast<int>(gy) * k.width + static_cast<int>(gx) : -1, p[2], body ? -1 : 0};
@@ -79,8 +77,8 @@ TEST(LocateRow, EveryBuildMeetsTheContractBitForBit) {
       std::vector<int> cells(static_cast<size_t>(n), 12345);
       std::vector<float> heights(static_cast<size_t>(n), 0.0f);
       std::vector<std::int32_t> near_body(static_cast<size_t>(n), 7);
-      locateRow(r.k, r.depth.data(), r.rx.data(), r.ry.data(), r.rz.data(), r.keep.data(),
-                r.mixed.data(), first, last, cells.data(), heights.data(), near_body.data(), unit);
+      locateRow(r.k, r.depth.data(), r.rx.data(), r.ry.data(), r.rz.data(), r.candidate.data(),
+                first, last, cells.data(), heights.data(), near_body.data(), unit);
       for (int u = 0; u < n; ++u) {
         const size_t i = static_cast<size_t>(u);
         const std::string where = "unit " + std::to_string(static_cast<int>(unit)) + " seed " +
