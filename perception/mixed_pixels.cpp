@@ -15,6 +15,11 @@ inline std::int16_t key(std::uint16_t d) {
   return static_cast<std::int16_t>(static_cast<std::uint16_t>(d - 1u) ^ 0x8000u);
 }
 
+// Minimum and maximum by value: std::min's reference semantics make GCC emit a compare and a
+// blend for some of them instead of one min or max instruction.
+inline std::int16_t lower(std::int16_t a, std::int16_t b) { return b < a ? b : a; }
+inline std::int16_t upper(std::int16_t a, std::int16_t b) { return a < b ? b : a; }
+
 // Signed, so that maxima are one SSE2 op; 32768 and more read negative, never the farthest.
 inline std::int16_t raw(std::uint16_t d) { return static_cast<std::int16_t>(d); }
 
@@ -77,15 +82,14 @@ void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, s
   // One pass, everything in registers and no branches, so that it vectorises (16-bit lanes).
   const int inner_first = std::max(first, 2), inner_last = std::min(last, width - 3);
   for (int u = inner_first; u <= inner_last; ++u) {
-    const std::int16_t h_near =
-        std::min(std::min(std::min(key(r[u - 2]), key(r[u - 1])), key(r[u])),
-                 std::min(key(r[u + 1]), key(r[u + 2])));
-    const std::int16_t h_far = std::max(std::max(std::max(raw(r[u - 2]), raw(r[u - 1])), raw(r[u])),
-                                        std::max(raw(r[u + 1]), raw(r[u + 2])));
-    const std::int16_t v_near = std::min(std::min(std::min(key(r0[u]), key(r1[u])), key(r[u])),
-                                         std::min(key(r3[u]), key(r4[u])));
-    const std::int16_t v_far = std::max(std::max(std::max(raw(r0[u]), raw(r1[u])), raw(r[u])),
-                                        std::max(raw(r3[u]), raw(r4[u])));
+    const std::int16_t h_near = lower(lower(lower(key(r[u - 2]), key(r[u - 1])), key(r[u])),
+                                      lower(key(r[u + 1]), key(r[u + 2])));
+    const std::int16_t h_far = upper(upper(upper(raw(r[u - 2]), raw(r[u - 1])), raw(r[u])),
+                                     upper(raw(r[u + 1]), raw(r[u + 2])));
+    const std::int16_t v_near =
+        lower(lower(lower(key(r0[u]), key(r1[u])), key(r[u])), lower(key(r3[u]), key(r4[u])));
+    const std::int16_t v_far =
+        upper(upper(upper(raw(r0[u]), raw(r1[u])), raw(r[u])), upper(raw(r3[u]), raw(r4[u])));
     flags[u] = flag(r[u], h_near, h_far, v_near, v_far, gap);
   }
   for (int u = first; u <= std::min(last, inner_first - 1); ++u) {
