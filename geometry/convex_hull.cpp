@@ -13,9 +13,13 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-bool lexLess(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-}
+// A function object, not a function: std::sort inlines its calls (through a function pointer
+// it did not, and the calls were most of the sort's time).
+struct LexLess {
+  bool operator()(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  }
+};
 
 // Leftmost and rightmost x where the horizontal line at `y` meets the polygon's boundary.
 bool rowSpan(const std::vector<Eigen::Vector2d>& polygon, double y, double& lo, double& hi) {
@@ -49,7 +53,7 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points) {
   points.erase(std::remove_if(points.begin(), points.end(),
                               [](const Eigen::Vector2d& p) { return !p.allFinite(); }),
                points.end());
-  std::sort(points.begin(), points.end(), lexLess);
+  std::sort(points.begin(), points.end(), LexLess{});
   points.erase(std::unique(points.begin(), points.end()), points.end());
   if (points.size() < 3) return points;
   std::vector<Eigen::Vector2d> hull(2 * points.size());
