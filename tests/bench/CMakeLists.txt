@@ -20,3 +20,12 @@ target_link_libraries(cellguard_bench PRIVATE cellguard_sim cellguard_perception
                       octomap octomath nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
                       benchmark::benchmark cellguard_warnings)
 target_compile_definitions(cellguard_bench PRIVATE CELLGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The benchmark's smoke run in the test suite (about 15 s): it must run, and every timed frame of
+# the cropped PCL and OctoMap baselines must reach cellguard's decision on the empty and changed
+# sets (the reach set has one known, explained mismatch: docs/benchmark.md).
+add_test(NAME Bench.BaselinesDecideAsCellguardOnTheEmptyAndChangedSets
+         COMMAND cellguard_bench --quiet --fail-on-mismatch
+                 "--benchmark_filter=^(cellguard|pcl_changed_only_cropped|octomap_cropped)/(empty|changed)/")
+set_tests_properties(Bench.BaselinesDecideAsCellguardOnTheEmptyAndChangedSets PROPERTIES
+                     ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)

@@ -83,10 +83,6 @@ void BaselineScene::filterPoints(const Cloud& robot_frame, Extent extent, Cloud&
   }
 }
 
-bool BaselineScene::inWorkspace(const pcl::PointXYZ& p) const {
-  return p.z >= box_min_.z() && p.z <= box_max_.z() && grid_.cellOf(p.x, p.y).has_value();
-}
-
 Eigen::Vector3f BaselineScene::rangeMin() const {
   return camera_origin_ - Eigen::Vector3f::Constant(static_cast<float>(camera_.config().max_range));
 }

@@ -67,11 +67,10 @@ class BaselineScene {
   /// Body, zones and self-filter for a joint reading (as the monitor: Z_r, Z_d from the body).
   void setPose(const perception::RobotState& robot);
   /// The valid points of `robot_frame` that are not the robot (dense): all of them or only those
-  /// in the workspace box (`extent`); notes the cells that got one (seen this frame). The robot
-  /// lies over the grid, so a point outside the workspace is never the robot.
+  /// in the workspace box (`extent`); notes the cells that got one (seen this frame). The
+  /// self-filter works on the grid, so points outside the workspace keep any robot points there
+  /// (none in the reference cell, whose grid holds the arm's reach); no zone test sees them.
   void filterPoints(const Cloud& robot_frame, Extent extent, Cloud& out);
-  /// True when p lies in the workspace box (over the grid, within its height band).
-  bool inWorkspace(const pcl::PointXYZ& p) const;
   /// After filterPoints: the unseen part of Z_d, as cellguard's rule has it: Z_d cells without
   /// a point, grown through unseen cells that the empty-cell frames did see. A hand there may
   /// reach into Z_d unseen.

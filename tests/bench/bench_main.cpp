@@ -2,6 +2,8 @@
 // baselines on the same frames (docs/benchmark.md). Besides Google Benchmark's flags:
 //   --json=PATH   write the summary (bench.json) there
 //   --quiet       no per-benchmark console output, only the summary table
+//   --fail-on-mismatch   exit with 1 when a baseline decided a frame otherwise than cellguard,
+//                 or when no baseline frame was checked (the test suite's smoke run)
 // The summary table goes to stdout at the end; progress and decision mismatches to stderr.
 
 #include <benchmark/benchmark.h>
@@ -39,7 +41,7 @@ std::vector<double> loadAverage() {
 
 int main(int argc, char** argv) {
   std::string json_path;
-  bool quiet = false;
+  bool quiet = false, fail_on_mismatch = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -47,6 +49,8 @@ int main(int argc, char** argv) {
       json_path = a.substr(7);
     else if (a == "--quiet")
       quiet = true;
+    else if (a == "--fail-on-mismatch")
+      fail_on_mismatch = true;
     else
       args.push_back(argv[i]);
   }
@@ -86,5 +90,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench: wrote %s\n", json_path.c_str());
   }
   benchmark::Shutdown();
+  if (fail_on_mismatch) {
+    const int bad = Report::get().mismatches(), checked = Report::get().checkedFrames();
+    if (bad > 0 || checked == 0) {
+      std::fprintf(stderr, "bench: %d of %d checked baseline frames decided otherwise%s\n", bad,
+                   checked,
+                   checked == 0 ? " (none checked: does the filter name a baseline?)" : "");
+      return 1;
+    }
+  }
   return 0;
 }

@@ -123,6 +123,14 @@ int Report::mismatches() const {
   return n;
 }
 
+int Report::checkedFrames() const {
+  int n = 0;
+  for (const char* b : kBaselines)
+    for (const char* set : kSets)
+      if (const SetRecord* r = find(b, set)) n += r->checked;
+  return n;
+}
+
 void Report::printSteps(std::FILE* out) const {
   std::map<std::string, std::vector<double>> steps;
   for (const char* set : kSets)

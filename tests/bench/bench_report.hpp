@@ -54,7 +54,9 @@ class Report {
   /// One line: cellguard's per-step medians.
   void printSteps(std::FILE* out) const;
   nlohmann::json json() const;
+  /// Over every baseline and set: frames decided otherwise than cellguard, frames compared.
   int mismatches() const;
+  int checkedFrames() const;
 
  private:
   const SetRecord* find(const std::string& pipeline, const std::string& set) const;
