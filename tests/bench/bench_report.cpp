@@ -115,21 +115,17 @@ std::vector<double> Report::pooled(const std::string& pipeline, bool cpu) const 
   return all;
 }
 
-int Report::mismatches() const {
+int Report::sumOverBaselines(int SetRecord::*count) const {
   int n = 0;
   for (const char* b : kBaselines)
     for (const char* set : kSets)
-      if (const SetRecord* r = find(b, set)) n += r->mismatches;
+      if (const SetRecord* r = find(b, set)) n += r->*count;
   return n;
 }
 
-int Report::checkedFrames() const {
-  int n = 0;
-  for (const char* b : kBaselines)
-    for (const char* set : kSets)
-      if (const SetRecord* r = find(b, set)) n += r->checked;
-  return n;
-}
+int Report::mismatches() const { return sumOverBaselines(&SetRecord::mismatches); }
+
+int Report::checkedFrames() const { return sumOverBaselines(&SetRecord::checked); }
 
 void Report::printSteps(std::FILE* out) const {
   std::map<std::string, std::vector<double>> steps;

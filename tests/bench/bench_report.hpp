@@ -61,6 +61,7 @@ class Report {
  private:
   const SetRecord* find(const std::string& pipeline, const std::string& set) const;
   std::vector<double> pooled(const std::string& pipeline, bool cpu = false) const;
+  int sumOverBaselines(int SetRecord::*count) const;
   nlohmann::json pipelineJson(const std::string& pipeline, double cellguard_median) const;
   nlohmann::json scalingJson() const;
 
