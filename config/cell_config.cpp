@@ -3,6 +3,7 @@
 #include <set>
 
 #include "config/camera_file.hpp"
+#include "config/extrinsics_file.hpp"
 #include "config/yaml_io.hpp"
 #include "geometry/kinematics.hpp"
 
@@ -47,6 +48,23 @@ void readCameraIntrinsics(Reader& r, geometry::Intrinsics& k) {
   k = cam.intrinsics;
 }
 
+// The pose comes inline or from a calibration's extrinsics file (T_robot_camera, as `cellguard
+// calibrate extrinsics` writes it) next to the cell file; the resolved printout inlines it.
+void readCameraPose(Reader& r, Eigen::Isometry3d& T) {
+  const bool inline_given = r.has("pose");
+  if (inline_given == r.has("extrinsics_file"))
+    r.error("pose", "give exactly one of 'pose' and 'extrinsics_file'");
+  if (inline_given) {
+    r.pose("pose", T, "", true);
+    return;
+  }
+  std::string file;
+  r.field("extrinsics_file", file, nonEmpty(), "", true);
+  std::filesystem::path path = file;
+  if (path.is_relative()) path = r.baseDir() / path;
+  T = loadExtrinsics(path);
+}
+
 template <class V>
 void describeCamera(V& v, geometry::CameraConfig& c) {
   v.field("name", c.name, nonEmpty(), "label in messages and events");
@@ -55,8 +73,12 @@ void describeCamera(V& v, geometry::CameraConfig& c) {
   } else {
     v.section("intrinsics", [&](V& s) { describeIntrinsics(s, c.intrinsics); });
   }
-  v.pose("pose", c.T_robot_camera, "T_robot_camera: camera (x right, y down, z forward) to robot",
-         true);
+  if constexpr (V::kReading) {
+    readCameraPose(v, c.T_robot_camera);
+  } else {
+    v.pose("pose", c.T_robot_camera, "T_robot_camera: camera (x right, y down, z forward) to robot",
+           true);
+  }
   v.field("min_range", c.min_range, greaterThan(0), "m, nearest valid depth");
   v.field("max_range", c.max_range, between(0, 32.767),
           "m, farthest valid depth (at most 32.767: depths are compared as 16-bit mm)");

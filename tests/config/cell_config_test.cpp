@@ -6,12 +6,14 @@
 #include <fstream>
 
 #include "config/config_error.hpp"
+#include "config/extrinsics_file.hpp"
 #include "tests/support/data.hpp"
 
 namespace cellguard::config {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kMinimal = R"(
 name: tiny
@@ -208,6 +210,48 @@ TEST(CellConfig, IntrinsicsFromAFileNextToTheCell) {
                                                "intrinsics_file: cam.yaml\n"
                                                "    intrinsics: {");
   EXPECT_THROW(loadCellConfig(dir / "both.yaml"), ConfigError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CellConfig, PoseFromACalibrationsExtrinsicsFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "cellguard_cell_pose_test";
+  std::filesystem::create_directories(dir);
+  // A camera 2.4 m up looking down, turned 0.3 rad about the vertical: what `calibrate
+  // extrinsics --out extrinsics.yaml` writes.
+  const Eigen::Isometry3d T = Eigen::Translation3d(0.1, -0.2, 2.4) *
+                              Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(3.1, Eigen::Vector3d::UnitX());
+  saveExtrinsics(dir / "extrinsics.yaml", T, {"touch points", 4, -1, 1.5, 0.2});
+  const std::string pose_line = "pose: {xyz: [0, 0, 2.5], rpy: [3.141592653589793, 0, 0]}";
+  std::ofstream(dir / "cell.yaml") << replaced(pose_line, "extrinsics_file: extrinsics.yaml");
+  const CellConfig c = loadCellConfig(dir / "cell.yaml");
+  EXPECT_TRUE(c.cameras[0].T_robot_camera.isApprox(T, 1e-12));
+  // The resolved printout inlines the pose, and reads back to the same transform.
+  const std::string resolved = toYaml(c);
+  EXPECT_THAT(resolved, HasSubstr("pose:"));
+  EXPECT_THAT(resolved, Not(HasSubstr("extrinsics_file")));
+  EXPECT_TRUE(
+      parseCellConfig(resolved, "resolved.yaml").cameras[0].T_robot_camera.isApprox(T, 1e-9));
+
+  std::ofstream(dir / "both.yaml")
+      << replaced(pose_line, pose_line + "\n    extrinsics_file: extrinsics.yaml");
+  std::ofstream(dir / "neither.yaml") << replaced(pose_line, "rate_hz: 30");
+  std::ofstream(dir / "missing.yaml") << replaced(pose_line, "extrinsics_file: nowhere.yaml");
+  for (const char* name : {"both.yaml", "neither.yaml"}) {
+    try {
+      loadCellConfig(dir / name);
+      ADD_FAILURE() << name << ": expected ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("cameras[0].pose"));
+      EXPECT_THAT(e.what(), HasSubstr("give exactly one of 'pose' and 'extrinsics_file'"));
+    }
+  }
+  try {
+    loadCellConfig(dir / "missing.yaml");
+    ADD_FAILURE() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("nowhere.yaml"));
+  }
   std::filesystem::remove_all(dir);
 }
 
