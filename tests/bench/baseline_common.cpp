@@ -83,12 +83,20 @@ void BaselineScene::filterPoints(const Cloud& robot_frame, Extent extent, Cloud&
   }
 }
 
+float BaselineScene::reach() const {
+  // A point is origin + depth · ray with depth <= max_range and the ray's z = 1, so the longest
+  // ray (an image corner's) bounds how far from the camera it can lie.
+  float longest = 1.0f;
+  for (const Eigen::Vector3f& ray : camera_.robotRays()) longest = std::max(longest, ray.norm());
+  return static_cast<float>(camera_.config().max_range) * longest;
+}
+
 Eigen::Vector3f BaselineScene::rangeMin() const {
-  return camera_origin_ - Eigen::Vector3f::Constant(static_cast<float>(camera_.config().max_range));
+  return camera_origin_ - Eigen::Vector3f::Constant(reach());
 }
 
 Eigen::Vector3f BaselineScene::rangeMax() const {
-  return camera_origin_ + Eigen::Vector3f::Constant(static_cast<float>(camera_.config().max_range));
+  return camera_origin_ + Eigen::Vector3f::Constant(reach());
 }
 
 void BaselineScene::findUnseenDanger() {

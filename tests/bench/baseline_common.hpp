@@ -103,11 +103,14 @@ class BaselineScene {
   /// above it (what cellguard's rasteriser keeps).
   const Eigen::Vector3f& boxMin() const { return box_min_; }
   const Eigen::Vector3f& boxMax() const { return box_max_; }
-  /// Where any valid point can lie: the cube of half-edge max_range about the camera [m].
+  /// Where any valid point can lie: the cube about the camera whose half-edge is the farthest a
+  /// point can be from it, max_range along the longest ray [m].
   Eigen::Vector3f rangeMin() const;
   Eigen::Vector3f rangeMax() const;
 
  private:
+  /// The farthest a valid point can lie from the camera [m].
+  float reach() const;
   /// Index of p's grid cell; p must lie over the grid (every kept point does).
   int cellIndex(const pcl::PointXYZ& p) const;
 
