@@ -46,16 +46,9 @@ struct Rasteriser::Pass {
   // Keeps point p of pixel i unless it lies outside the kept box or is the robot; returns its
   // cell, or -1 when it was not kept. The same tests as locateRow, one point at a time.
   int add(int i, const Eigen::Vector3f& p) {
-    const float gx = (p.x() - k.ox) * k.inv_cell, gy = (p.y() - k.oy) * k.inv_cell;
-    // NaN points fail every comparison and are skipped here.
-    if (!(gx >= 0.0f && gx < k.w && gy >= 0.0f && gy < k.h && p.z() >= k.z_min &&
-          p.z() <= k.z_max)) {
-      return -1;
-    }
-    const int cell = static_cast<int>(gy) * k.width + static_cast<int>(gx);
-    // The body's box first: most points lie outside it.
-    bool near_body = true;
-    for (int a = 0; a < 3; ++a) near_body = near_body && p[a] >= k.lo[a] && p[a] <= k.hi[a];
+    bool near_body = false;
+    const int cell = locatePoint(k, p.x(), p.y(), p.z(), near_body);
+    if (cell < 0) return -1;
     if (near_body && filter.isRobotWithinBounds(cell, p)) {
       robotPoint(i, cell);
       return -1;

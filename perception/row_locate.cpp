@@ -1,6 +1,5 @@
 #include "perception/row_locate.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -11,22 +10,14 @@ namespace {
 void locateScalar(const RowLocateParams& k, const std::uint16_t* d, const float* rx,
                   const float* ry, const float* rz, const std::int32_t* candidate, int first,
                   int last, int* cells, float* heights, std::int32_t* near_body) {
-  const float w_top = std::nextafter(k.w, 0.0f), h_top = std::nextafter(k.h, 0.0f);
   for (int u = first; u <= last; ++u) {
     const float s = static_cast<float>(d[u]) * 0.001f;
     const float px = k.cx + s * rx[u], py = k.cy + s * ry[u], pz = k.cz + s * rz[u];
-    const float gx = (px - k.ox) * k.inv_cell, gy = (py - k.oy) * k.inv_cell;
-    const bool kept = candidate[u] != 0 && gx >= 0.0f && gx < k.w && gy >= 0.0f && gy < k.h &&
-                      pz >= k.z_min && pz <= k.z_max;
-    // Clamped before the conversion, which is undefined for floats outside int's range.
-    const int cell = static_cast<int>(std::clamp(gy, 0.0f, h_top)) * k.width +
-                     static_cast<int>(std::clamp(gx, 0.0f, w_top));
-    cells[u] = kept ? cell : -1;
+    bool near = false;
+    const int cell = locatePoint(k, px, py, pz, near);
+    cells[u] = candidate[u] != 0 ? cell : -1;
     heights[u] = pz;
-    near_body[u] = (px >= k.lo[0] && px <= k.hi[0] && py >= k.lo[1] && py <= k.hi[1] &&
-                    pz >= k.lo[2] && pz <= k.hi[2])
-                       ? -1
-                       : 0;
+    near_body[u] = near ? -1 : 0;
   }
 }
 

@@ -16,6 +16,19 @@ struct RowLocateParams {
   float hi[3] = {0, 0, 0};
 };
 
+/// One point's part of locateRow(): the cell of the robot-frame point p [m], or -1 when p lies
+/// outside the grid's columns between z_min and z_max (or is NaN); `near_body` is set when p
+/// lies in the body's box. The same float operations as locateRow, so the same answers.
+inline int locatePoint(const RowLocateParams& k, float px, float py, float pz, bool& near_body) {
+  near_body = px >= k.lo[0] && px <= k.hi[0] && py >= k.lo[1] && py <= k.hi[1] && pz >= k.lo[2] &&
+              pz <= k.hi[2];
+  const float gx = (px - k.ox) * k.inv_cell, gy = (py - k.oy) * k.inv_cell;
+  if (!(gx >= 0.0f && gx < k.w && gy >= 0.0f && gy < k.h && pz >= k.z_min && pz <= k.z_max)) {
+    return -1;
+  }
+  return static_cast<int>(gy) * k.width + static_cast<int>(gx);
+}
+
 /// Which code locateRow() runs: the best the CPU offers (AVX2 on x86-64 CPUs that have it),
 /// the baseline vector build (SSE2 on x86-64), or one pixel at a time. All give the same results;
 /// tests run each.

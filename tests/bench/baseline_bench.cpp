@@ -35,10 +35,12 @@ std::pair<std::string, Extent> parseName(const std::string& name) {
 int strideOf(const std::string& name, const std::string& set) {
   const auto [pipeline, extent] = parseName(name);
   const bool whole = extent == Extent::kWholeFrame;
+  // Every 6th, 20th, 5th frame of reach, empty, changed; or every 12th, 30th, 10th.
+  const int sparse = set == "reach" ? 6 : set == "empty" ? 20 : 5;
+  const int sparser = set == "reach" ? 12 : set == "empty" ? 30 : 10;
   if (pipeline == "pcl_changed_only") return 1;
-  if (pipeline == "pcl") return whole ? (set == "reach" ? 6 : set == "empty" ? 20 : 5) : 2;
-  if (whole) return set == "reach" ? 12 : set == "empty" ? 30 : 10;
-  return set == "reach" ? 6 : set == "empty" ? 20 : 5;
+  if (pipeline == "pcl") return whole ? sparse : 2;
+  return whole ? sparser : sparse;
 }
 
 std::unique_ptr<Baseline> makeBaseline(const std::string& name, const FrameSet& set) {

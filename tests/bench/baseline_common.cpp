@@ -47,6 +47,13 @@ BaselineScene::BaselineScene(const FrameSet& set)
                              static_cast<float>(g.origin_y + g.height * g.cell_size),
                              static_cast<float>(set.setup.table_height + set.setup.max_height));
   upward_from_ = static_cast<float>(set.setup.table_height + set.setup.detection.change_threshold);
+  // A point is origin + depth · ray with depth <= max_range and the ray's z = 1, so the longest
+  // ray (an image corner's) bounds how far from the camera it can lie.
+  float longest = 1.0f;
+  for (const Eigen::Vector3f& ray : camera_.robotRays()) longest = std::max(longest, ray.norm());
+  const float reach = static_cast<float>(camera_.config().max_range) * longest;
+  range_min_ = camera_origin_ - Eigen::Vector3f::Constant(reach);
+  range_max_ = camera_origin_ + Eigen::Vector3f::Constant(reach);
 }
 
 void BaselineScene::driverCloud(const perception::DepthFrame& frame, Cloud& out) const {
@@ -69,8 +76,7 @@ void BaselineScene::filterPoints(const Cloud& robot_frame, Extent extent, Cloud&
   top_.assign(static_cast<size_t>(grid_.size()), std::numeric_limits<float>::quiet_NaN());
   for (const pcl::PointXYZ& p : robot_frame.points) {
     if (!std::isfinite(p.z)) continue;
-    const auto cell =
-        p.z < box_min_.z() || p.z > box_max_.z() ? std::nullopt : grid_.cellOf(p.x, p.y);
+    const auto cell = workspaceCell(p);
     if (!cell) {
       if (extent == Extent::kWholeFrame) out.push_back(p);
       continue;
@@ -83,20 +89,9 @@ void BaselineScene::filterPoints(const Cloud& robot_frame, Extent extent, Cloud&
   }
 }
 
-float BaselineScene::reach() const {
-  // A point is origin + depth · ray with depth <= max_range and the ray's z = 1, so the longest
-  // ray (an image corner's) bounds how far from the camera it can lie.
-  float longest = 1.0f;
-  for (const Eigen::Vector3f& ray : camera_.robotRays()) longest = std::max(longest, ray.norm());
-  return static_cast<float>(camera_.config().max_range) * longest;
-}
-
-Eigen::Vector3f BaselineScene::rangeMin() const {
-  return camera_origin_ - Eigen::Vector3f::Constant(reach());
-}
-
-Eigen::Vector3f BaselineScene::rangeMax() const {
-  return camera_origin_ + Eigen::Vector3f::Constant(reach());
+std::optional<geometry::Cell> BaselineScene::workspaceCell(const pcl::PointXYZ& p) const {
+  if (!(p.z >= box_min_.z() && p.z <= box_max_.z())) return std::nullopt;
+  return grid_.cellOf(p.x, p.y);
 }
 
 void BaselineScene::findUnseenDanger() {
@@ -133,8 +128,7 @@ bool BaselineScene::inDanger(const pcl::PointXYZ& p) const {
 }
 
 bool BaselineScene::isChange(const pcl::PointXYZ& p) const {
-  if (p.z < box_min_.z() || p.z > box_max_.z()) return false;
-  const auto cell = grid_.cellOf(p.x, p.y);
+  const auto cell = workspaceCell(p);
   return cell && (observed_[static_cast<size_t>(grid_.index(*cell))] || p.z >= upward_from_);
 }
 

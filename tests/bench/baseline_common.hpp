@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,12 +106,12 @@ class BaselineScene {
   const Eigen::Vector3f& boxMax() const { return box_max_; }
   /// Where any valid point can lie: the cube about the camera whose half-edge is the farthest a
   /// point can be from it, max_range along the longest ray [m].
-  Eigen::Vector3f rangeMin() const;
-  Eigen::Vector3f rangeMax() const;
+  const Eigen::Vector3f& rangeMin() const { return range_min_; }
+  const Eigen::Vector3f& rangeMax() const { return range_max_; }
 
  private:
-  /// The farthest a valid point can lie from the camera [m].
-  float reach() const;
+  /// p's cell when p lies in the workspace box (over the grid, within its height band).
+  std::optional<geometry::Cell> workspaceCell(const pcl::PointXYZ& p) const;
   /// Index of p's grid cell; p must lie over the grid (every kept point does).
   int cellIndex(const pcl::PointXYZ& p) const;
 
@@ -125,6 +126,7 @@ class BaselineScene {
   Eigen::Vector3f camera_origin_;
   Eigen::Vector3f box_min_;
   Eigen::Vector3f box_max_;
+  Eigen::Vector3f range_min_, range_max_;
   std::vector<std::uint8_t> observed_;  ///< per cell: seen in enough of the empty-cell frames
   float upward_from_ = 0.0f;            ///< table + τ: where an unobserved cell starts to change
   std::vector<float> top_;  ///< per cell: the highest kept point's z this frame [m], NaN = none
