@@ -341,6 +341,7 @@ perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera) {
   s.detection = config.detection;
   for (const NamedButton& b : config.buttons) s.buttons.push_back({b.name, b.button});
   s.monitor = config.monitor;
+  s.separation = config.separation;
   return s;
 }
 

@@ -40,6 +40,7 @@ struct CellConfig {
   std::vector<NamedButton> buttons;
   std::vector<geometry::ObjectConfig> objects;  ///< what the robot handles, by name
   perception::MonitorConfig monitor;            ///< self-filter, fail-safe, background, confirm
+  perception::SeparationConfig separation;      ///< zone sizing: timing and stopping data
 };
 
 /// Loads a cell config strictly. `overrides` are "key.path=value" strings applied on top of

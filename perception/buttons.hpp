@@ -28,6 +28,8 @@ struct ButtonConfig {
   double max_height = 0.20;   ///< highest point of a press above the table surface [m]
   double debounce = 0.3;      ///< how long a press must be held [s]; STOP ignores it
   double min_coverage = 0.3;  ///< share of the button's cells a press must cover, (0, 1]
+  double obstruction_time = 5.0;  ///< covered longer than this [s], the button is obstructed:
+                                  ///< it gives no command (an obstructed STOP is a FAULT)
 };
 
 /// One button's state after a frame.

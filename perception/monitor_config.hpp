@@ -9,6 +9,7 @@
 #include "geometry/zones.hpp"
 #include "perception/buttons.hpp"
 #include "perception/change_detection.hpp"
+#include "perception/separation.hpp"
 
 namespace cellguard::perception {
 
@@ -36,6 +37,9 @@ struct FailSafeConfig {
   int frozen_frames = 3;            ///< identical content or non-increasing timestamp this many
                                     ///< frames in a row → HALT [frames]
   double max_joint_skew = 0.02;     ///< joint reading older than the frame by more → HALT [s]
+  double joint_period = 0.008;      ///< the controller's joint-state period (UR RTDE: 125 Hz) [s]
+  double max_joint_gap = 3.0;       ///< two readings further apart than this many periods are
+                                    ///< not interpolated across: stale joints → HALT [periods]
   double invalid_share = 0.05;      ///< share of the Z_d cells seen while learning that have no
                                     ///< valid depth now (not robot-hidden): "blind" (0, 1]
   int invalid_frames = 3;           ///< blind this many frames in a row → HALT [frames]
@@ -58,6 +62,8 @@ struct ConfirmConfig {
   double still_tolerance = 0.02;  ///< "put": each cell's height stays within this [m]
   double release_settle = 1.0;    ///< where an object was set down or picked up stays in Z_r
                                   ///< this long, so that the model takes what is there now [s]
+  double max_object_height = 0.4;  ///< a region reaching higher above the table is no object
+                                   ///< put down (an arm, a body) and is never offered [m]
 };
 
 /// Everything the monitor itself adds to the cell description (the `monitor:` config section).
@@ -87,6 +93,7 @@ struct MonitorSetup {
   ChangeDetectionConfig detection;
   std::vector<NamedButtonConfig> buttons;
   MonitorConfig monitor;
+  SeparationConfig separation;
 };
 
 /// Points this far below the table surface are dropped as sensor artefacts [m]. Anything less
