@@ -332,6 +332,7 @@ std::string toYaml(const CellConfig& config) {
 perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera) {
   perception::MonitorSetup s;
   s.camera = config.cameras.at(camera);
+  s.camera_index = static_cast<int>(camera);
   s.grid = config.workspace.grid;
   s.table_height = config.workspace.table_height;
   s.max_height = config.workspace.max_height;

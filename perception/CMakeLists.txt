@@ -8,6 +8,7 @@ add_library(cellguard_perception
   background_model.cpp
   buttons.cpp
   change_detection.cpp
+  decision.cpp
   deprojection.cpp
   fail_safe.cpp
   grid_clusterer.cpp
@@ -15,11 +16,16 @@ add_library(cellguard_perception
   height_raster_setup.cpp
   joint_history.cpp
   mixed_pixels.cpp
+  model_stage.cpp
   monitor.cpp
-  monitor_confirm.cpp
   monitor_decide.cpp
+  region_stage.cpp
+  region_stillness.cpp
+  robot_stage.cpp
   row_locate.cpp
   safety_state.cpp
+  scene_checks.cpp
+  scene_stage.cpp
   self_filter.cpp
   unseen_flood.cpp
 )

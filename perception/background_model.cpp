@@ -188,6 +188,31 @@ void BackgroundBuilder::add(const std::vector<float>& heights,
   ++frames_;
 }
 
+void BackgroundBuilder::reset() {
+  frames_ = 0;
+  samples_.clear();
+  std::fill(hidden_.begin(), hidden_.end(), 0);
+}
+
+std::vector<std::uint8_t> BackgroundBuilder::unstable(float threshold) const {
+  std::vector<std::uint8_t> out(static_cast<size_t>(cells_), 0);
+  std::vector<float> column;
+  column.reserve(static_cast<size_t>(frames_));
+  for (int c = 0; c < cells_; ++c) {
+    column.clear();
+    for (int f = 0; f < frames_; ++f) {
+      const float h =
+          samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) + static_cast<size_t>(c)];
+      if (!std::isnan(h)) column.push_back(h);
+    }
+    if (column.size() < 2) continue;
+    std::sort(column.begin(), column.end());
+    const size_t lo = column.size() / 10, hi = column.size() - 1 - column.size() / 10;
+    out[static_cast<size_t>(c)] = column[hi] - column[lo] >= threshold ? 1 : 0;
+  }
+  return out;
+}
+
 int BackgroundBuilder::neededFrames() const {
   return std::max(1, static_cast<int>(std::ceil(config_.min_valid_share * std::max(1, frames_))));
 }

@@ -88,7 +88,8 @@ class BackgroundBuilder {
   void add(const std::vector<float>& heights, const std::vector<std::uint8_t>& hidden = {});
   bool complete() const { return frames_ >= config_.frames; }
   int frames() const { return frames_; }
-  void reset() { frames_ = 0; }
+  /// Forgets every frame added so far (learning starts again).
+  void reset();
   /// The per-cell background heights [m] from the frames so far (table height where too few).
   std::vector<float> heights() const;
   /// Per cell: 1 = seen in at least min_valid_share of the frames so far (its height is a
@@ -97,6 +98,9 @@ class BackgroundBuilder {
   /// Per cell: 1 = not observed, and the robot hid it in most of the frames it went unseen
   /// (under or behind the resting arm): what the robot will reveal when it first moves.
   std::vector<std::uint8_t> robotHidden() const;
+  /// Per cell: 1 = seen in the frames so far with a spread (10th to 90th percentile of its
+  /// heights) of at least `threshold` [m]: something moved while learning.
+  std::vector<std::uint8_t> unstable(float threshold) const;
 
  private:
   int neededFrames() const;

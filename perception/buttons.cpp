@@ -40,7 +40,7 @@ ButtonPanel::ButtonPanel(const geometry::WorkspaceGrid& grid, std::vector<std::s
     : buttons_(std::move(buttons)),
       cells_(buttons_.size()),
       status_(buttons_.size()),
-      since_(buttons_.size(), 0.0) {
+      spent_(buttons_.size(), 0) {
   for (size_t b = 0; b < buttons_.size(); ++b) {
     const ButtonConfig& cfg = buttons_[b];
     status_[b].name = b < names.size() ? names[b] : toString(cfg.kind);
@@ -52,59 +52,73 @@ ButtonPanel::ButtonPanel(const geometry::WorkspaceGrid& grid, std::vector<std::s
   }
 }
 
-bool ButtonPanel::heldPair(ButtonKind a, ButtonKind b) const {
-  for (const ButtonStatus& s : status_) {
-    if (s.kind != a || !s.held) continue;
-    for (const ButtonStatus& o : status_) {
-      if (o.kind == b && o.held && o.cluster != s.cluster) return true;
+void ButtonPanel::updateButton(size_t b, const ChangeClusters& clusters,
+                               const std::vector<float>& current, const std::vector<float>& model,
+                               double t, PanelOutput& out) {
+  const ButtonConfig& cfg = buttons_[b];
+  ButtonStatus& s = status_[b];
+  int covered = 0;
+  int best_cluster = -1, best_count = 0;
+  // Count covered cells per cluster; buttons are small, so a linear scan of candidates is fine.
+  for (const int c : cells_[b]) {
+    const int k = clusters.label[static_cast<size_t>(c)];
+    if (k < 0) continue;
+    const float above = current[static_cast<size_t>(c)] - model[static_cast<size_t>(c)];
+    if (!(above >= cfg.min_height && above <= cfg.max_height)) continue;
+    ++covered;
+    int count = 0;
+    for (const int o : cells_[b]) count += clusters.label[static_cast<size_t>(o)] == k ? 1 : 0;
+    if (count > best_count) best_count = count, best_cluster = k;
+  }
+  s.coverage = cells_[b].empty() ? 0.0 : static_cast<double>(covered) / cells_[b].size();
+  const bool was_touched = s.touched, was_held = s.held, was_obstructed = s.obstructed;
+  s.touched = s.coverage >= cfg.min_coverage && best_cluster >= 0;
+  s.cluster = s.touched ? best_cluster : -1;
+  if (s.touched && !was_touched) s.touched_since = t;
+  if (!s.touched) spent_[b] = 0;  // released: its next touch may command again
+  s.held = s.touched && t - s.touched_since >= cfg.debounce;
+  s.obstructed = s.touched && t - s.touched_since > cfg.obstruction_time;
+  if (s.obstructed && !was_obstructed) out.obstructed.push_back(s.name);
+  if (cfg.kind == ButtonKind::kStop) {
+    out.stop_obstructed |= s.obstructed;
+    // Stopping is always safe and delaying it is not: STOP acts on first touch.
+    if (s.touched && !spent_[b]) {
+      out.commands.push_back({CommandKind::kStop, "button " + s.name});
+      out.presses.push_back(s.name);
+      spent_[b] = 1;
+    }
+  } else if (s.held && !was_held) {
+    out.presses.push_back(s.name);
+  }
+}
+
+void ButtonPanel::firePair(ButtonKind partner, CommandKind kind, const char* source,
+                           PanelOutput& out) {
+  for (size_t e = 0; e < status_.size(); ++e) {
+    const ButtonStatus& enable = status_[e];
+    if (enable.kind != ButtonKind::kEnable || !enable.held || enable.obstructed || spent_[e])
+      continue;
+    for (size_t o = 0; o < status_.size(); ++o) {
+      const ButtonStatus& other = status_[o];
+      if (other.kind != partner || !other.held || other.obstructed || spent_[o]) continue;
+      if (other.cluster == enable.cluster) continue;  // one hand over both: not two hands
+      if (std::abs(other.touched_since - enable.touched_since) > kSynchronousWindow) continue;
+      out.commands.push_back({kind, source});
+      spent_[e] = spent_[o] = 1;  // both must be released before they command again
+      return;
     }
   }
-  return false;
 }
 
 void ButtonPanel::update(const ChangeClusters& clusters, const std::vector<float>& current,
                          const std::vector<float>& model, double t,
-                         std::vector<std::uint8_t>& cluster_is_press,
-                         std::vector<Command>& commands, std::vector<std::string>& presses) {
+                         std::vector<std::uint8_t>& cluster_is_press, PanelOutput& out) {
   for (size_t b = 0; b < buttons_.size(); ++b) {
-    const ButtonConfig& cfg = buttons_[b];
-    ButtonStatus& s = status_[b];
-    int covered = 0;
-    int best_cluster = -1, best_count = 0;
-    // Count covered cells per cluster; buttons are small, so a linear scan of candidates is fine.
-    for (const int c : cells_[b]) {
-      const int k = clusters.label[static_cast<size_t>(c)];
-      if (k < 0) continue;
-      const float above = current[static_cast<size_t>(c)] - model[static_cast<size_t>(c)];
-      if (!(above >= cfg.min_height && above <= cfg.max_height)) continue;
-      ++covered;
-      int count = 0;
-      for (const int o : cells_[b]) count += clusters.label[static_cast<size_t>(o)] == k ? 1 : 0;
-      if (count > best_count) best_count = count, best_cluster = k;
-    }
-    s.coverage = cells_[b].empty() ? 0.0 : static_cast<double>(covered) / cells_[b].size();
-    const bool was_touched = s.touched, was_held = s.held;
-    s.touched = s.coverage >= cfg.min_coverage && best_cluster >= 0;
-    s.cluster = s.touched ? best_cluster : -1;
-    if (s.touched && !was_touched) since_[b] = t;
-    s.held = s.touched && t - since_[b] >= cfg.debounce;
-    if (s.touched) cluster_is_press[static_cast<size_t>(s.cluster)] = 1;
-    // Stopping is always safe and delaying it is not: STOP acts on first touch.
-    if (cfg.kind == ButtonKind::kStop && s.touched && !was_touched) {
-      commands.push_back({CommandKind::kStop, "button " + s.name});
-      presses.push_back(s.name);
-    } else if (cfg.kind != ButtonKind::kStop && s.held && !was_held) {
-      presses.push_back(s.name);
-    }
+    updateButton(b, clusters, current, model, t, out);
+    if (status_[b].touched) cluster_is_press[static_cast<size_t>(status_[b].cluster)] = 1;
   }
-  const bool resume = heldPair(ButtonKind::kEnable, ButtonKind::kGo);
-  const bool confirm = heldPair(ButtonKind::kEnable, ButtonKind::kConfirm);
-  if (resume && !resume_fired_) commands.push_back({CommandKind::kResume, "buttons ENABLE+GO"});
-  if (confirm && !confirm_fired_) {
-    commands.push_back({CommandKind::kConfirm, "buttons ENABLE+CONFIRM"});
-  }
-  resume_fired_ = resume;
-  confirm_fired_ = confirm;
+  firePair(ButtonKind::kGo, CommandKind::kResume, "buttons ENABLE+GO", out);
+  firePair(ButtonKind::kConfirm, CommandKind::kConfirm, "buttons ENABLE+CONFIRM", out);
 }
 
 }  // namespace cellguard::perception

@@ -38,6 +38,7 @@ PoseAtFrame JointHistory::at(double t) const {
   const RobotState& a = *(after - 1);
   PoseAtFrame pose = fromReading(a, 0.0);
   pose.valid = a.valid && b.valid;
+  pose.gap = b.timestamp - a.timestamp;
   const double u = (t - a.timestamp) / (b.timestamp - a.timestamp);
   for (size_t j = 0; j < pose.q.size(); ++j) pose.q[j] = a.q[j] + u * (b.q[j] - a.q[j]);
   return pose;

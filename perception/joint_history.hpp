@@ -14,6 +14,8 @@ struct PoseAtFrame {
   std::string carried_object;  ///< from the reading at or just before the frame time
   double skew = 0.0;  ///< time from the frame to the nearest reading used when it could not be
                       ///< bracketed (0 when interpolated between two readings) [s]
+  double gap = 0.0;   ///< time between the two readings interpolated between (0 when it could
+                      ///< not be bracketed) [s]
 };
 
 /// A short history of joint readings, so that the pose can be interpolated to each depth frame's
@@ -26,7 +28,8 @@ class JointHistory {
   void add(const RobotState& state);
   /// The pose at time t [s]. Between two valid readings: linear interpolation of each joint.
   /// Before the first or after the last: that reading, with skew = the time gap. An invalid
-  /// reading at or before t (the newest one for t after it) makes the pose invalid.
+  /// reading at or before t (the newest one for t after it) makes the pose invalid. `gap` says
+  /// how far apart the interpolated readings were; the caller halts beyond its limit.
   PoseAtFrame at(double t) const;
   bool empty() const { return readings_.empty(); }
 

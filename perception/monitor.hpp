@@ -41,6 +41,9 @@ struct ClusterSummary {
   bool robot_zone_only = false;  ///< every cell in Z_r (the robot's own doing)
   bool unseen_danger = false;    ///< continues into unknown/robot-hidden cells that reach Z_d
   bool press = false;            ///< presses a virtual button
+  bool robot_explained = false;  ///< every cell is explained by the robot's doing: the top of
+                                 ///< an object it set down, the surface it uncovered picking one
+                                 ///< up, or what its resting arm hid while learning
   bool still = false;            ///< its interior cells (all, without any) kept their height
                                  ///< for the still time; the rim may flicker
   float top = 0.0f;              ///< highest point [m, robot frame z]
@@ -73,6 +76,10 @@ struct FrameResult {
   int model_cells_updated = 0;  ///< cells the model took this frame
   double min_distance = std::numeric_limits<double>::infinity();  ///< cluster ↔ body [m]
   double joint_skew = 0.0;  ///< pose age used for the hull [s]
+  /// Share of its programmed speed the robot may move at, for a robot link's speed slider:
+  /// 0 unless the state is RUN; 1 in RUN with zones.mode fixed; with speed_separation, the
+  /// largest share that keeps the protective separation to the nearest change.
+  double speed_fraction = 0.0;
   StepTimes times;
 
   bool robotMayMove() const { return state == SafetyState::kRun; }

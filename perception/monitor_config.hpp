@@ -84,6 +84,11 @@ struct NamedButtonConfig {
 /// The cell as one camera's monitor needs it; config::monitorSetup() fills it from a CellConfig.
 struct MonitorSetup {
   geometry::CameraConfig camera;
+  int camera_index = 0;       ///< which of the cell's cameras (DepthFrame::camera must match)
+  /// The robot stops when this monitor says so (live, closed loop): then HALT and WAIT_CONFIRM
+  /// mean it stands, and nothing in Z_r is its doing. False only to replay a recording whose
+  /// robot obeyed no monitor (open loop): its joints alone say whether it works.
+  bool robot_obeys = true;
   geometry::GridConfig grid;
   double table_height = 0.0;  ///< z of the table surface, robot frame [m]
   double max_height = 2.0;    ///< points higher above the table are ignored [m]

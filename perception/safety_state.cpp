@@ -56,6 +56,16 @@ const char* toString(Reason reason) {
       return "refused: danger zone not clear";
     case Reason::kButton:
       return "button";
+    case Reason::kChangeInRobotZone:
+      return "change in robot zone while the robot stands";
+    case Reason::kZoneOutsideGrid:
+      return "zone reaches the grid edge";
+    case Reason::kBackgroundMismatch:
+      return "background does not match the scene";
+    case Reason::kButtonObstructed:
+      return "button obstructed";
+    case Reason::kStopObstructed:
+      return "stop button obstructed";
   }
   return "?";
 }
@@ -87,7 +97,7 @@ void SafetyStateMachine::onFrame(const FrameVerdict& v, std::uint64_t frame, dou
                                  std::vector<Event>& events) {
   if (state_ == SafetyState::kFault) return;
   if (v.fault) {
-    go(SafetyState::kFault, Reason::kCameraMoved, frame, time, v.detail, events);
+    go(SafetyState::kFault, v.fault_reason, frame, time, v.detail, events);
     return;
   }
   const bool moving = state_ == SafetyState::kRun || state_ == SafetyState::kWaitConfirm;

@@ -12,7 +12,8 @@ enum class SafetyState {
   kHalt,         ///< stopped by the monitor; only ENABLE+GO with a clear danger zone resumes
   kWaitConfirm,  ///< stopped: still changes meet the danger zone; ENABLE+CONFIRM accepts them
   kStop,         ///< stopped by the operator (STOP); only ENABLE+GO with a clear danger zone
-  kFault,        ///< the monitor cannot work (camera moved): recalibrate and restart
+  kFault,        ///< the monitor cannot work (camera moved, background mismatch, STOP
+                 ///< obstructed): fix the cause and restart
 };
 
 /// Why a transition (or a refusal) happened.
@@ -34,6 +35,12 @@ enum class Reason {
   kConfirmed,           ///< ENABLE+CONFIRM accepted the highlighted regions
   kDangerZoneNotClear,  ///< a command was refused: the danger zone is not clear
   kButton,              ///< a virtual button was pressed (held for its debounce time)
+  kChangeInRobotZone,   ///< a change in Z_r while the robot stands (HALT, WAIT_CONFIRM or its
+                        ///< joints still): not the robot's doing
+  kZoneOutsideGrid,     ///< Z_r ∪ Z_d reaches the workspace grid's edge: part of it is unwatched
+  kBackgroundMismatch,  ///< a loaded background does not match what the camera sees (FAULT)
+  kButtonObstructed,    ///< a virtual button covered longer than its obstruction time
+  kStopObstructed,      ///< the STOP button is obstructed: the operator cannot stop (FAULT)
 };
 
 const char* toString(SafetyState state);
@@ -66,8 +73,9 @@ struct Event {
 
 /// What one frame says, for the state machine.
 struct FrameVerdict {
-  bool fault = false;  ///< camera moved
-  bool halt = false;   ///< any HALT condition this frame
+  bool fault = false;  ///< the monitor cannot work (camera moved, ...): FAULT
+  Reason fault_reason = Reason::kCameraMoved;
+  bool halt = false;  ///< any HALT condition this frame
   Reason halt_reason = Reason::kIntrusion;
   bool confirm_needed = false;  ///< only still, confirmable regions meet Z_d
   std::string detail;

@@ -150,6 +150,8 @@ RunSummary processDataset(const fs::path& dir, ProcessOptions o) {
   if (o.runner.name.empty())
     o.runner.name = l.listing.info ? l.listing.info->name : dir.filename().string();
   o.runner.source = dir.string();
+  // An open-loop recording's robot did not obey any monitor: its joints alone say when it moved.
+  o.runner.robot_obeys = !(l.listing.info && l.listing.info->mode == "open_loop");
   Runner runner(l.cell, std::move(background), o.runner);
   Replay(l, o, runner).run();
   return runner.finish(truthOf(l.listing));

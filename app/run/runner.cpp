@@ -12,6 +12,12 @@ namespace {
 
 constexpr size_t kMaxKeyFrames = 60;
 
+perception::MonitorSetup setupFor(const config::CellConfig& cell, bool robot_obeys) {
+  perception::MonitorSetup s = config::monitorSetup(cell, 0);
+  s.robot_obeys = robot_obeys;
+  return s;
+}
+
 fs::path prepared(const fs::path& out) {
   fs::create_directories(out);
   return out;
@@ -22,7 +28,7 @@ fs::path prepared(const fs::path& out) {
 Runner::Runner(const config::CellConfig& cell, std::optional<perception::BackgroundModel> bg,
                RunnerOptions options)
     : cell_(cell),
-      setup_(config::monitorSetup(cell, 0)),
+      setup_(setupFor(cell, options.robot_obeys)),
       options_(std::move(options)),
       monitor_(std::make_unique<perception::Monitor>(setup_, std::move(bg))),
       events_(prepared(options_.out) / "events.jsonl"),

@@ -30,6 +30,9 @@ struct RunnerOptions {
   bool frame_pngs = false;    ///< frames/NNNNNN.png: an overlay of every frame
   bool video = true;          ///< overlay.avi (MJPG) when OpenCV can write it
   bool progress = true;       ///< a progress line on stderr every few seconds
+  /// The robot stops when this monitor says so (live, closed loop, a recording made under
+  /// cellguard). False for an open-loop recording: MonitorSetup::robot_obeys.
+  bool robot_obeys = true;
   /// Called after a frame's events and row are written, before the next frame (tests).
   std::function<void(const perception::FrameResult&)> on_frame;
 };

@@ -11,6 +11,7 @@ ScenarioResult runScenario(const std::filesystem::path& file, ScenarioRunOptions
   const bool closed = o.closed_loop.value_or(scenario.mode == "closed_loop");
   if (o.runner.name.empty()) o.runner.name = scenario.name;
   o.runner.source = file.string();
+  o.runner.robot_obeys = closed;
   sim::Simulator simulator(scenario);
   Runner runner(scenario.cell, std::nullopt, o.runner);
   std::vector<TruthSample> truth;

@@ -17,6 +17,7 @@ struct Panel : ::testing::Test {
   ChangeClusters clusters;
   std::vector<ButtonConfig> buttons;
   std::unique_ptr<ButtonPanel> panel;
+  PanelOutput last;  ///< what the latest run() gave
 
   void SetUp() override {
     for (const auto& [kind, x] :
@@ -45,10 +46,10 @@ struct Panel : ::testing::Test {
   }
   std::vector<Command> run(double t) {
     std::vector<std::uint8_t> press(static_cast<size_t>(clusters.count), 0);
-    std::vector<Command> commands;
-    std::vector<std::string> presses;
-    panel->update(clusters, current, model, t, press, commands, presses);
-    return commands;
+    PanelOutput out;
+    panel->update(clusters, current, model, t, press, out);
+    last = out;
+    return out.commands;
   }
 };
 
@@ -92,6 +93,69 @@ TEST_F(Panel, StopActsOnTheFirstFrame) {
   ASSERT_EQ(commands.size(), 1u);
   EXPECT_EQ(commands[0].kind, CommandKind::kStop);
   EXPECT_TRUE(run(1.0 / 30).empty());  // once per press
+}
+
+int countResumes(const std::vector<Command>& commands) {
+  int n = 0;
+  for (const auto& c : commands) n += c.kind == CommandKind::kResume ? 1 : 0;
+  return n;
+}
+
+// ISO 13851 type III: a box left on ENABLE plus a hand on GO later is not a two-hand press.
+TEST_F(Panel, TouchesMoreThanHalfASecondApartNeverResume) {
+  hand(0.1, 0.06, 0.08f, 0);  // a box on ENABLE from t = 0
+  int resumes = 0;
+  for (int i = 0; i < 30; ++i) resumes += countResumes(run(i / 30.0));
+  hand(0.3, 0.06, 0.08f, 1);  // a hand on GO at t = 1 s
+  for (int i = 30; i < 60; ++i) resumes += countResumes(run(i / 30.0));
+  EXPECT_EQ(resumes, 0);
+  EXPECT_TRUE(panel->status()[0].held);
+  EXPECT_TRUE(panel->status()[1].held);
+}
+
+TEST_F(Panel, BothButtonsMustBeReleasedBeforeTheNextCommand) {
+  hand(0.1, 0.06, 0.08f, 0);
+  hand(0.3, 0.06, 0.08f, 1);
+  int resumes = 0, i = 0;
+  for (; i < 20; ++i) resumes += countResumes(run(i / 30.0));
+  ASSERT_EQ(resumes, 1);
+  // GO released and pressed again while ENABLE stays held: ENABLE was not released.
+  clusters.label.assign(static_cast<size_t>(grid.size()), -1);
+  clusters.count = 0;
+  hand(0.1, 0.06, 0.08f, 0);
+  for (int k = 0; k < 3; ++k, ++i) resumes += countResumes(run(i / 30.0));
+  hand(0.3, 0.06, 0.08f, 1);
+  for (int k = 0; k < 20; ++k, ++i) resumes += countResumes(run(i / 30.0));
+  EXPECT_EQ(resumes, 1);
+  // Both released, both pressed again together: a new command.
+  clusters.label.assign(static_cast<size_t>(grid.size()), -1);
+  clusters.count = 0;
+  for (int k = 0; k < 3; ++k, ++i) run(i / 30.0);
+  hand(0.1, 0.06, 0.08f, 0);
+  hand(0.3, 0.06, 0.08f, 1);
+  for (int k = 0; k < 20; ++k, ++i) resumes += countResumes(run(i / 30.0));
+  EXPECT_EQ(resumes, 2);
+}
+
+TEST_F(Panel, AButtonCoveredPastItsObstructionTimeIsObstructedAndGivesNoCommand) {
+  hand(0.1, 0.06, 0.08f, 0);  // ENABLE covered for good
+  hand(0.5, 0.06, 0.08f, 2);  // and STOP
+  int obstructed_events = 0, stops = 0;
+  bool stop_obstructed = false;
+  for (int i = 0; i <= 6 * 30; ++i) {
+    for (const auto& c : run(i / 30.0)) stops += c.kind == CommandKind::kStop ? 1 : 0;
+    obstructed_events += static_cast<int>(last.obstructed.size());
+    stop_obstructed |= last.stop_obstructed;
+    EXPECT_EQ(panel->status()[0].obstructed, i / 30.0 > buttons[0].obstruction_time) << i;
+  }
+  EXPECT_EQ(obstructed_events, 2);  // ENABLE and STOP, once each
+  EXPECT_TRUE(stop_obstructed);
+  EXPECT_EQ(stops, 1);  // the first touch stopped; covering it on gives nothing more
+  // An obstructed ENABLE does not count for a press of GO that starts now.
+  hand(0.3, 0.06, 0.08f, 1);
+  int resumes = 0;
+  for (int i = 6 * 30 + 1; i < 7 * 30; ++i) resumes += countResumes(run(i / 30.0));
+  EXPECT_EQ(resumes, 0);
 }
 
 }  // namespace

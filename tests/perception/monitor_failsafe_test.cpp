@@ -93,8 +93,9 @@ void blind(DepthFrame& f, const geometry::PinholeCamera& cam, const geometry::Wo
 TEST(FailSafe, InvalidDepthPersistingInTheDangerZoneHalts) {
   MonitorHarness h;
   h.startRunning(kHome);
-  const geometry::Mask danger = h.monitor().zones().danger;
-  // Blind 3 frames: the default is 3 frames in a row at >= 5 % of Z_d.
+  // The inside of Z_d, 3 cells from its edges: a blind patch there touches no change and no
+  // cell outside the zones, so only the bulk rule applies: 3 frames in a row at >= 5 % of Z_d.
+  const geometry::Mask danger = ~(~h.monitor().zones().danger).dilated(3.0);
   FrameResult r;
   for (int i = 0; i < 2; ++i) {
     r = h.step({}, kHome, "", 0.0, [&](DepthFrame& f) { blind(f, h.camera(), h.grid(), danger); });

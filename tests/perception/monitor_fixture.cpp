@@ -8,8 +8,16 @@
 namespace cellguard::test {
 
 perception::MonitorSetup engineSetup() {
-  return config::monitorSetup(
+  perception::MonitorSetup s = config::monitorSetup(
       config::loadCellConfig(config::shippedConfig("cells/engine_assembly.yaml")));
+  // These tests exercise the decision on the paper's 0.25 m danger ring, with the arm at the
+  // poses below: a 3.0 x 2.7 m grid holds its zones, so that none reaches the grid's edge.
+  s.zones.danger_margin = 0.25;
+  s.grid.origin_x = -1.5;
+  s.grid.origin_y = -1.4;
+  s.grid.width = 300;
+  s.grid.height = 270;
+  return s;
 }
 
 geometry::JointVector reachPose(double base) { return {base, -1.0, 1.3, -1.87, -1.57, 0.0}; }

@@ -59,6 +59,7 @@ class MonitorHarness {
   AlignedBox onButton(const std::string& name) const;
 
   perception::Monitor& monitor() { return *monitor_; }
+  const perception::Monitor& monitor() const { return *monitor_; }
   const perception::MonitorSetup& setup() const { return setup_; }
   const geometry::WorkspaceGrid& grid() const { return grid_; }
   const geometry::PinholeCamera& camera() const { return camera_; }

@@ -37,10 +37,12 @@ geometry::Mask footprintOf(const MonitorHarness& h, const geometry::OrientedBox&
                               h.setup().zones.disk_segments);
 }
 
-// Where an object was set down belongs to Z_r while the robot's own Z_r overlaps it (here 1 s,
-// far longer than release_settle = 0.3 s) and release_settle after the last overlap, then no
-// longer; the object, a cluster inside Z_r ∪ footprint, is taken into the model without halting.
-TEST(Footprint, ASetDownPlaceStaysInTheRobotZoneWhileTheRobotIsThereAndSettleAfter) {
+// Where an object was set down belongs to Z_r cell by cell: each footprint cell until
+// release_settle (0.3 s here) after the robot's own Z_r last covered it. The object, a cluster
+// inside Z_r ∪ footprint, is taken into the model without halting; the footprint cells the robot
+// never covered go after 0.3 s although the robot stays; those under the arm stay while it is
+// there and go 0.3 s after the swing leaves them.
+TEST(Footprint, EachFootprintCellLastsUntilSettleAfterTheRobotLeftIt) {
   MonitorSetup setup = test::engineSetup();
   setup.monitor.confirm.release_settle = 0.3;
   MonitorHarness h(setup);
@@ -48,43 +50,57 @@ TEST(Footprint, ASetDownPlaceStaysInTheRobotZoneWhileTheRobotIsThereAndSettleAft
   for (int i = 0; i < 3; ++i) ASSERT_EQ(h.step({}, kHome, "motor_frame").state, SafetyState::kRun);
   const geometry::OrientedBox box = heldFrame(h, kHome);
   const geometry::Mask footprint = footprintOf(h, box);
-  const geometry::Mask own =
-      geometry::computeZones(h.grid(), h.robot().bodyAt(kHome), setup.zones).robot;
+  auto ownZone = [&](const geometry::JointVector& q) {
+    return geometry::computeZones(h.grid(), h.robot().bodyAt(q), setup.zones).robot;
+  };
+  const geometry::Mask own = ownZone(kHome);
   const geometry::Mask extra = footprint - own;  // footprint cells not in the robot's own Z_r
+  const geometry::Mask under = footprint & own;
   ASSERT_GT(extra.count(), 100);
+  ASSERT_GT(under.count(), 100);
   auto inRobotZone = [&](const geometry::Mask& m) { return (h.monitor().zones().robot & m) == m; };
   Scene left;
   left.oriented_boxes.push_back(box);
   int taken = 0;
+  const double released = h.time() + h.period();
   for (int i = 0; i < 30; ++i) {  // released, the robot holds still for 1 s
     const FrameResult r = h.step(left, kHome);
     ASSERT_EQ(r.state, SafetyState::kRun) << "frame " << i;
-    EXPECT_TRUE(inRobotZone(extra)) << "frame " << i;
     taken += r.model_cells_updated;
+    const double since = h.time() - released;
+    if (since < 0.3 - 0.5 * h.period()) EXPECT_TRUE(inRobotZone(extra)) << "frame " << i;
+    if (since > 0.3 + 0.5 * h.period()) {
+      EXPECT_FALSE(h.monitor().zones().robot.intersects(extra)) << "frame " << i;
+    }
+    EXPECT_TRUE(inRobotZone(under)) << "frame " << i;
   }
   EXPECT_GT(taken, 500);  // the 40 x 30 cm frame's top
-  // Swing away fast; find the last frame in which the robot's own Z_r overlaps the footprint.
+  // Swing away fast; per cell under the arm, the last frame the robot's own Z_r covered it.
   geometry::JointVector q = kHome;
-  double last_overlap = h.time();
-  int live_after = 0, gone_after = 0;
+  std::vector<double> last(static_cast<size_t>(h.grid().size()), h.time());
+  int live_after = 0, gone_after = 0, wrong = 0;
   for (int i = 0; i < 40; ++i) {
     q[0] -= 0.06;
     const FrameResult r = h.step(left, q);
     ASSERT_EQ(r.state, SafetyState::kRun) << "swing frame " << i;
-    const bool overlap = geometry::computeZones(h.grid(), h.robot().bodyAt(q), setup.zones)
-                             .robot.intersects(footprint);
-    if (overlap) last_overlap = h.time();
-    const double since = h.time() - last_overlap;
-    if (overlap || since < 0.3 - 0.5 * h.period()) {
-      EXPECT_TRUE(inRobotZone(extra)) << "swing frame " << i << ", " << since << " s after";
-      live_after += overlap ? 0 : 1;
-    } else if (since > 0.3 + 0.5 * h.period()) {
-      EXPECT_FALSE(h.monitor().zones().robot.intersects(extra)) << "swing frame " << i;
-      ++gone_after;
+    const geometry::Mask now = ownZone(q);
+    for (int c = 0; c < h.grid().size(); ++c) {
+      if (!under.at(c)) continue;
+      if (now.at(c)) last[static_cast<size_t>(c)] = h.time();
+      const double since = h.time() - last[static_cast<size_t>(c)];
+      const bool live = h.monitor().zones().robot.at(c);
+      if (since > 0.0 && since < 0.3 - 0.5 * h.period()) {
+        wrong += live ? 0 : 1;
+        live_after += 1;
+      } else if (since > 0.3 + 0.5 * h.period()) {
+        wrong += live ? 1 : 0;
+        gone_after += 1;
+      }
     }
   }
-  EXPECT_GE(live_after, 7);  // ~0.3 s of frames after the last overlap
-  EXPECT_GT(gone_after, 5);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(live_after, 100);
+  EXPECT_GT(gone_after, 100);
 }
 
 // A narrow danger zone (Δω = 5 cm) so that the motor frame's footprint (box + ω) reaches past

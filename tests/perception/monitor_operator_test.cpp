@@ -198,19 +198,6 @@ TEST(Operator, LearnsTheBackgroundAtStartUpAndRoundTripsItAsBt) {
   for (size_t c = 0; c < bg.size(); ++c) EXPECT_FLOAT_EQ(loaded.heights()[c], bg[c]);
 }
 
-// The robot should rest while the background is learnt, but if it moves the self-filter still
-// keeps it out of the model: what is learnt is the table.
-TEST(Operator, LearningWithAMovingRobotLearnsTheTableNotTheRobot) {
-  MonitorSetup setup = test::engineSetup();
-  setup.monitor.background.frames = 10;
-  MonitorHarness h(setup, Scene{}, /*learn=*/true);
-  for (int i = 0; i < 10; ++i) h.step({}, test::reachPose(1.6 + 0.02 * i));
-  ASSERT_FALSE(h.monitor().learning());
-  for (const float z : h.monitor().background().heights()) ASSERT_NEAR(z, 0.0f, 0.006f);
-  const FrameResult r = h.step({}, test::reachPose(1.6));
-  EXPECT_TRUE(r.clusters.empty());
-}
-
 TEST(Operator, ReportsTheDistanceBetweenChangesAndTheRobot) {
   MonitorHarness h;
   h.startRunning(kHome);

@@ -217,6 +217,10 @@ TEST(Pitfalls, HaltClearsOnlyWithEnableAndGoAndAClearDangerZone) {
   Scene go_only;
   go_only.boxes.push_back(h.onButton("GO"));
   for (int i = 0; i < 20; ++i) EXPECT_EQ(h.step(go_only, kHome).state, SafetyState::kHalt);
+  // ENABLE now, with GO held since long before: not touched within 0.5 s of each other.
+  r = h.pressEnableWith("GO", {}, kHome);
+  EXPECT_EQ(r.state, SafetyState::kHalt);
+  h.step({}, kHome);  // both released
   r = h.pressEnableWith("GO", {}, kHome);
   EXPECT_EQ(r.state, SafetyState::kRun);
   EXPECT_TRUE(test::hasTransition(r, SafetyState::kRun, Reason::kResume));

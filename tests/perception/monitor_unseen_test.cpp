@@ -55,20 +55,24 @@ TEST(BlindShare, CellsNeverSeenWhileLearningAreNotBlind) {
   }
 }
 
-// A dropout burst inside Z_d (the same patch, seen while learning, reads 0 afterwards) is blind:
-// blind_cells counts it, and the monitor halts with kBlindDangerZone on the invalid_frames-th
-// frame, not before.
+// A dropout burst inside Z_d (the same patch, seen while learning, reads 0 afterwards, kept 3
+// cells off Z_d's edges so that the local rule does not fire) is blind: blind_cells counts it,
+// and the monitor halts with kBlindDangerZone on the invalid_frames-th frame, not before.
 TEST(BlindShare, ADropoutBurstInTheDangerZoneHaltsAfterInvalidFrames) {
   MonitorHarness h(test::fastLearningSetup(), Scene{}, /*learn=*/true);
   for (int i = 0; i < 10; ++i) h.step({}, kHome);
   ASSERT_FALSE(h.monitor().learning());
   h.startRunning(kHome);
-  const auto patch = test::pixelsOverTable(h, inPatch);
+  const geometry::Mask inside = ~(~h.monitor().zones().danger).dilated(3.0);
+  const auto patch = test::pixelsOverTable(h, [&](double x, double y) {
+    const auto c = h.grid().cellOf(x, y);
+    return inPatch(x, y) && c && inside.at(h.grid().index(*c));
+  });
   const int frames = h.setup().monitor.fail_safe.invalid_frames;
   ASSERT_GE(frames, 2);
   for (int i = 1; i <= frames; ++i) {
     const FrameResult r = h.step({}, kHome, "", 0.0, test::noDepth(patch));
-    EXPECT_GT(r.blind_cells, 600) << "frame " << i;
+    EXPECT_GT(r.blind_cells, 400) << "frame " << i;
     EXPECT_GT(r.blind_cells, h.setup().monitor.fail_safe.invalid_share * r.danger_cells);
     if (i < frames) {
       EXPECT_EQ(r.state, SafetyState::kRun) << "frame " << i;
@@ -137,22 +141,21 @@ TEST(UnseenDanger, TheFloodDoesNotTravelThroughNeverObservedCells) {
 }
 
 // ... but it does travel through cells observed while learning and unseen now: the same strip
-// going dead after learning joins the hand to the unseen part of Z_d, which halts at once
-// (kUnseenIntrusion; the strip is too small to be blind).
+// going dead after learning joins the hand to the unseen part of Z_d (kUnseenIntrusion). The
+// dead strip alone halts already: it is a blind patch at Z_d's edge (a black sleeve).
 TEST(UnseenDanger, TheFloodTravelsThroughCellsUnseenNow) {
   MonitorHarness h(test::fastLearningSetup(), Scene{}, /*learn=*/true);
   for (int i = 0; i < 10; ++i) h.step({}, kHome);
   ASSERT_FALSE(h.monitor().learning());
   h.startRunning(kHome);
   const auto strip = test::pixelsOverTable(h, inStrip);
-  ASSERT_EQ(h.step({}, kHome, "", 0.0, test::noDepth(strip)).state, SafetyState::kRun);
+  const FrameResult alone = h.step({}, kHome, "", 0.0, test::noDepth(strip));
+  EXPECT_TRUE(test::hasTransition(alone, SafetyState::kHalt, Reason::kBlindDangerZone));
   const FrameResult r = h.step(handAtStripEnd(), kHome, "", 0.0, test::noDepth(strip));
   ASSERT_EQ(r.clusters.size(), 1u);
   EXPECT_FALSE(r.clusters[0].in_danger);
   EXPECT_TRUE(r.clusters[0].unseen_danger);
-  EXPECT_EQ(r.state, SafetyState::kHalt);
-  EXPECT_TRUE(test::hasTransition(r, SafetyState::kHalt, Reason::kUnseenIntrusion));
-  EXPECT_FALSE(test::hasReason(r, Reason::kBlindDangerZone));
+  EXPECT_TRUE(test::hasReason(r, Reason::kUnseenIntrusion));
 }
 
 // Cells hidden now behind an object (a tall box in Z_d, in the model) are a path for the flood

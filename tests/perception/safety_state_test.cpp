@@ -6,7 +6,25 @@ namespace cellguard::perception {
 namespace {
 
 FrameVerdict clear() { return {}; }
-FrameVerdict halt(Reason r) { return {false, true, r, false, ""}; }
+FrameVerdict halt(Reason r) {
+  FrameVerdict v;
+  v.halt = true;
+  v.halt_reason = r;
+  return v;
+}
+FrameVerdict fault(Reason r) {
+  FrameVerdict v;
+  v.fault = true;
+  v.fault_reason = r;
+  v.halt = true;
+  v.halt_reason = r;
+  return v;
+}
+FrameVerdict stillRegion() {
+  FrameVerdict v;
+  v.confirm_needed = true;
+  return v;
+}
 
 TEST(SafetyStateMachine, StartsHaltedAndOnlyACommandResumes) {
   SafetyStateMachine m;
@@ -47,7 +65,7 @@ TEST(SafetyStateMachine, StopActsAloneInAnyStateButFault) {
   EXPECT_EQ(m.state(), SafetyState::kStop);
   m.onFrame(clear(), 2, 2, ev);
   EXPECT_EQ(m.state(), SafetyState::kStop);
-  m.onFrame({true, false, Reason::kCameraMoved, false, ""}, 3, 3, ev);
+  m.onFrame(fault(Reason::kCameraMoved), 3, 3, ev);
   EXPECT_EQ(m.state(), SafetyState::kFault);
   EXPECT_FALSE(m.onCommand({CommandKind::kResume, "t"}, true, 4, 4, ev));
   EXPECT_FALSE(m.onCommand({CommandKind::kStop, "t"}, true, 4, 4, ev));
@@ -58,13 +76,13 @@ TEST(SafetyStateMachine, WaitConfirmIsLeftByConfirmOrResumeAndHaltBeatsIt) {
   SafetyStateMachine m;
   std::vector<Event> ev;
   m.onCommand({CommandKind::kResume, "t"}, true, 0, 0, ev);
-  m.onFrame({false, false, Reason::kIntrusion, true, ""}, 1, 1, ev);
+  m.onFrame(stillRegion(), 1, 1, ev);
   EXPECT_EQ(m.state(), SafetyState::kWaitConfirm);
   EXPECT_EQ(ev.back().reason, Reason::kStillRegion);
   EXPECT_TRUE(m.onCommand({CommandKind::kConfirm, "t"}, true, 2, 2, ev));
   EXPECT_EQ(m.state(), SafetyState::kRun);
   EXPECT_EQ(ev.back().reason, Reason::kConfirmed);
-  m.onFrame({false, false, Reason::kIntrusion, true, ""}, 3, 3, ev);
+  m.onFrame(stillRegion(), 3, 3, ev);
   m.onFrame(halt(Reason::kIntrusion), 4, 4, ev);
   EXPECT_EQ(m.state(), SafetyState::kHalt);
   m.onCommand({CommandKind::kConfirm, "t"}, true, 5, 5, ev);  // CONFIRM does not end a HALT

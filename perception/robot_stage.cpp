@@ -1,0 +1,175 @@
+// The robot stage: the pose at the frame, the body, the zones and the footprints.
+
+#include <algorithm>
+#include <cmath>
+
+#include "perception/monitor_stages.hpp"
+
+namespace cellguard::perception {
+
+namespace {
+
+const geometry::ObjectConfig* findObject(const MonitorSetup& s, const std::string& name) {
+  for (const auto& o : s.objects) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
+}
+
+// A joint that turned less than this between two frames has not moved [rad]: encoder noise.
+constexpr double kStillJoint = 1e-4;
+
+}  // namespace
+
+RobotStage::RobotStage(const MonitorSetup& setup, const geometry::WorkspaceGrid& grid)
+    : setup_(setup),
+      grid_(grid),
+      model_(setup.robot),
+      footprint_until_(static_cast<size_t>(grid.size()), 0.0),
+      place_top_(static_cast<size_t>(grid.size()), NAN),
+      footprint_cells_(grid.width(), grid.height()) {}
+
+std::optional<Reason> RobotStage::poseAt(double t, std::string& detail) {
+  pose_ = joints_.at(t);
+  const auto& fs = setup_.monitor.fail_safe;
+  if (!pose_.valid) {
+    detail = "no valid joint reading";
+    return Reason::kUnknownPose;
+  }
+  if (!pose_.carried_object.empty() && !findObject(setup_, pose_.carried_object)) {
+    detail = "unknown object '" + pose_.carried_object + "'";
+    return Reason::kUnknownPose;
+  }
+  if (pose_.skew > fs.max_joint_skew) {
+    detail = "joint reading " + std::to_string(pose_.skew) + " s from the frame";
+    return Reason::kStaleJointState;
+  }
+  const double max_gap = fs.max_joint_gap * fs.joint_period;
+  if (pose_.gap > max_gap) {
+    detail = "joint readings " + std::to_string(pose_.gap) + " s apart around the frame (limit " +
+             std::to_string(max_gap) + " s)";
+    return Reason::kStaleJointState;
+  }
+  return std::nullopt;
+}
+
+void RobotStage::update(double t, SelfFilter& filter) {
+  const geometry::ObjectConfig* object =
+      pose_.carried_object.empty() ? nullptr : findObject(setup_, pose_.carried_object);
+  body_ = model_.bodyAt(pose_.q, object);
+  moved_last_frame_ = false;
+  if (last_q_) {
+    for (size_t j = 0; j < pose_.q.size(); ++j) {
+      moved_last_frame_ |= std::abs(pose_.q[j] - (*last_q_)[j]) > kStillJoint;
+    }
+  }
+  last_q_ = pose_.q;
+  // Where an object was picked up or set down stays in Z_r, so that the model takes the surface
+  // it leaves or the object itself, instead of reading them as changes in Z_d.
+  const bool picked = object && carried_.empty(), released = !object && !carried_.empty();
+  if (moved_last_frame_ || picked || released) last_action_ = t;
+  if ((picked || released) && (picked ? body_.object : carried_box_)) {
+    geometry::RobotBody box;
+    box.object = picked ? body_.object : carried_box_;
+    addFootprint(
+        geometry::objectMask(grid_, box, setup_.zones.robot_margin, setup_.zones.disk_segments),
+        t);
+    addPlace(*box.object, picked);
+  }
+  carried_ = pose_.carried_object;
+  carried_box_ = body_.object;
+  geometry::computeZones(grid_, body_, setup_.zones, zones_);
+  updateFootprints(t);
+  filter.setBody(body_, zones_.robot);
+}
+
+void RobotStage::addFootprint(const geometry::Mask& area, double t) {
+  const double until = t + setup_.monitor.confirm.release_settle;
+  for (int c = 0; c < area.size(); ++c) {
+    if (!area.at(c)) continue;
+    double& u = footprint_until_[static_cast<size_t>(c)];
+    if (u <= 0.0) footprint_list_.push_back(c);
+    u = std::max(u, until);
+  }
+}
+
+void RobotStage::updateFootprints(double t) {
+  // A footprint cell lasts until release_settle after the robot's own Z_r last covered it: the
+  // robot has left it and the model has had time to take what it left there. Cells the robot
+  // never leaves (around its base) stay, which changes nothing: they are in Z_r anyway.
+  const double settle = setup_.monitor.confirm.release_settle;
+  if (had_footprints_) footprint_cells_.fill(false);
+  size_t kept = 0;
+  for (const int c : footprint_list_) {
+    double& until = footprint_until_[static_cast<size_t>(c)];
+    if (zones_.robot.at(c)) until = t + settle;
+    if (until <= t) {
+      until = 0.0;
+      place_top_[static_cast<size_t>(c)] = NAN;
+      continue;
+    }
+    footprint_list_[kept++] = c;
+    footprint_cells_.setAt(c);
+  }
+  footprint_list_.resize(kept);
+  had_footprints_ = kept > 0;
+  if (!had_footprints_) return;
+  zones_.robot |= footprint_cells_;
+  zones_.danger -= footprint_cells_;
+  zones_.human -= footprint_cells_;
+  zones_.bounds.extend(footprint_cells_.bounds());
+}
+
+void RobotStage::addPlace(const geometry::OrientedBox& box, bool picked) {
+  geometry::RobotBody only;
+  only.object = box;
+  // The box's own cells, one cell of rasterisation slack around them.
+  const geometry::Mask cells =
+      geometry::objectMask(grid_, only, grid_.cellSize(), setup_.zones.disk_segments);
+  double top = -INFINITY;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner((i & 1 ? 1 : -1) * box.half_extents.x(),
+                                 (i & 2 ? 1 : -1) * box.half_extents.y(),
+                                 (i & 4 ? 1 : -1) * box.half_extents.z());
+    top = std::max(top, (box.pose * corner).z());
+  }
+  for (int c = 0; c < cells.size(); ++c) {
+    if (cells.at(c) && footprint_until_[static_cast<size_t>(c)] > 0.0) {
+      place_top_[static_cast<size_t>(c)] = picked ? -INFINITY : static_cast<float>(top);
+    }
+  }
+}
+
+void RobotStage::addRestFootprint(const geometry::Mask& area, double t) {
+  addFootprint(area, t);
+  for (int c = 0; c < area.size(); ++c) {
+    if (area.at(c)) place_top_[static_cast<size_t>(c)] = INFINITY;
+  }
+}
+
+bool RobotStage::explains(int cell, float height, float model_height, bool observed) const {
+  const float top = place_top_[static_cast<size_t>(cell)];
+  if (std::isnan(top)) return false;
+  if (top == INFINITY) return !observed;               // first seen, as the resting arm leaves
+  if (top == -INFINITY) return height < model_height;  // the surface a pick-up left
+  return std::abs(height - top) <= static_cast<float>(setup_.detection.change_threshold);
+}
+
+bool RobotStage::zoneAtGridEdge() const {
+  const int w = grid_.width(), h = grid_.height();
+  const geometry::CellBox& b = zones_.bounds;
+  if (b.empty() || (b.x0 > 0 && b.y0 > 0 && b.x1 < w && b.y1 < h)) return false;
+  auto inZone = [&](int x, int y) {
+    const int c = y * w + x;
+    return zones_.robot.at(c) || zones_.danger.at(c);
+  };
+  for (int x = 0; x < w; ++x) {
+    if (inZone(x, 0) || inZone(x, h - 1)) return true;
+  }
+  for (int y = 0; y < h; ++y) {
+    if (inZone(0, y) || inZone(w - 1, y)) return true;
+  }
+  return false;
+}
+
+}  // namespace cellguard::perception

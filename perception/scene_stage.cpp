@@ -1,0 +1,156 @@
+// Steps 4-5 (ChangeStage) and the scene checks of step 7 (SceneStage): unseen danger, blind
+// cells, a moved camera. The cell loops here are written for speed; what they find is handed
+// to the decision (perception/decision.cpp) as plain facts.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "perception/monitor_stages.hpp"
+#include "perception/unseen_flood.hpp"
+
+namespace cellguard::perception {
+
+ChangeStage::ChangeStage(const MonitorSetup& s, const geometry::WorkspaceGrid& g)
+    : tau(static_cast<float>(s.detection.change_threshold)),
+      wide_square(static_cast<int>(std::lround(s.detection.min_change_width / s.grid.cell_size))),
+      grid(g),
+      clusterer(g.width(), g.height(), g.cellSize(), s.detection) {}
+
+int ChangeStage::compare(const BackgroundModel& model, const HeightRaster& current) {
+  markChanges(model.heights(), current.height, tau, changed, &model.observed());
+  wide_changes = changed;
+  return keepWideChanges(wide_changes, grid.width(), grid.height(), wide_square, scratch);
+}
+
+void ChangeStage::cluster(const DepthFrame& frame, const Rasteriser& rasteriser,
+                          HeightRaster& current) {
+  rasteriser.fillPoints(frame, wide_changes, current);
+  clusterer.cluster(wide_changes, current.point, clusters);
+}
+
+namespace {
+
+// Cells of the whole grid with a known height, and cells set in `mask`: loops without branches,
+// which vectorise.
+int knownCells(const std::vector<float>& height) {
+  const float* h = height.data();
+  int n = 0;
+  for (size_t i = 0, size = height.size(); i < size; ++i) n += h[i] == h[i] ? 1 : 0;
+  return n;
+}
+
+int setCells(const std::vector<std::uint8_t>& mask) {
+  const std::uint8_t* m = mask.data();
+  int n = 0;
+  for (size_t i = 0, size = mask.size(); i < size; ++i) n += m[i];
+  return n;
+}
+
+}  // namespace
+
+SceneStage::SceneStage(const MonitorSetup& s, const geometry::WorkspaceGrid& g)
+    : setup_(s),
+      grid_(g),
+      blind_share_(s.monitor.fail_safe.invalid_frames),
+      camera_moved_(s.monitor.fail_safe.camera_moved_frames),
+      unseen_danger_(static_cast<size_t>(g.size()), 0),
+      blind_(static_cast<size_t>(g.size()), 0),
+      visited_(static_cast<size_t>(g.size()), 0) {}
+
+void SceneStage::clear() {
+  for (const int c : unseen_cells_) unseen_danger_[static_cast<size_t>(c)] = 0;
+  for (const int c : blind_cells_) blind_[static_cast<size_t>(c)] = 0;
+  unseen_cells_.clear();
+  blind_cells_.clear();
+  stack_.clear();
+}
+
+void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model,
+                      const HeightRaster& current, const std::vector<std::uint8_t>& wide) {
+  // Everything that looks at every cell: unseen-danger seeds, blind cells and the counts for
+  // the scene checks. Z_d and Z_r lie within zones.bounds; outside it only the static counts
+  // need a look, which are whole-grid totals less those of Z_r.
+  clear();
+  CellCounts& n = counts_ = {};
+  const std::uint8_t* danger = zones.danger.data().data();
+  const std::uint8_t* robot = zones.robot.data().data();
+  const std::uint8_t* observed = model.observed().data();
+  const std::uint8_t* hidden = current.hidden.data();
+  const std::uint8_t* occluded = current.occluded.data();
+  const float* height = current.height.data();
+  int robot_known = 0, robot_changed = 0;
+  const geometry::CellBox& box = zones.bounds;
+  seed_row_.resize(static_cast<size_t>(std::max(0, box.x1 - box.x0)) + 8);
+  std::uint8_t* seed = seed_row_.data();
+  for (int y = box.y0; y < box.y1; ++y) {
+    const int begin = y * grid_.width() + box.x0, end = y * grid_.width() + box.x1;
+    // The counts, without branches (they vectorise), and the seeds of the unseen-danger flood:
+    // the unseen cells of Z_d.
+    for (int c = begin; c < end; ++c) {
+      const size_t i = static_cast<size_t>(c);
+      const int known = height[i] == height[i] ? 1 : 0;
+      const int in_danger = danger[i], in_robot = robot[i], seen_before = observed[i];
+      n.danger += in_danger;
+      n.watchable += in_danger & seen_before;
+      // Blind means no depth where the camera should see this cell's surface. A cell hidden by
+      // the robot or by something else in front (its pixel reads a depth), or never seen while
+      // learning (the floor in the table's shadow), says nothing about the sensor; an
+      // intrusion there is caught where it is seen, or by the unseen-Z_d rule.
+      const int excused = hidden[i] | occluded[i] | (seen_before ^ 1);
+      const int blind = in_danger & (known ^ 1) & (excused ^ 1);
+      n.blind += blind;
+      robot_known += in_robot & known;
+      robot_changed += in_robot & wide[i];
+      seed[c - begin] = static_cast<std::uint8_t>(in_danger & (known ^ 1));
+    }
+    // Eight at a time past the cells that are no seed (most). Only seeds next to a cell outside
+    // Z_d can spread the flood: every unseen cell of Z_d is a seed already.
+    for (int c = begin; c < end; ++c) {
+      std::uint64_t word = 0;
+      if (c + 8 <= end && (std::memcpy(&word, seed + (c - begin), 8), word == 0)) {
+        c += 7;
+        continue;
+      }
+      if (!seed[c - begin]) continue;
+      const size_t i = static_cast<size_t>(c);
+      unseen_danger_[i] = 1;
+      unseen_cells_.push_back(c);
+      if (!(hidden[i] | occluded[i] | (observed[i] ^ 1))) {
+        blind_[i] = 1;
+        blind_cells_.push_back(c);
+      }
+      if (!insideDanger(zones, c)) stack_.push_back(c);
+    }
+  }
+  n.static_known = knownCells(current.height) - robot_known;
+  n.static_changed = setCells(wide) - robot_changed;
+  // Unseen cells joined to an unseen part of Z_d: a hand there may reach into Z_d unseen. The
+  // flood runs through cells that are unseen now, not through those never seen (the floor in
+  // the table's shadow), which would join every change along the table's edge to Z_d.
+  floodUnseen(grid_.width(), grid_.height(), current.height.data(), model.observed().data(),
+              stack_, unseen_danger_.data(), unseen_cells_, flood_runs_);
+}
+
+bool SceneStage::insideDanger(const geometry::Zones& zones, int cell) const {
+  const int w = grid_.width(), h = grid_.height(), x = cell % w, y = cell / w;
+  for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+    for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+      if (!zones.danger.at(ny * w + nx)) return false;
+    }
+  }
+  return true;
+}
+
+bool SceneStage::nearUnseenDanger(int cell) const {
+  const int w = grid_.width(), h = grid_.height(), x = cell % w, y = cell / w;
+  for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+    for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+      if (unseen_danger_[static_cast<size_t>(ny * w + nx)]) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace cellguard::perception
