@@ -7,6 +7,8 @@ add_library(cellguard_geometry
   robot_body.cpp
   robot_hull.cpp
   ur_link_frames.cpp
+  ur_stopping.cpp
+  reach.cpp
   zones.cpp
 )
 target_include_directories(cellguard_geometry PUBLIC ${PROJECT_SOURCE_DIR})

@@ -37,6 +37,10 @@ struct RobotConfig {
   Eigen::Isometry3d T_flange_tool = Eigen::Isometry3d::Identity();
   /// Fastest joint speed [rad/s]; <= 0 means the model's default. Used to size timing padding.
   double max_joint_speed = 0.0;
+  /// Farthest horizontal distance of the tool flange from the base axis that the controller's
+  /// safety configuration enforces (safety planes, joint position limits) [m]; <= 0 means the
+  /// arm's full reach from its DH table. Only sizes the reachable zone (geometry/reach.hpp).
+  double max_reach = 0.0;
 };
 
 /// An object the robot handles: a box held at a grasp pose.

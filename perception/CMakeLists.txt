@@ -21,6 +21,7 @@ add_library(cellguard_perception
   row_locate.cpp
   safety_state.cpp
   self_filter.cpp
+  separation.cpp
   unseen_flood.cpp
 )
 target_include_directories(cellguard_perception PUBLIC ${PROJECT_SOURCE_DIR})
