@@ -6,6 +6,8 @@
 #include "app/commands.hpp"
 #include "app/run/scenario_run.hpp"
 #include "config/cell_config.hpp"
+#include "config/scenario.hpp"
+#include "config/separation_check.hpp"
 
 namespace cellguard::app {
 namespace {
@@ -13,6 +15,7 @@ namespace {
 struct DemoArgs {
   std::string scenario = "datasets/scenarios/engine_assembly.yaml";
   run::ScenarioRunOptions options;
+  bool allow_undersized = false;
 };
 
 void printDemo(const run::ScenarioResult& r, const std::filesystem::path& out) {
@@ -50,6 +53,7 @@ void addDemoCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--scenario", a->scenario, "another scenario to run in closed loop")
       ->capture_default_str();
+  addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--frames", a->options.runner.frame_pngs, "also write frames/NNNNNN.png overlays");
   cmd->add_flag("!--no-video", a->options.runner.video, "do not write overlay.avi");
   cmd->callback([a]() {
@@ -58,6 +62,7 @@ void addDemoCommand(CLI::App& app) {
       scenario = config::shippedConfig("../" + a->scenario);
     }
     try {
+      config::requireSizedZone(config::loadScenario(scenario).cell, a->allow_undersized);
       a->options.closed_loop = true;
       const run::ScenarioResult r = run::runScenario(scenario, a->options);
       printDemo(r, a->options.runner.out);

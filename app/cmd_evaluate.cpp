@@ -10,6 +10,8 @@
 #include "app/run/evaluation_table.hpp"
 #include "app/run/scenario_run.hpp"
 #include "config/cell_config.hpp"
+#include "config/scenario.hpp"
+#include "config/separation_check.hpp"
 
 namespace cellguard::app {
 namespace {
@@ -20,6 +22,7 @@ struct EvaluateArgs {
   std::string scenarios;
   std::string out = "evaluation_out";
   bool video = false;
+  bool allow_undersized = false;
 };
 
 std::vector<fs::path> scenarioFiles(const fs::path& dir) {
@@ -35,8 +38,12 @@ std::vector<fs::path> scenarioFiles(const fs::path& dir) {
 void evaluateAll(const EvaluateArgs& a) {
   const fs::path dir =
       a.scenarios.empty() ? config::shippedConfig("../datasets/scenarios") : fs::path(a.scenarios);
+  const std::vector<fs::path> files = scenarioFiles(dir);
+  // Every scenario's cell is checked before the first one runs.
+  for (const fs::path& file : files)
+    config::requireSizedZone(config::loadScenario(file).cell, a.allow_undersized);
   std::vector<run::EvaluationRow> rows;
-  for (const fs::path& file : scenarioFiles(dir)) {
+  for (const fs::path& file : files) {
     run::ScenarioRunOptions o;
     o.runner.out = fs::path(a.out) / file.stem();
     o.runner.video = a.video;
@@ -66,6 +73,7 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--scenarios", a->scenarios, "folder of scenario YAML files")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
+  addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--video", a->video, "also write each scenario's overlay.avi (slower)");
   cmd->callback([a]() {
     try {

@@ -61,7 +61,8 @@ void addProcessCommand(CLI::App& app) {
                   "cell config (default: the dataset's cell.yaml; required for a plain folder), "
                   "e.g. config/cells/tabletop_kinect.yaml");
   cmd->add_option("--set", a->options.sets,
-                  "override a cell config value, e.g. --set zones.danger_margin=0.3 (repeatable)");
+                  "override a cell config value, e.g. --set zones.danger_margin=0.75 (repeatable)");
+  addAllowUndersizedFlag(*cmd, a->options.allow_undersized);
   cmd->add_flag("--keep-going", a->options.keep_going,
                 "record bad input as a fault event and skip the frame instead of stopping");
   cmd->add_flag("--frames", a->options.runner.frame_pngs,

@@ -11,6 +11,7 @@
 #include "app/version.hpp"
 #include "config/config_error.hpp"
 #include "config/scenario.hpp"
+#include "config/separation_check.hpp"
 
 namespace cellguard::app {
 namespace {
@@ -25,6 +26,7 @@ struct SimulateOptions {
   bool pcd = false;
   bool open_loop = false;
   bool force = false;
+  bool allow_undersized = false;
   std::string robot_meshes;
 };
 
@@ -34,6 +36,7 @@ bool nonEmptyDir(const fs::path& dir) {
 
 void runSimulation(const SimulateOptions& o) {
   config::ScenarioConfig scenario = config::loadScenario(o.scenario);
+  config::requireSizedZone(scenario.cell, o.allow_undersized);
   if (o.seed) scenario.seed = *o.seed;
   if (o.duration) scenario.duration = *o.duration;
   if (o.open_loop) scenario.mode = "open_loop";
@@ -100,6 +103,7 @@ void addSimulateCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--pcd", opts->pcd, "also write organized clouds/NNNNNN.pcd (camera frame, m)");
   cmd->add_flag("--open-loop", opts->open_loop, "play the robot trajectory without stopping");
+  addAllowUndersizedFlag(*cmd, opts->allow_undersized);
   cmd->add_flag("--force", opts->force, "write into a non-empty --out folder (replaces a dataset)");
   cmd->add_option("--robot-meshes", opts->robot_meshes,
                   "draw the arm from UR's collision meshes in this folder (base.stl ... "

@@ -13,4 +13,9 @@ void addProcessCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 
+/// Adds --allow-undersized to a command that runs a monitor on a cell: without it the command
+/// refuses a cell whose ω + Δω is smaller than the required separation
+/// (config::requireSizedZone).
+void addAllowUndersizedFlag(CLI::App& cmd, bool& allow);
+
 }  // namespace cellguard::app

@@ -4,6 +4,7 @@ add_library(cellguard_config
   extrinsics_file.cpp
   robot_poses.cpp
   cell_config.cpp
+  separation_check.cpp
   scenario.cpp
   dataset_info.cpp
 )

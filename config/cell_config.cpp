@@ -4,6 +4,8 @@
 
 #include "config/camera_file.hpp"
 #include "config/extrinsics_file.hpp"
+#include "config/monitor_describe.hpp"
+#include "config/separation_check.hpp"
 #include "config/yaml_io.hpp"
 #include "geometry/kinematics.hpp"
 
@@ -96,6 +98,9 @@ void describeRobot(V& v, geometry::RobotConfig& r) {
   v.field("gripper_radius", r.gripper_radius, atLeast(0), "m");
   v.pose("tool", r.T_flange_tool, "T_flange_tool: tool centre point in the flange frame");
   v.field("max_joint_speed", r.max_joint_speed, atLeast(0), "rad/s; 0 = model default");
+  v.field("max_reach", r.max_reach, atLeast(0),
+          "m, farthest horizontal flange distance from the base axis that the controller's "
+          "safety planes / joint limits enforce; 0 = the arm's full reach");
 }
 
 template <class V>
@@ -112,7 +117,12 @@ void describeWorkspace(V& v, WorkspaceConfig& w) {
 }
 
 template <class V>
-void describeZones(V& v, geometry::ZoneConfig& z, perception::ChangeDetectionConfig& d) {
+void describeZones(V& v, geometry::ZoneConfig& z, perception::ChangeDetectionConfig& d,
+                   perception::ZoneMode& mode) {
+  std::string mode_name = perception::toString(mode);
+  v.field("mode", mode_name, oneOf({"fixed", "speed_separation"}),
+          "fixed: anything in Z_d halts; speed_separation: and the ISO/TS 15066 speed fraction");
+  perception::parseZoneMode(mode_name, mode);
   v.field("robot_margin", z.robot_margin, greaterThan(0), "m, ω: robot zone around the body");
   v.field("danger_margin", z.danger_margin, greaterThan(0), "m, Δω: danger ring width");
   v.field("disk_segments", z.disk_segments, betweenInt(8, 256), "sides per control-point disk");
@@ -140,6 +150,8 @@ void describeButton(V& v, NamedButton& b) {
   v.field("max_height", b.button.max_height, greaterThan(0), "m above the table");
   v.field("debounce", b.button.debounce, atLeast(0), "s a press must be held");
   v.field("min_coverage", b.button.min_coverage, between(0.01, 1), "share of button cells");
+  v.field("obstruction_time", b.button.obstruction_time, greaterThan(0),
+          "s covered before the button counts as obstructed (gives no command)");
 }
 
 template <class V>
@@ -148,51 +160,6 @@ void describeObject(V& v, geometry::ObjectConfig& o) {
   v.field("size", o.size, greaterThan(0), "m, box edges x, y, z", true);
   v.field("mass", o.mass, atLeast(0), "kg");
   v.pose("grasp", o.T_tool_object, "T_tool_object: object centre in the tool frame", true);
-}
-
-template <class V>
-void describeMonitor(V& v, perception::MonitorConfig& m) {
-  v.section("depth", [&](V& s) {
-    s.field("mixed_pixel_gap", m.depth.mixed_pixel_gap, between(0, 1),
-            "m, a pixel this far from both the nearest and farthest depth within 2 px along its "
-            "row or column is a mixed pixel at an edge and dropped; 0 keeps all");
-  });
-  v.section("self_filter", [&](V& s) {
-    s.field("base_padding", m.self_filter.base_padding, atLeast(0),
-            "m, sensor noise and calibration error at the robot's surface");
-    s.field("max_body_speed", m.self_filter.max_body_speed, atLeast(0),
-            "m/s, fastest any robot point moves (controller's safety-rated limit)");
-  });
-  v.section("fail_safe", [&](V& s) {
-    auto& f = m.fail_safe;
-    s.field("watchdog_periods", f.watchdog_periods, greaterThan(0),
-            "frame periods without a frame before HALT");
-    s.field("frozen_frames", f.frozen_frames, atLeastInt(1),
-            "repeats of the same frame content or timestamp before HALT");
-    s.field("max_joint_skew", f.max_joint_skew, greaterThan(0),
-            "s, joint reading older than the frame by more halts");
-    s.field("invalid_share", f.invalid_share, between(0.001, 1),
-            "share of Z_d cells without depth that counts as blind");
-    s.field("invalid_frames", f.invalid_frames, atLeastInt(1), "blind frames in a row before HALT");
-    s.field("camera_moved_share", f.camera_moved_share, between(0.01, 1),
-            "share of the static scene changed at once that means the camera moved");
-    s.field("camera_moved_frames", f.camera_moved_frames, atLeastInt(1),
-            "frames in a row before FAULT");
-  });
-  v.section("background", [&](V& s) {
-    s.field("frames", m.background.frames, betweenInt(1, 1000),
-            "frames of the empty cell to build the background from");
-    s.field("min_valid_share", m.background.min_valid_share, between(0.01, 1),
-            "share of them a cell must be seen in; else it is modelled as table");
-  });
-  v.section("confirm", [&](V& s) {
-    s.field("still_time", m.confirm.still_time, atLeast(0),
-            "s a change must stay put before it may be confirmed");
-    s.field("still_tolerance", m.confirm.still_tolerance, greaterThan(0),
-            "m, height wobble that still counts as 'put'");
-    s.field("release_settle", m.confirm.release_settle, atLeast(0),
-            "s a released object stays in Z_r so the model takes it");
-  });
 }
 
 template <class V>
@@ -205,10 +172,11 @@ void describeCell(V& v, CellConfig& c) {
       true);
   v.section(
       "workspace", [&](V& s) { describeWorkspace(s, c.workspace); }, true);
-  v.section("zones", [&](V& s) { describeZones(s, c.zones, c.detection); });
+  v.section("zones", [&](V& s) { describeZones(s, c.zones, c.detection, c.separation.mode); });
   v.list("buttons", c.buttons, [](V& s, NamedButton& b) { describeButton(s, b); });
   v.list("objects", c.objects, [](V& s, geometry::ObjectConfig& o) { describeObject(s, o); });
   v.section("monitor", [&](V& s) { describeMonitor(s, c.monitor); });
+  v.section("separation", [&](V& s) { describeSeparation(s, c.separation); });
 }
 
 void checkUnique(const std::vector<std::string>& names, const std::string& file, const char* list) {
@@ -275,6 +243,12 @@ void checkCell(const CellConfig& c, const std::string& file) {
     throw ConfigError(file, "monitor.self_filter",
                       "padding base_padding + max_body_speed * fail_safe.max_joint_skew = " +
                           std::to_string(padding) + " m exceeds zones.robot_margin");
+  }
+  requireGridHoldsReach(c, file);
+  try {
+    separationReport(c);  // a robot without stopping data needs the cell to state it
+  } catch (const ConfigError& e) {
+    throw ConfigError(file, e.keyPath(), e.reason());
   }
 }
 

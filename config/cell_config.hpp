@@ -44,7 +44,7 @@ struct CellConfig {
 };
 
 /// Loads a cell config strictly. `overrides` are "key.path=value" strings applied on top of
-/// the file (e.g. "zones.danger_margin=0.3", "cameras.0.rate_hz=15"), each checked like the file.
+/// the file (e.g. "zones.danger_margin=0.75", "cameras.0.rate_hz=15"), each checked like the file.
 /// Throws ConfigError ("file: key.path: reason") on a missing file, a YAML syntax error, an
 /// unknown or missing key, a wrong type, an out-of-range value or an inconsistent cell.
 CellConfig loadCellConfig(const std::filesystem::path& path,

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "config/cell_config.hpp"
+#include "config/separation_check.hpp"
 
 namespace cellguard::run {
 namespace fs = std::filesystem;
@@ -19,6 +20,7 @@ Loaded load(const fs::path& dir, ProcessOptions& o) {
   Loaded l;
   if (o.config) {
     l.cell = config::loadCellConfig(*o.config, o.sets);
+    config::requireSizedZone(l.cell, o.allow_undersized);
     o.list.rate_hz = l.cell.cameras.at(0).rate_hz;
     l.listing = dataset::listDataset(dir, o.list);
     return l;
@@ -30,6 +32,7 @@ Loaded load(const fs::path& dir, ProcessOptions& o) {
                      "(the camera's intrinsics and pose)");
   }
   l.cell = config::loadCellConfig(l.listing.cell_file, o.sets);
+  config::requireSizedZone(l.cell, o.allow_undersized);
   return l;
 }
 

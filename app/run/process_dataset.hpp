@@ -21,6 +21,9 @@ struct ProcessOptions {
   std::optional<std::filesystem::path> config;  ///< cell config; default: the dataset's
   std::vector<std::string> sets;                ///< "key.path=value" overrides of the cell
   bool keep_going = false;  ///< bad input becomes a fault event and the frame is skipped
+  /// Run although the cell's zone is smaller than the required separation (--allow-undersized);
+  /// otherwise such a cell is a ConfigError (config::requireSizedZone).
+  bool allow_undersized = false;
   std::optional<std::filesystem::path> background;  ///< a `.bt` model instead of learning one
   /// Static robot for data without joints.csv; default kUprightJoints.
   std::optional<geometry::JointVector> robot_joints;

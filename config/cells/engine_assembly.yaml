@@ -21,6 +21,11 @@ robot:
     xyz: [0, 0, 0.15]        # [m]
     rpy: [0, 0, 0]           # [rad]
   max_joint_speed: 0         # [rad/s] 0 uses the model's limit (UR5: 3.14)
+  # [m] The controller's safety planes (a restricted tool position: vertical planes around the
+  # base, all corners within 0.70 m of the base axis) keep the tool flange within 0.70 m of the
+  # base axis horizontally; the arm alone could reach 1.00 m. This only sizes the reachable zone
+  # the workspace grid must hold (docs/separation.md); 0 would use the arm's full reach.
+  max_reach: 0.70
 
 cameras:
   - name: kinect_ceiling
@@ -42,42 +47,56 @@ cameras:
     rate_hz: 30              # [Hz]
 
 workspace:
-  # The top-down raster I_S: 220 x 200 cells of 1 cm over x in [-1.1, 1.1], y in [-0.9, 1.1].
-  origin: [-1.1, -0.9]       # [m] (x, y) of the grid's min corner
+  # The top-down raster I_S: 390 x 390 cells of 1 cm over x, y in [-1.95, 1.95]. It must hold the
+  # robot's reachable zone, a disk around the base of radius
+  #   reach + ω + Δω = (0.70 flange + 0.443 motor frame at its grasp) + 0.10 + 0.70 = 1.943 m
+  # (`cellguard config` prints it; a grid that cannot hold it is refused). The table spans
+  # x in [-1.1, 1.1]; the rest is the floor around it, where the operator stands.
+  origin: [-1.95, -1.95]     # [m] (x, y) of the grid's min corner
   cell_size: 0.01            # [m]
-  width: 220                 # [cells] along x
-  height: 200                # [cells] along y
+  width: 390                 # [cells] along x
+  height: 390                # [cells] along y
   table_height: 0.0          # [m] table surface z (the robot stands on the table)
   max_height: 2.0            # [m] above the table; points higher up are ignored
 
 zones:
+  mode: fixed                # fixed: anything in Z_d halts (speed_separation: docs/separation.md)
   robot_margin: 0.10         # [m] ω: robot zone Z_r around the robot body and its load
-  danger_margin: 0.25        # [m] Δω: width of the danger zone Z_d around Z_r
+  # [m] Δω, sized from the `separation:` section below: ω + Δω = 0.80 m covers the required
+  # S = 0.795 m (`cellguard config` prints every term). A smaller zone is refused.
+  danger_margin: 0.70
   disk_segments: 32          # sides of the polygon drawn for each control-point disk
   change_threshold: 0.04     # [m] τ: a cell changed when |I_S − I| >= τ
   cluster_tolerance: 0.04    # [m] largest 3-D gap between neighbouring cells of one cluster
-  min_cluster_size: 15       # [cells] smaller change clusters are sensor noise
+  # [cells] smaller change clusters are sensor noise. 12 cells (a disk of 39 mm) keep the
+  # detection capability d = max(τ, min_change_width, that disk) at 40 mm, so C = 8 (d − 14 mm)
+  # = 0.208 m; at 15 cells d would be 44 mm and ISO 13855 would ask C = 0.85 m.
+  min_cluster_size: 12
+  min_change_width: 0.03     # [m] a change must hold a square this wide (edge flicker is not)
 
 # Virtual buttons projected on the table near the operator (paper, section 4.1). ENABLE must be
-# held together with GO or CONFIRM; STOP acts alone and at once.
+# held together with GO or CONFIRM; STOP acts alone and at once. A button must lie outside the
+# danger zone of the poses the robot halts in, or pressing it halts the robot again: with
+# ω + Δω = 0.80 m they sit on the operator's edge of the table, 1.4-1.7 m from the base.
 buttons:
   - name: ENABLE
     kind: enable
-    center: [-0.95, 0.55]    # [m]
+    center: [-1.04, 1.28]    # [m]
     radius: 0.05             # [m]
     min_height: 0.01         # [m] a press is a hand between these heights above the table
     max_height: 0.20         # [m]
     debounce: 0.3            # [s] a press must be held this long
     min_coverage: 0.3        # share of the button's cells the hand must cover
+    obstruction_time: 5.0    # [s] covered longer (a box left on it): obstructed, no command
   - name: GO
     kind: go
-    center: [-0.75, 0.55]
+    center: [-0.86, 1.28]
   - name: CONFIRM
     kind: confirm
-    center: [-0.82, 0.37]
+    center: [-0.68, 1.28]
   - name: STOP
     kind: stop
-    center: [0.9, 0.55]
+    center: [0.95, 0.62]
 
 # Objects the robot handles: boxes held at a grasp pose relative to the tool centre point.
 objects:
@@ -109,6 +128,8 @@ monitor:
     watchdog_periods: 2      # [frame periods] no frame for longer → HALT (2 / 30 Hz = 67 ms)
     frozen_frames: 3         # [frames] same content or timestamp repeated this often → HALT
     max_joint_skew: 0.02     # [s] joint reading this much older than the frame → HALT
+    joint_period: 0.008      # [s] the controller's joint-state period (UR RTDE at 125 Hz)
+    max_joint_gap: 3         # [periods] readings further apart are not interpolated: HALT
     invalid_share: 0.05      # share of Z_d cells without depth (not robot-hidden) that is "blind"
     invalid_frames: 3        # [frames] blind this many frames in a row → HALT
     camera_moved_share: 0.5  # share of the static scene changed at once: the camera moved
@@ -120,3 +141,30 @@ monitor:
     still_time: 2.0          # [s] a change must stay put this long before it may be confirmed
     still_tolerance: 0.02    # [m] height wobble that still counts as "put"
     release_settle: 1.0      # [s] a released object stays in Z_r so the model takes it
+    max_object_height: 0.4   # [m] a still region reaching higher (an arm, a body) is never
+                             # offered for CONFIRM
+
+# What sizes the danger zone (docs/separation.md): S = K·T + C + S_s + v_r·T_r + Z with
+# T = camera latency + frame period (1 / rate_hz) + processing + link latency + T_s.
+# For this cell S = 1.6 × 0.294 + 0.208 + 0.06 + 0.25 × 0.144 + 0.02 = 0.795 m <= ω + Δω = 0.80 m.
+# The figures below are REQUIREMENTS on the real cell, not measurements: the UR controller's
+# safety configuration must enforce the tool speed, elbow speed and stopping limits stated here
+# (UR's safety settings offer tool speed, elbow speed, stopping time and stopping distance
+# limits; on the e-Series with a tolerance of 50 ms / 40 mm, included below), and a real camera
+# with a measured latency replaces the assumed one. Without them the zone is too small.
+separation:
+  # [s] Kinect V2, exposure to arrival at the monitor. No measured figure is public (the
+  # "20 ms minimum" is a vendor claim; users recall 50-100 ms): the conservative 0.1 s is used.
+  camera_latency: 0.10
+  processing: 0.003          # [s] the monitor's per-frame p99 budget (docs/benchmark.md)
+  link_latency: 0.008        # [s] decision to controller: one RTDE cycle at 125 Hz
+  # [s] stop command to standstill: the controller's stopping time limit (0.10 s) plus its
+  # 50 ms tolerance. 0 would take UR's CB3 safeguard-stop figures (0.524 s), which need
+  # Δω ≈ 1.3 m here.
+  robot_stop_time: 0.15
+  # [m] travel while stopping: the stopping distance limit (0.02 m) plus its 40 mm tolerance.
+  robot_stop_distance: 0.06
+  max_tool_speed: 0.25       # [m/s] tool AND elbow speed limit set in the safety configuration
+  approach_speed: 1.6        # [m/s] lowest K; ISO 13855's rule picks 2.0 or 1.6 above it
+  position_uncertainty: 0.02 # [m] calibration error of the zones (docs/calibration.md)
+  deceleration: 1.0          # [m/s²] braking, used by zones.mode speed_separation only

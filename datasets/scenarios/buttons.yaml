@@ -9,8 +9,8 @@ duration: 36                 # [s]
 mode: closed_loop
 
 table:
-  center: [0.0, 0.1]         # [m]
-  size: [2.2, 1.3]           # [m] the top spans y in [-0.55, 0.75]
+  center: [0.0, 0.40]        # [m]
+  size: [2.4, 1.9]           # [m] the top spans y in [-0.55, 1.35]: the buttons lie at y = 1.28
   thickness: 0.05            # [m]
   floor_z: -0.75             # [m]
 
@@ -35,22 +35,22 @@ robot:
     - {tool: [-0.30, -0.35, 0.35], duration: 2.5, dwell: 0.5}
 
 person:
-  start: [-0.80, 2.20]
+  start: [-0.86, 2.20]
   yaw: -1.5708
   actions:
-    - {type: walk, at: 1.5, to: [-0.80, 1.00], speed: 1.2}
+    - {type: walk, at: 1.5, to: [-0.86, 1.72], speed: 1.2}
     - {type: press, at: 2.0, button: GO, hand: left}
     - {type: press, at: 4.0, button: CONFIRM, hand: right}
     - {type: press, at: 6.0, button: ENABLE, hand: left}
     - {type: press, at: 8.0, button: ENABLE, hand: right, with: GO}
     - {type: press, at: 11.0, button: ENABLE, hand: right, with: CONFIRM}
-    - {type: walk, at: 14.0, to: [0.80, 1.00], speed: 1.2}
+    - {type: walk, at: 14.0, to: [0.95, 1.10], speed: 1.2}
     - {type: press, at: 17.0, button: STOP, hand: left, duration: 0.6}
-    - {type: walk, at: 19.0, to: [-0.80, 1.00], speed: 1.2}
+    - {type: walk, at: 19.0, to: [-0.86, 1.72], speed: 1.2}
     # single-hand GO after STOP: must not restart the robot
     - {type: press, at: 23.0, button: GO, hand: left, duration: 1.0}
     # single-hand CONFIRM: must not confirm anything
     - {type: press, at: 26.0, button: CONFIRM, hand: right, duration: 1.0}
     # ENABLE+GO: the restart
     - {type: press, at: 29.0, button: ENABLE, hand: right, with: GO, duration: 0.8}
-    - {type: leave, at: 32.0, to: [-0.80, 2.20], speed: 1.2}
+    - {type: leave, at: 32.0, to: [-0.86, 2.20], speed: 1.2}

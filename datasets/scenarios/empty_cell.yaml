@@ -7,8 +7,8 @@ duration: 60                 # [s]; override with `cellguard simulate ... --dura
 mode: open_loop
 
 table:
-  center: [0.0, 0.1]         # [m]
-  size: [2.2, 1.3]           # [m] the top spans y in [-0.55, 0.75]
+  center: [0.0, 0.40]        # [m]
+  size: [2.4, 1.9]           # [m] the top spans y in [-0.55, 1.35]: the buttons lie at y = 1.28
   thickness: 0.05            # [m]
   floor_z: -0.75             # [m]
 

@@ -9,8 +9,8 @@ duration: 40                 # [s]
 mode: open_loop
 
 table:
-  center: [0.0, 0.1]         # [m]
-  size: [2.2, 1.3]           # [m] the top spans y in [-0.55, 0.75]
+  center: [0.0, 0.40]        # [m]
+  size: [2.4, 1.9]           # [m] the top spans y in [-0.55, 1.35]: the buttons lie at y = 1.28
   thickness: 0.05            # [m]
   floor_z: -0.75             # [m]
 
@@ -42,42 +42,42 @@ person:
   start: [0.0, 2.20]
   yaw: -1.5708
   actions:
-    - {type: walk, at: 1.5, to: [0.0, 1.08], speed: 1.2}
+    - {type: walk, at: 1.5, to: [0.0, 1.45], speed: 1.2}
     # 1: right hand from the operator's side towards the arm, 2.0 m/s (static robot)
     - {type: reach, at: 3.0, hand: right, to: [0.05, 0.30, 0.30], speed: 2.0}
     - {type: hold, duration: 0.5}
     - {type: retract, hand: right, speed: 1.5}
     # 2: left arm reaching in at walking speed, 1.6 m/s, from the +x side
-    - {type: walk, at: 5.0, to: [0.55, 1.05], speed: 1.0}
+    - {type: walk, at: 5.0, to: [0.55, 1.45], speed: 1.0}
     - {type: reach, at: 7.0, hand: left, to: [0.40, 0.15, 0.25], speed: 1.6}
     - {type: hold, duration: 0.5}
     - {type: retract, hand: left, speed: 1.5}
     # 3: from the -x side, 2.0 m/s
-    - {type: walk, at: 9.0, to: [-0.55, 1.05], speed: 1.0}
+    - {type: walk, at: 9.0, to: [-0.55, 1.45], speed: 1.0}
     - {type: reach, at: 11.5, hand: right, to: [-0.25, 0.20, 0.20], speed: 2.0}
     - {type: hold, duration: 0.5}
     - {type: retract, hand: right, speed: 1.5}
     # 4: a hand under the raised arm, behind it as the camera sees it, 2.0 m/s
-    - {type: walk, at: 13.0, to: [0.30, 1.05], speed: 1.0}
+    - {type: walk, at: 13.0, to: [0.30, 1.45], speed: 1.0}
     - {type: reach, at: 15.5, hand: right, to: [0.30, 0.10, 0.06], speed: 2.0}
     - {type: hold, duration: 0.8}
     - {type: retract, hand: right, speed: 1.5}
     # 5: a near miss: a reach over the table that stays outside the danger zone
-    - {type: reach, at: 18.0, hand: right, to: [0.30, 0.85, 0.10], speed: 1.0}
+    - {type: reach, at: 18.0, hand: right, to: [0.30, 1.20, 0.10], speed: 1.0}
     - {type: hold, duration: 0.8}
     - {type: retract, hand: right, speed: 1.0}
     # 6: the moving robot: both hands at 2.0 m/s into its path
-    - {type: walk, at: 21.0, to: [0.0, 1.05], speed: 1.0}
+    - {type: walk, at: 21.0, to: [0.0, 1.45], speed: 1.0}
     - {type: reach, at: 24.0, hand: both, to: [0.0, 0.40, 0.25], speed: 2.0}
     - {type: hold, duration: 0.5}
     - {type: retract, hand: both, speed: 1.5}
     # 7: walking in at 1.6 m/s along the table edge while the arm sweeps towards it
-    - {type: walk, at: 27.0, to: [-0.90, 1.30], speed: 1.2}
-    - {type: walk, at: 29.5, to: [-0.20, 0.95], speed: 1.6}
+    - {type: walk, at: 27.0, to: [0.90, 1.75], speed: 1.2}
+    - {type: walk, at: 29.5, to: [0.20, 1.10], speed: 1.6}
     - {type: hold, duration: 1.0}
-    - {type: walk, to: [-0.20, 1.40], speed: 1.0}
+    - {type: walk, to: [0.20, 1.85], speed: 1.0}
     # 8: left hand at 2.0 m/s from the +x side into the moving arm's way
-    - {type: walk, at: 33.0, to: [0.50, 1.05], speed: 1.2}
+    - {type: walk, at: 33.0, to: [0.50, 1.45], speed: 1.2}
     - {type: reach, at: 35.5, hand: left, to: [0.30, 0.35, 0.30], speed: 2.0}
     - {type: hold, duration: 0.5}
     - {type: retract, hand: left, speed: 1.5}

@@ -8,8 +8,8 @@ duration: 30                 # [s]
 mode: closed_loop
 
 table:
-  center: [0.0, 0.1]         # [m]
-  size: [2.2, 1.3]           # [m] the top spans y in [-0.55, 0.75]
+  center: [0.0, 0.40]        # [m]
+  size: [2.4, 1.9]           # [m] the top spans y in [-0.55, 1.35]: the buttons lie at y = 1.28
   thickness: 0.05            # [m]
   floor_z: -0.75             # [m]
 
@@ -42,11 +42,12 @@ person:
   yaw: -1.5708
   carrying: parts_box
   actions:
-    - {type: walk, at: 1.5, to: [0.0, 1.05], speed: 1.0}
-    # clear of the engine block (x 0.15..0.55, y 0.325..0.575), which would hide half the box
-    - {type: place, object: parts_box, to: [0.0, 0.62], speed: 0.8}
+    - {type: walk, at: 1.5, to: [0.0, 1.45], speed: 1.0}
+    # clear of the engine block (x 0.15..0.55, y 0.325..0.575), which would hide half the box,
+    # and of the danger zone around the resting robot (0.92 m from the base towards +y)
+    - {type: place, object: parts_box, to: [0.0, 1.10], speed: 0.8}
     # ENABLE+GO before the robot first moves
-    - {type: walk, to: [-0.80, 1.00], speed: 1.0}
+    - {type: walk, to: [-0.86, 1.72], speed: 1.0}
     - {type: press, button: ENABLE, hand: right, with: GO}
     - {type: walk, to: [0.25, 2.00], speed: 1.0}
     - {type: leave, to: [0.25, 2.20], speed: 1.0}

@@ -24,9 +24,9 @@ cameras:
     intrinsics: {width: 512, height: 424, fx: 365, fy: 365, cx: 256, cy: 212}
     pose: {xyz: [0, 0, 2.5], rpy: [3.141592653589793, 0, 0]}
 workspace:
-  origin: [-1.0, -1.0]
-  width: 200
-  height: 200
+  origin: [-2.0, -2.0]
+  width: 400
+  height: 400
 )";
 
 // Parses kMinimal with one line replaced or appended and returns the error message.
@@ -83,7 +83,7 @@ TEST(CellConfig, ShippedEngineAssemblyCellLoads) {
 TEST(CellConfig, ResolvedYamlParsesBackToTheSameConfig) {
   const CellConfig a = loadCellConfig(shippedConfig("cells/engine_assembly.yaml"));
   const std::string text = toYaml(a);
-  EXPECT_THAT(text, HasSubstr("danger_margin: 0.25"));
+  EXPECT_THAT(text, HasSubstr("danger_margin: 0.7"));
   const CellConfig b = parseCellConfig(text, "resolved.yaml");
   EXPECT_EQ(toYaml(b), text);
   EXPECT_TRUE(a.cameras[0].T_robot_camera.isApprox(b.cameras[0].T_robot_camera, 1e-9));
@@ -115,13 +115,13 @@ TEST(CellConfig, MissingRequiredKey) {
 }
 
 TEST(CellConfig, WrongTypes) {
-  EXPECT_THAT(errorOf(replaced("width: 200", "width: wide")),
+  EXPECT_THAT(errorOf(replaced("width: 400", "width: wide")),
               HasSubstr("workspace.width: expected an integer, got 'wide'"));
-  EXPECT_THAT(errorOf(replaced("width: 200", "width: 200.5")),
+  EXPECT_THAT(errorOf(replaced("width: 400", "width: 400.5")),
               HasSubstr("workspace.width: expected an integer"));
-  EXPECT_THAT(errorOf(replaced("origin: [-1.0, -1.0]", "origin: [-1.0]")),
+  EXPECT_THAT(errorOf(replaced("origin: [-2.0, -2.0]", "origin: [-2.0]")),
               HasSubstr("workspace.origin: expected a list of 2 numbers"));
-  EXPECT_THAT(errorOf(replaced("origin: [-1.0, -1.0]", "origin: [-1.0, x]")),
+  EXPECT_THAT(errorOf(replaced("origin: [-2.0, -2.0]", "origin: [-2.0, x]")),
               HasSubstr("workspace.origin[1]: expected a number, got 'x'"));
   EXPECT_THAT(errorOf(replaced("robot:\n  model: ur5", "robot: ur5")),
               HasSubstr("robot: expected a map"));
@@ -148,7 +148,7 @@ TEST(CellConfig, CrossFieldRules) {
               HasSubstr("cameras[0].max_range: must be greater than min_range"));
   EXPECT_THAT(errorOf(replaced("    pose:", "    max_range: 40\n    pose:")),
               HasSubstr("cameras[0].max_range"));
-  EXPECT_THAT(errorOf(replaced("  width: 200\n  height: 200", "  width: 5000\n  height: 4000")),
+  EXPECT_THAT(errorOf(replaced("  width: 400\n  height: 400", "  width: 5000\n  height: 4000")),
               HasSubstr("workspace.height: width × height is 20000000 cells"));
   EXPECT_THAT(errorOf(replaced("cameras:\n  - name: cam", "cameras: []\nx:\n  - name: cam")),
               HasSubstr("unknown key"));

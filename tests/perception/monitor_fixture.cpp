@@ -1,15 +1,38 @@
 #include "tests/perception/monitor_fixture.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "config/cell_config.hpp"
 
 namespace cellguard::test {
 
 perception::MonitorSetup engineSetup() {
-  return config::monitorSetup(
+  perception::MonitorSetup s = config::monitorSetup(
       config::loadCellConfig(config::shippedConfig("cells/engine_assembly.yaml")));
+  // These tests exercise the decision logic on the paper's geometry: a 0.25 m danger ring
+  // (ω = 0.10 m) on a 2.2 × 2.0 m grid, the 15-cell noise floor and the buttons where they lay
+  // on it. The shipped cell's zone is sized from its timing and stopping data instead
+  // (docs/separation.md; tests/config/separation_config_test.cpp checks it).
+  s.grid.origin_x = -1.1;
+  s.grid.origin_y = -0.9;
+  s.grid.width = 220;
+  s.grid.height = 200;
+  s.zones.robot_margin = 0.10;
+  s.zones.danger_margin = 0.25;
+  s.detection.min_cluster_size = 15;
+  const std::map<std::string, std::array<double, 2>> centers{{"ENABLE", {-0.95, 0.55}},
+                                                             {"GO", {-0.75, 0.55}},
+                                                             {"CONFIRM", {-0.82, 0.37}},
+                                                             {"STOP", {0.9, 0.55}}};
+  for (perception::NamedButtonConfig& b : s.buttons) {
+    b.button.x = centers.at(b.name)[0];
+    b.button.y = centers.at(b.name)[1];
+  }
+  return s;
 }
 
 geometry::JointVector reachPose(double base) { return {base, -1.0, 1.3, -1.87, -1.57, 0.0}; }

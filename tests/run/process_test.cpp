@@ -5,6 +5,7 @@
 
 #include "app/run/process_dataset.hpp"
 #include "app/run/scenario_run.hpp"
+#include "config/config_error.hpp"
 #include "tests/run/run_support.hpp"
 #include "tests/support/data.hpp"
 
@@ -93,6 +94,22 @@ TEST(ProcessTest, SetOverridesTheCellConfig) {
   ProcessOptions o = quiet(test::freshDir("set_out"));
   o.sets = {"zones.danger_margin=-1"};
   EXPECT_THROW(processDataset(data, o), std::exception);
+}
+
+// DESIGN rule 7: a zone smaller than the required separation is refused unless overridden.
+TEST(ProcessTest, UndersizedZoneIsRefusedUnlessAllowed) {
+  const fs::path data = test::simulateDataset("empty_cell", 1.5, test::freshDir("sized_data"));
+  ProcessOptions o = quiet(test::freshDir("sized_out"));
+  o.sets = {"zones.danger_margin=0.25"};
+  try {
+    processDataset(data, o);
+    ADD_FAILURE() << "an undersized zone was run";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.keyPath(), "zones.danger_margin");
+    EXPECT_NE(std::string(e.what()).find("short by 0.45 m"), std::string::npos) << e.what();
+  }
+  o.allow_undersized = true;
+  EXPECT_GT(processDataset(data, o).frames, 0);
 }
 
 TEST(ProcessTest, LearntBackgroundCanBeLoadedBack) {
