@@ -22,10 +22,11 @@ robot:
     rpy: [0, 0, 0]           # [rad]
   max_joint_speed: 0         # [rad/s] 0 uses the model's limit (UR5: 3.14)
   # [m] The controller's safety planes (a restricted tool position: vertical planes around the
-  # base, all corners within 0.70 m of the base axis) keep the tool flange within 0.70 m of the
-  # base axis horizontally; the arm alone could reach 1.00 m. This only sizes the reachable zone
-  # the workspace grid must hold (docs/separation.md); 0 would use the arm's full reach.
-  max_reach: 0.70
+  # base, all corners within 0.72 m of the base axis) keep the tool flange within 0.72 m of the
+  # base axis horizontally (the scenarios' program goes to 0.707 m); the arm alone could reach
+  # 1.00 m. This only sizes the reachable zone the workspace grid must hold
+  # (docs/separation.md); 0 would use the arm's full reach.
+  max_reach: 0.72
 
 cameras:
   - name: kinect_ceiling
@@ -47,15 +48,15 @@ cameras:
     rate_hz: 30              # [Hz]
 
 workspace:
-  # The top-down raster I_S: 390 x 390 cells of 1 cm over x, y in [-1.95, 1.95]. It must hold the
+  # The top-down raster I_S: 394 x 394 cells of 1 cm over x, y in [-1.97, 1.97]. It must hold the
   # robot's reachable zone, a disk around the base of radius
-  #   reach + ω + Δω = (0.70 flange + 0.443 motor frame at its grasp) + 0.10 + 0.70 = 1.943 m
+  #   reach + ω + Δω = (0.72 flange + 0.443 motor frame at its grasp) + 0.10 + 0.70 = 1.963 m
   # (`cellguard config` prints it; a grid that cannot hold it is refused). The table spans
   # x in [-1.1, 1.1]; the rest is the floor around it, where the operator stands.
-  origin: [-1.95, -1.95]     # [m] (x, y) of the grid's min corner
+  origin: [-1.97, -1.97]     # [m] (x, y) of the grid's min corner
   cell_size: 0.01            # [m]
-  width: 390                 # [cells] along x
-  height: 390                # [cells] along y
+  width: 394                 # [cells] along x
+  height: 394                # [cells] along y
   table_height: 0.0          # [m] table surface z (the robot stands on the table)
   max_height: 2.0            # [m] above the table; points higher up are ignored
 
