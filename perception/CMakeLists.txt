@@ -27,6 +27,7 @@ add_library(cellguard_perception
   scene_checks.cpp
   scene_stage.cpp
   self_filter.cpp
+  separation.cpp
   unseen_flood.cpp
 )
 target_include_directories(cellguard_perception PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,10 @@
 #include "tests/perception/monitor_fixture.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "config/cell_config.hpp"
 
@@ -10,13 +13,26 @@ namespace cellguard::test {
 perception::MonitorSetup engineSetup() {
   perception::MonitorSetup s = config::monitorSetup(
       config::loadCellConfig(config::shippedConfig("cells/engine_assembly.yaml")));
-  // These tests exercise the decision on the paper's 0.25 m danger ring, with the arm at the
-  // poses below: a 3.0 x 2.7 m grid holds its zones, so that none reaches the grid's edge.
-  s.zones.danger_margin = 0.25;
+  // These tests exercise the decision logic on the paper's geometry: a 0.25 m danger ring
+  // (ω = 0.10 m), the 15-cell noise floor and the buttons where they lay on the paper's table,
+  // on a 3.0 × 2.7 m grid that holds the zones of the arm at the poses below (none reaches the
+  // grid's edge). The shipped cell's zone is sized from its timing and stopping data instead
+  // (docs/separation.md; tests/config/separation_config_test.cpp checks it).
   s.grid.origin_x = -1.5;
   s.grid.origin_y = -1.4;
   s.grid.width = 300;
   s.grid.height = 270;
+  s.zones.robot_margin = 0.10;
+  s.zones.danger_margin = 0.25;
+  s.detection.min_cluster_size = 15;
+  const std::map<std::string, std::array<double, 2>> centers{{"ENABLE", {-0.95, 0.55}},
+                                                             {"GO", {-0.75, 0.55}},
+                                                             {"CONFIRM", {-0.82, 0.37}},
+                                                             {"STOP", {0.9, 0.55}}};
+  for (perception::NamedButtonConfig& b : s.buttons) {
+    b.button.x = centers.at(b.name)[0];
+    b.button.y = centers.at(b.name)[1];
+  }
   return s;
 }
 
