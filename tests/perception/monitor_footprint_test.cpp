@@ -68,7 +68,9 @@ TEST(Footprint, EachFootprintCellLastsUntilSettleAfterTheRobotLeftIt) {
     ASSERT_EQ(r.state, SafetyState::kRun) << "frame " << i;
     taken += r.model_cells_updated;
     const double since = h.time() - released;
-    if (since < 0.3 - 0.5 * h.period()) EXPECT_TRUE(inRobotZone(extra)) << "frame " << i;
+    if (since < 0.3 - 0.5 * h.period()) {
+      EXPECT_TRUE(inRobotZone(extra)) << "frame " << i;
+    }
     if (since > 0.3 + 0.5 * h.period()) {
       EXPECT_FALSE(h.monitor().zones().robot.intersects(extra)) << "frame " << i;
     }
