@@ -17,6 +17,7 @@ add_library(cellguard_sim
   sim/scripted_trajectory.cpp
   sim/simulator.cpp
   sim/standin_controller.cpp
+  sim/safety_chain.cpp
   dataset/dataset_writer.cpp
 )
 target_include_directories(cellguard_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OpenCV_INCLUDE_DIRS}

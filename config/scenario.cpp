@@ -76,7 +76,8 @@ void describeRobot(Reader& v, RobotScriptConfig& r) {
   v.field("start", r.start, "rad, joint state at t = 0");
   v.list("trajectory", r.trajectory, [](Reader& s, WaypointConfig& w) { describeWaypoint(s, w); });
   v.field("repeat", r.repeat, "loop the trajectory");
-  v.field("stop_time", r.stop_time, greaterThan(0), "s, full speed to standstill");
+  v.field("stop_time", r.stop_time, atLeast(0),
+          "s, full speed to standstill; 0 = the cell's separation.robot_stop_time");
   v.field("resume_time", r.resume_time, greaterThan(0), "s, standstill to full speed");
   v.list("objects", r.objects, [](Reader& s, PlacedObjectConfig& o) {
     s.field("name", o.name, nonEmpty(), "a cell object", true);

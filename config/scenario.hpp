@@ -56,7 +56,9 @@ struct RobotScriptConfig {
   geometry::JointVector start{0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0};  ///< [rad]
   std::vector<WaypointConfig> trajectory;
   bool repeat = false;
-  double stop_time = 0.3;    ///< [s] full speed to standstill
+  /// [s] full speed to standstill after a stop command; 0 = the cell's stopping time
+  /// (separation.robot_stop_time, see sim::chainTiming)
+  double stop_time = 0.0;
   double resume_time = 0.5;  ///< [s] standstill to full speed
   std::vector<PlacedObjectConfig> objects;
 };

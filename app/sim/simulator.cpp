@@ -36,7 +36,11 @@ Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& o
   frame_count_ = std::max<std::uint64_t>(
       1,
       static_cast<std::uint64_t>(std::floor(scenario_.duration * camera_config_.rate_hz + 1e-9)));
-  motion_ = std::make_unique<RobotMotion>(resolveTrajectory(scenario_, model_));
+  chain_ = chainTiming(scenario_.cell.separation);
+  if (scenario_.robot.stop_time > 0.0) chain_.stop_time = scenario_.robot.stop_time;
+  RobotMotionConfig motion = resolveTrajectory(scenario_, model_);
+  motion.stop_time = chain_.stop_time;
+  motion_ = std::make_unique<RobotMotion>(motion);
   buildStaticScene();
   initObjects();
   if (!options_.robot_meshes.empty()) {
@@ -118,11 +122,11 @@ void Simulator::handleGripper() {
   }
 }
 
-void Simulator::advanceWorld(double t_end, const RobotCommand& command, SimFrame& frame) {
+void Simulator::advanceWorld(double t_end, SimFrame& frame) {
   const double t_start = time_;
   while (time_ < t_end - 1e-12) {
     const double dt = std::min(options_.substep, t_end - time_);
-    motion_->advance(dt, command.may_move);
+    motion_->advance(dt, commands_.at(time_));
     handleGripper();
     if (person_) person_->advance(time_, dt, objects_);
     time_ += dt;
@@ -267,8 +271,10 @@ void Simulator::computeTruth(const std::vector<bool>& person_ids, SimFrame& fram
   t.person_present = p != nullptr;
   const std::vector<geometry::Capsule> capsules =
       p ? p->capsules() : std::vector<geometry::Capsule>{};
-  dangerTruth(grid_, zones, capsules, capability_cells_, t);
+  dangerTruth(grid_, zones, capsules, capability_cells_, scenario_.cell.workspace.table_height, t);
   t.min_distance_xy_m = distanceXY(capsules, body);
+  t.min_distance_m = distance3D(capsules, body);
+  t.contact = p && t.robot_moving && t.min_distance_m <= 0.0;
   t.person_visible_cells =
       p && options_.render
           ? visibleCells(grid_, faultActive("camera_bump", time_) ? *bumped_camera_ : *camera_,
@@ -287,7 +293,11 @@ void Simulator::computeTruth(const std::vector<bool>& person_ids, SimFrame& fram
 SimFrame Simulator::step(const RobotCommand& command) {
   SimFrame frame;
   const double t = static_cast<double>(next_frame_) / camera_config_.rate_hz;
-  advanceWorld(t, command, frame);
+  if (next_frame_ == 0)
+    commands_ = CommandPipe(chain_.command_delay, command.may_move);
+  else
+    commands_.push(static_cast<double>(next_frame_ - 1) / camera_config_.rate_hz, command.may_move);
+  advanceWorld(t, frame);
   std::vector<bool> person_ids;
   buildScene(person_ids);
   if (options_.render) renderDepth(t, frame);

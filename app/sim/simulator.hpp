@@ -12,6 +12,7 @@
 #include "app/sim/renderer.hpp"
 #include "app/sim/robot_meshes.hpp"
 #include "app/sim/robot_motion.hpp"
+#include "app/sim/safety_chain.hpp"
 #include "app/sim/scene.hpp"
 #include "app/sim/truth.hpp"
 #include "config/scenario.hpp"
@@ -56,6 +57,13 @@ struct SimOptions {
 /// The workcell simulator: steps a scenario frame by frame at the camera's rate, rendering the
 /// first camera of the cell. Closed loop: the caller passes the monitor's command each step;
 /// open loop: pass the default command.
+///
+/// The safety chain is modelled (docs/simulator.md, "The safety chain"): the command passed to
+/// step() is the decision made on the frame the previous step() returned (captured at t); it
+/// reaches the robot at t + camera_latency + processing + link_latency of the cell's
+/// perception::SeparationConfig (chainTiming()), and a stop then brings the robot to standstill
+/// over its stopping time, not at once. The command passed to the first step() holds until the
+/// first decision arrives.
 class Simulator {
  public:
   /// Resolves the scenario (tool waypoints by inverse kinematics, segment timing, meshes).
@@ -80,6 +88,8 @@ class Simulator {
   /// The calibrated camera (what the monitor is told), not a bumped one.
   const geometry::PinholeCamera& camera() const { return *camera_; }
   const geometry::RobotModel& robotModel() const { return model_; }
+  /// The safety chain's timing in effect (stop_time: the scenario's robot.stop_time when set).
+  const ChainTiming& chain() const { return chain_; }
   const RobotMotion& robot() const { return *motion_; }
   const Person* person() const;
   /// The scene and exact render of the last step.
@@ -95,7 +105,7 @@ class Simulator {
   };
   void buildStaticScene();
   void initObjects();
-  void advanceWorld(double t_end, const RobotCommand& command, SimFrame& frame);
+  void advanceWorld(double t_end, SimFrame& frame);
   void handleGripper();
   void emitReadings(double t_from, double t_to, SimFrame& frame);
   Sample sampleAt(double t) const;
@@ -115,6 +125,8 @@ class Simulator {
   std::unique_ptr<Renderer> bumped_renderer_;
   geometry::WorkspaceGrid grid_;
   geometry::RobotModel model_;
+  ChainTiming chain_;
+  CommandPipe commands_{0.0, true};
   std::unique_ptr<RobotMotion> motion_;
   std::unique_ptr<PersonScript> person_;
   std::unique_ptr<RobotMeshes> robot_meshes_;  ///< null: capsules

@@ -2,8 +2,9 @@
 
 namespace cellguard::sim {
 
-StandInController::StandInController(const config::CellConfig& cell, Restart restart)
-    : cell_(cell), restart_(restart) {}
+StandInController::StandInController(const config::CellConfig& cell, Restart restart,
+                                     bool start_halted)
+    : cell_(cell), restart_(restart), halted_(start_halted && restart == Restart::kManual) {}
 
 double StandInController::heldFor(perception::ButtonKind kind, const FrameTruth& truth,
                                   double& since) const {

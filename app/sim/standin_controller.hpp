@@ -23,7 +23,10 @@ enum class Restart {
 /// false halts and no detection delay.
 class StandInController {
  public:
-  explicit StandInController(const config::CellConfig& cell, Restart restart = Restart::kManual);
+  /// `start_halted`: like the monitor, which starts in HALT, nothing moves before the first
+  /// ENABLE+GO (Restart::kManual only); false lets the robot move from the first frame.
+  explicit StandInController(const config::CellConfig& cell, Restart restart = Restart::kManual,
+                             bool start_halted = false);
 
   /// The command for the next frame period, from this frame's truth.
   RobotCommand decide(const FrameTruth& truth);

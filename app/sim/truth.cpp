@@ -56,12 +56,78 @@ double segmentPolygon(const Vec2& a, const Vec2& b, const std::vector<Vec2>& pol
   return best;
 }
 
+// Squared distance between the segment a-b and the vertical half-line {(p, z) : z >= min_z}.
+// Along the segment (parameter s) it is |p - xy(s)|² + max(0, min_z - z(s))²: a convex quadratic
+// on the piece where z(s) >= min_z and another on the piece below, so each piece's vertex,
+// clamped to the piece, is its minimum.
+double squaredDistanceToUpRay(const Vec2& p, double min_z, const Eigen::Vector3d& a,
+                              const Eigen::Vector3d& b) {
+  const Vec2 d = p - a.head<2>(), w = (b - a).head<2>();
+  const double dz = b.z() - a.z(), below = min_z - a.z();  // depth below min_z: below - s·dz
+  double best = std::numeric_limits<double>::infinity();
+  const auto piece = [&](double lo, double hi, double num, double den, bool under) {
+    if (lo > hi) return;
+    const double s = std::clamp(den > 0.0 ? num / den : lo, lo, hi);
+    const double v = under ? below - s * dz : 0.0;
+    best = std::min(best, (d - s * w).squaredNorm() + v * v);
+  };
+  double above_lo = 0.0, above_hi = 1.0, under_lo = 2.0, under_hi = -1.0;  // under: empty
+  if (dz == 0.0) {
+    if (below > 0.0) std::swap(above_lo, under_lo), std::swap(above_hi, under_hi);
+  } else {
+    const double s0 = below / dz;  // where the segment crosses min_z
+    if (dz > 0.0) {
+      above_lo = std::max(0.0, s0), under_lo = 0.0, under_hi = std::min(1.0, s0);
+    } else {
+      above_hi = std::min(1.0, s0), under_lo = std::max(0.0, s0), under_hi = 1.0;
+    }
+  }
+  piece(above_lo, above_hi, d.dot(w), w.squaredNorm(), false);
+  piece(under_lo, under_hi, d.dot(w) + below * dz, w.squaredNorm() + dz * dz, true);
+  return best;
+}
+
+double pointSegment3(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+double pointBox(const Eigen::Vector3d& p, const geometry::OrientedBox& box) {
+  const Eigen::Vector3d q = box.pose.inverse() * p;
+  return (q.cwiseAbs() - box.half_extents).cwiseMax(0.0).norm();
+}
+
+// Minimum over the segment a-b of a convex function of the point (the distance to a convex set
+// is convex along a line): golden-section search, to 1e-12 of the segment's length.
+template <typename F>
+double minAlong(const Eigen::Vector3d& a, const Eigen::Vector3d& b, F f) {
+  constexpr double kInvPhi = 0.6180339887498949;
+  double lo = 0.0, hi = 1.0;
+  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
+  double f1 = f(a + x1 * (b - a)), f2 = f(a + x2 * (b - a));
+  for (int i = 0; i < 60; ++i) {
+    if (f1 <= f2) {
+      hi = x2, x2 = x1, f2 = f1;
+      x1 = hi - kInvPhi * (hi - lo);
+      f1 = f(a + x1 * (b - a));
+    } else {
+      lo = x1, x1 = x2, f1 = f2;
+      x2 = lo + kInvPhi * (hi - lo);
+      f2 = f(a + x2 * (b - a));
+    }
+  }
+  return std::min({f1, f2, f(a), f(b)});
+}
+
 }  // namespace
 
 void rasteriseCapsulesXY(const geometry::WorkspaceGrid& grid,
-                         const std::vector<geometry::Capsule>& capsules, geometry::Mask& mask) {
-  const double s = grid.cellSize();
+                         const std::vector<geometry::Capsule>& capsules, geometry::Mask& mask,
+                         double min_z) {
   for (const auto& c : capsules) {
+    if (std::max(c.a.z(), c.b.z()) + c.radius < min_z) continue;  // wholly below
     const Vec2 a = c.a.head<2>(), b = c.b.head<2>();
     const Vec2 lo =
         grid.toGrid(std::min(a.x(), b.x()) - c.radius, std::min(a.y(), b.y()) - c.radius);
@@ -71,9 +137,10 @@ void rasteriseCapsulesXY(const geometry::WorkspaceGrid& grid,
     const int y0 = std::max(0, static_cast<int>(std::floor(lo.y())));
     const int x1 = std::min(grid.width() - 1, static_cast<int>(std::floor(hi.x())));
     const int y1 = std::min(grid.height() - 1, static_cast<int>(std::floor(hi.y())));
+    const double r2 = c.radius * c.radius * (1.0 + 1e-12);
     for (int iy = y0; iy <= y1; ++iy)
       for (int ix = x0; ix <= x1; ++ix)
-        if (pointSegment(grid.center({ix, iy}), a, b) <= c.radius + 1e-12 * s) mask.set(ix, iy);
+        if (squaredDistanceToUpRay(grid.center({ix, iy}), min_z, c.a, c.b) <= r2) mask.set(ix, iy);
   }
 }
 
@@ -100,6 +167,23 @@ double distanceXY(const std::vector<geometry::Capsule>& person, const geometry::
   return best;
 }
 
+double distance3D(const std::vector<geometry::Capsule>& person, const geometry::RobotBody& robot) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : person) {
+    for (const auto& r : robot.links) {
+      const double d =
+          minAlong(p.a, p.b, [&](const Eigen::Vector3d& x) { return pointSegment3(x, r.a, r.b); });
+      best = std::min(best, std::max(d - p.radius - r.radius, 0.0));
+    }
+    if (robot.object) {
+      const double d =
+          minAlong(p.a, p.b, [&](const Eigen::Vector3d& x) { return pointBox(x, *robot.object); });
+      best = std::min(best, std::max(d - p.radius, 0.0));
+    }
+  }
+  return best;
+}
+
 int visibleCells(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
                  const RenderImage& image, const std::vector<bool>& ids) {
   geometry::Mask seen(grid.width(), grid.height());
@@ -114,10 +198,10 @@ int visibleCells(const geometry::WorkspaceGrid& grid, const geometry::PinholeCam
 }
 
 void dangerTruth(const geometry::WorkspaceGrid& grid, const geometry::Zones& zones,
-                 const std::vector<geometry::Capsule>& person, int capability_cells,
+                 const std::vector<geometry::Capsule>& person, int capability_cells, double table_z,
                  FrameTruth& truth) {
   truth.person_mask = geometry::Mask(grid.width(), grid.height());
-  rasteriseCapsulesXY(grid, person, truth.person_mask);
+  rasteriseCapsulesXY(grid, person, truth.person_mask, table_z);
   truth.danger_overlap_cells = (truth.person_mask & (zones.danger | zones.robot)).count();
   truth.person_in_danger = truth.danger_overlap_cells >= capability_cells;
 }
