@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace cellguard::run {
@@ -66,6 +67,53 @@ bool truthNear(const std::vector<TruthSample>& truth, double t, double window) {
 
 }  // namespace
 
+std::vector<std::uint64_t> contactOnsets(const std::vector<TruthSample>& truth) {
+  std::vector<std::uint64_t> out;
+  for (size_t k = 0; k < truth.size(); ++k) {
+    const bool continues =
+        k > 0 && truth[k - 1].contact && truth[k - 1].frame + 1 == truth[k].frame;
+    if (truth[k].contact && !continues) out.push_back(truth[k].frame);
+  }
+  return out;
+}
+
+std::vector<double> distancesAfterHalts(const std::vector<Decision>& decisions,
+                                        const std::vector<TruthSample>& truth) {
+  std::vector<double> out;
+  for (size_t k = 1; k < decisions.size(); ++k) {
+    if (!decisions[k].halted || !decisions[k - 1].may_move) continue;
+    double until = std::numeric_limits<double>::infinity();
+    for (size_t j = k + 1; j < decisions.size(); ++j)
+      if (decisions[j].may_move) {
+        until = decisions[j].timestamp;
+        break;
+      }
+    double best = std::numeric_limits<double>::infinity();
+    for (const TruthSample& t : truth)
+      if (t.distance_m && t.timestamp >= decisions[k].timestamp && t.timestamp < until)
+        best = std::min(best, *t.distance_m);
+    out.push_back(best);
+  }
+  return out;
+}
+
+namespace {
+
+void contactFigures(const std::vector<Decision>& decisions, const std::vector<TruthSample>& truth,
+                    TruthMetrics& m) {
+  const bool has_3d =
+      std::any_of(truth.begin(), truth.end(), [](const TruthSample& t) { return t.distance_m; });
+  if (!has_3d) return;
+  m.contact_at = contactOnsets(truth);
+  m.contacts = static_cast<int>(m.contact_at.size());
+  m.distance_after_halt = distancesAfterHalts(decisions, truth);
+  if (!m.distance_after_halt.empty())
+    m.min_distance_after_halt =
+        *std::min_element(m.distance_after_halt.begin(), m.distance_after_halt.end());
+}
+
+}  // namespace
+
 TruthMetrics evaluate(const std::vector<Decision>& decisions, const std::vector<TruthSample>& truth,
                       double period, double duration_s, const EvaluationConfig& config) {
   TruthMetrics m;
@@ -98,6 +146,7 @@ TruthMetrics evaluate(const std::vector<Decision>& decisions, const std::vector<
   }
   m.false_halts_per_min = duration_s > 0 ? m.false_halts / (duration_s / 60.0) : 0.0;
   m.idle_fraction = idleFraction(decisions, period);
+  contactFigures(decisions, truth, m);
   return m;
 }
 

@@ -16,7 +16,10 @@ struct EvaluationRow {
 };
 
 /// The table as Markdown: scenario, mode, frames, intrusions, missed, median/max detection
-/// delay [frames], false halts, false halts/min, idle fraction, timing median/p99 [ms].
+/// delay [frames], false halts, false halts/min, contacts (onsets of the person touching the
+/// moving robot), the smallest 3-D person–robot distance after a HALT [m] ("-" without a HALT or
+/// 3-D truth, "none" when nobody was in the cell after any HALT), idle fraction, timing
+/// median/p99 [ms].
 std::string markdownTable(const std::vector<EvaluationRow>& rows);
 
 /// evaluation.json: {"scenarios": [{"scenario", "mode", "summary": summary.json}, ...]}.

@@ -1,6 +1,7 @@
 #include "app/run/summary.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -29,8 +30,9 @@ std::vector<Decision> decisionsOf(const std::vector<FrameRecord>& records) {
   std::vector<Decision> out;
   for (const FrameRecord& r : records) {
     if (r.skipped) continue;
-    out.push_back(
-        {r.index, r.timestamp, r.halt, r.intrusion, r.state == perception::SafetyState::kRun});
+    out.push_back({r.index, r.timestamp, r.halt, r.intrusion,
+                   r.state == perception::SafetyState::kRun,
+                   r.state == perception::SafetyState::kHalt});
   }
   return out;
 }
@@ -44,7 +46,18 @@ nlohmann::json firstFrames(const std::vector<std::uint64_t>& frames) {
 }
 
 nlohmann::json optional(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+/// Contacts and distances after HALTs, only when the truth had 3-D geometry.
+void contactJson(const TruthMetrics& t, nlohmann::json& j) {
+  if (!t.contacts) return;
+  j["contacts"] = *t.contacts;
+  j["contact_at_frames"] = firstFrames(t.contact_at);
+  j["min_distance_after_halt_m"] = optional(t.min_distance_after_halt);
+  nlohmann::json each = nlohmann::json::array();
+  for (double d : t.distance_after_halt) each.push_back(optional(d));
+  j["distance_after_each_halt_m"] = each;
 }
 
 }  // namespace
@@ -79,6 +92,7 @@ nlohmann::json toJson(const RunSummary& s) {
         {"false_halts_per_min", t.false_halts_per_min},
         {"idle_fraction", t.idle_fraction},
     };
+    contactJson(t, j["truth"]);
   }
   return j;
 }

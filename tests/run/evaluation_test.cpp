@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -159,6 +161,72 @@ TEST(EvaluationTest, TouchingUsesTheFalseHaltWindow) {
   EXPECT_EQ(at(0, 1.0), 0);   // 1.0 s before
   EXPECT_EQ(at(21, 1.0), 1);  // 1.1 s after
   EXPECT_EQ(at(15, 0.3), 1);  // 0.5 s after, window 0.3 s
+}
+
+// Truth with 3-D geometry: '#' contact (distance 0), digits the person's distance in tenths of a
+// metre, '.' nobody in the cell.
+std::vector<TruthSample> distancesFrom(const std::string& pattern) {
+  std::vector<TruthSample> t;
+  for (size_t k = 0; k < pattern.size(); ++k) {
+    const char c = pattern[k];
+    const double d = c == '#'   ? 0.0
+                     : c == '.' ? std::numeric_limits<double>::infinity()
+                                : (c - '0') / 10.0;
+    t.push_back({k, k * kPeriod, false, false, false, c == '#', d});
+  }
+  return t;
+}
+
+/// 'r' RUN, 'H' a halt into HALT, 'w' not allowed to move for another reason (STOP, confirm).
+std::vector<Decision> statesFrom(const std::string& pattern) {
+  std::vector<Decision> d;
+  for (size_t k = 0; k < pattern.size(); ++k) {
+    const char c = pattern[k];
+    d.push_back({k, k * kPeriod, c == 'H', c == 'H', c == 'r', c == 'H'});
+  }
+  return d;
+}
+
+TEST(EvaluationTest, ContactsCountOnsets) {
+  const auto truth = distancesFrom("55##3##1#.#5");
+  EXPECT_EQ(contactOnsets(truth), (std::vector<std::uint64_t>{2, 5, 8, 10}));
+  const auto m = evaluate(statesFrom("rrrrrrrrrrrr"), truth, kPeriod, 1.2);
+  ASSERT_TRUE(m.contacts.has_value());
+  EXPECT_EQ(*m.contacts, 4);
+  EXPECT_EQ(m.contact_at, (std::vector<std::uint64_t>{2, 5, 8, 10}));
+  // A gap in the frame numbers (a dropped truth frame) ends a contact too.
+  auto gap = distancesFrom("###");
+  gap.erase(gap.begin() + 1);
+  EXPECT_EQ(contactOnsets(gap).size(), 2u);
+}
+
+// Each HALT's window runs from the HALT to the next decision that lets the robot move; frames
+// before the HALT or after the resume do not count, a halt from a state that was not RUN
+// (STOP, the start-up HALT) is no new window, and the last window runs to the end.
+TEST(EvaluationTest, DistanceAfterEachHaltSpansHaltToResume) {
+  //                               0123456789012345678
+  const auto truth = distancesFrom("1987654321999999941");
+  const auto d = distancesAfterHalts(statesFrom("HHrrHHHrrrwHrrrrHHH"), truth);
+  ASSERT_EQ(d.size(), 2u);      // frame 4 and frame 16; frame 0 and frame 11 start from no RUN
+  EXPECT_DOUBLE_EQ(d[0], 0.4);  // frames 4-6: 0.6, 0.5, 0.4
+  EXPECT_DOUBLE_EQ(d[1], 0.1);  // frames 16-18: 0.9, 0.4, 0.1
+  const auto m = evaluate(statesFrom("HHrrHHHrrrwHrrrrHHH"), truth, kPeriod, 1.9);
+  ASSERT_TRUE(m.min_distance_after_halt.has_value());
+  EXPECT_DOUBLE_EQ(*m.min_distance_after_halt, 0.1);
+  // Nobody in the cell after the halt: +infinity, not a number to trust.
+  const auto empty = distancesAfterHalts(statesFrom("rrHHr"), distancesFrom("11..1"));
+  ASSERT_EQ(empty.size(), 1u);
+  EXPECT_TRUE(std::isinf(empty[0]));
+}
+
+TEST(EvaluationTest, NoHaltOrNo3DTruthGivesNoDistanceAfterHalt) {
+  const auto m = evaluate(statesFrom("rrrrr"), distancesFrom("55#55"), kPeriod, 0.5);
+  EXPECT_EQ(m.contacts, 1);
+  EXPECT_FALSE(m.min_distance_after_halt.has_value());
+  // truth.csv carries no 3-D distance: neither figure is known.
+  const auto csv = evaluate(statesFrom("rrHHr"), truthFrom("....."), kPeriod, 0.5);
+  EXPECT_FALSE(csv.contacts.has_value());
+  EXPECT_FALSE(csv.min_distance_after_halt.has_value());
 }
 
 }  // namespace
