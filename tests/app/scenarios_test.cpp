@@ -16,20 +16,33 @@ struct Summary {
   int danger_while_moving = 0;  // intervals that start while the robot moves
   std::set<std::string> buttons, carried, faults;
   bool person_seen = false;
+  int contacts = 0;             // onsets of the person touching the moving robot
+  double closest_m = 1e9;       // smallest 3-D person-robot distance [m]
+  std::set<std::string> sides;  // where the person was at each danger onset
   int moving_frames = 0;
   int frames = 0;
   bool stopped_after_stop = false, stopped_after_single_go = false, released = false;
 };
 
+// Where the person approaches from: beyond a table end (|x| > 1.1 m), a hand above the arm's
+// working height (0.5 m over the table), or the front.
+std::string sideOf(const Person& p) {
+  if (p.base().x() > 1.1) return "+x end";
+  if (p.base().x() < -1.1) return "-x end";
+  for (Hand h : {Hand::kLeft, Hand::kRight})
+    if (!p.handAtRest(h) && p.handPosition(h).z() > 0.5) return "above";
+  return "front";
+}
+
 // Runs a scenario's truth (no rendering) to the end, closed loop with the stand-in controller.
-Summary runTruth(const config::ScenarioConfig& s) {
+Summary runTruth(const config::ScenarioConfig& s, bool start_halted = false) {
   SimOptions fast;
   fast.render = false;
   Simulator sim(s, fast);
-  StandInController controller(s.cell);
+  StandInController controller(s.cell, Restart::kManual, start_halted);
   Summary out;
   RobotCommand cmd;
-  bool in_danger = false;
+  bool in_danger = false, contact = false;
   while (!sim.done()) {
     const SimFrame f = sim.step(cmd);
     if (s.mode == "closed_loop") cmd = controller.decide(f.truth);
@@ -37,8 +50,12 @@ Summary runTruth(const config::ScenarioConfig& s) {
     if (t.person_in_danger && !in_danger) {
       ++out.danger_intervals;
       out.danger_while_moving += t.robot_moving;
+      out.sides.insert(sideOf(*sim.person()));
     }
     in_danger = t.person_in_danger;
+    out.contacts += t.contact && !contact;
+    contact = t.contact;
+    out.closest_m = std::min(out.closest_m, t.min_distance_m);
     for (const auto& b : t.hand_buttons)
       if (!b.empty()) out.buttons.insert(b);
     for (size_t h = 0; h < 2; ++h) {
@@ -96,11 +113,11 @@ struct Restarts {
 };
 
 // The closed loop with the stand-in's restart rule: how often, and for how long, the robot waits.
-Restarts runRestarts(const config::ScenarioConfig& s, Restart rule) {
+Restarts runRestarts(const config::ScenarioConfig& s, Restart rule, bool start_halted = false) {
   SimOptions fast;
   fast.render = false;
   Simulator sim(s, fast);
-  StandInController controller(s.cell, rule);
+  StandInController controller(s.cell, rule, start_halted);
   Restarts out;
   RobotCommand cmd;
   int idle = 0, frames = 0;
@@ -160,6 +177,32 @@ TEST(ScenariosTest, IntrusionsEnterFromSeveralSidesWithStaticAndMovingRobot) {
   EXPECT_GE(r.danger_intervals, 4);
   EXPECT_GE(r.danger_while_moving, 1);
   EXPECT_GE(r.danger_intervals - r.danger_while_moving, 3);
+}
+
+// Eight approaches to the moving arm from the front, both table ends and above, at hand (2.0 m/s)
+// and walking (1.6 m/s) speed, each followed by a retreat and ENABLE+GO. Under the truth-based
+// stand-in, through the safety chain (0.111 s to the robot, then 0.5 s of braking), started
+// halted like the monitor so that the robot's path matches the monitor's closed loop.
+TEST(ScenariosTest, ApproachesReachTheMovingArmFromEverySideAndRestartAfterEach) {
+  const auto s = test::scenario("approaches");
+  EXPECT_EQ(s.mode, "closed_loop");
+  EXPECT_LE(s.duration, 70.0);  // its evaluate run stays short
+  checkRenders(s);
+  const Summary r = runTruth(s, true);
+  EXPECT_EQ(r.danger_intervals, 8);
+  EXPECT_EQ(r.danger_while_moving, 8);  // the robot moves as each approach starts
+  EXPECT_EQ(r.sides, (std::set<std::string>{"front", "+x end", "-x end", "above"}));
+  const Restarts restarts = runRestarts(s, Restart::kManual, true);
+  EXPECT_EQ(restarts.halts, 9);  // the start-up HALT, then one per approach
+  EXPECT_EQ(restarts.restarted, restarts.halts);
+  // Measured with the 0.25 m danger ring of the reference cell: no contact under the stand-in
+  // (it has no detection delay), the closest approach 4.7 cm. Zone sizing must keep contacts at
+  // 0 under the monitor too (cellguard evaluate, docs/simulator.md).
+  EXPECT_EQ(r.contacts, 0);
+  EXPECT_GT(r.closest_m, 0.03);
+  EXPECT_LT(r.closest_m, 0.07);
+  RecordProperty("closest_m", std::to_string(r.closest_m));
+  RecordProperty("idle_manual", std::to_string(restarts.idle_fraction));
 }
 
 TEST(ScenariosTest, StaticObjectIsLeftInTheHumanZoneAndSweptByTheDangerZone) {
