@@ -21,13 +21,13 @@ const char* toString(ButtonKind kind);
 /// the surface for the debounce time.
 struct ButtonConfig {
   ButtonKind kind = ButtonKind::kGo;
-  double x = 0.0;             ///< centre in the robot frame [m]
-  double y = 0.0;             ///< centre in the robot frame [m]
-  double radius = 0.05;       ///< [m], > 0
-  double min_height = 0.01;   ///< lowest point of a press above the table surface [m]
-  double max_height = 0.20;   ///< highest point of a press above the table surface [m]
-  double debounce = 0.3;      ///< how long a press must be held [s]; STOP ignores it
-  double min_coverage = 0.3;  ///< share of the button's cells a press must cover, (0, 1]
+  double x = 0.0;                 ///< centre in the robot frame [m]
+  double y = 0.0;                 ///< centre in the robot frame [m]
+  double radius = 0.05;           ///< [m], > 0
+  double min_height = 0.01;       ///< lowest point of a press above the table surface [m]
+  double max_height = 0.20;       ///< highest point of a press above the table surface [m]
+  double debounce = 0.3;          ///< how long a press must be held [s]; STOP ignores it
+  double min_coverage = 0.3;      ///< share of the button's cells a press must cover, (0, 1]
   double obstruction_time = 5.0;  ///< covered longer than this [s], the button is obstructed:
                                   ///< it gives no command (an obstructed STOP is a FAULT)
 };
@@ -46,10 +46,10 @@ struct ButtonStatus {
 
 /// What the buttons did in one frame.
 struct PanelOutput {
-  std::vector<Command> commands;         ///< commands that fired
-  std::vector<std::string> presses;      ///< buttons that became held (STOP: touched)
-  std::vector<std::string> obstructed;   ///< buttons that became obstructed this frame
-  bool stop_obstructed = false;          ///< a STOP button is obstructed now
+  std::vector<Command> commands;        ///< commands that fired
+  std::vector<std::string> presses;     ///< buttons that became held (STOP: touched)
+  std::vector<std::string> obstructed;  ///< buttons that became obstructed this frame
+  bool stop_obstructed = false;         ///< a STOP button is obstructed now
 };
 
 /// Two buttons of a pair must be touched within this of each other [s] (ISO 13851 type III:

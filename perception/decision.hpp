@@ -10,14 +10,14 @@ namespace cellguard::perception {
 
 /// What the decision knows about one change region (a cluster of changed cells).
 struct RegionFacts {
-  bool in_danger = false;  ///< a cell in Z_d, or it reaches a live footprint from outside Z_r
-  bool robot_zone_only = false;        ///< every cell in Z_r (with the live footprints)
+  bool in_danger = false;        ///< a cell in Z_d, or it reaches a live footprint from outside Z_r
+  bool robot_zone_only = false;  ///< every cell in Z_r (with the live footprints)
   bool runs_into_unseen_danger = false;  ///< it or a neighbour is unknown and joined to Z_d
-  bool press = false;                  ///< it presses a virtual button
+  bool press = false;                    ///< it presses a virtual button
   /// The robot's own doing explains every cell: the top of the object it set down, the surface
   /// it uncovered where it picked one up, or what its resting arm hid while learning.
   bool explained_by_robot = false;
-  bool still = false;                  ///< present and still for `still_time`
+  bool still = false;  ///< present and still for `still_time`
   /// It can be an object put down: wholly on the table, off the workspace border, no higher
   /// than `max_object_height`, and not near a region that is none of these (an arm, a body).
   bool object_like = false;
@@ -39,18 +39,18 @@ struct FrameFacts {
   /// acted (its joints moved, it picked up or released an object) within release_settle. Only
   /// then are changes inside Z_r the robot's doing.
   bool robot_working = false;
-  bool blind_danger = false;        ///< invalid depth persists in Z_d, or a blind patch as large
-                                    ///< as the detection capability touches a change or Z_d's edge
-  bool zone_outside_grid = false;   ///< Z_r ∪ Z_d reaches the grid's edge: part of it is unwatched
+  bool blind_danger = false;       ///< invalid depth persists in Z_d, or a blind patch as large
+                                   ///< as the detection capability touches a change or Z_d's edge
+  bool zone_outside_grid = false;  ///< Z_r ∪ Z_d reaches the grid's edge: part of it is unwatched
   std::vector<RegionFacts> regions;
 };
 
 /// What happens to one change region.
 enum class RegionOutcome {
-  kHumanZone,     ///< wholly in Z_h (or a button press there): recorded in M_h, no effect
-  kRobotsDoing,   ///< in Z_r while the robot works: the model takes it
-  kConfirmable,   ///< a still object meeting the danger zone: offered for ENABLE+CONFIRM
-  kHalts,         ///< anything else meeting Z_d, Z_r or unseen Z_d: a HALT reason
+  kHumanZone,    ///< wholly in Z_h (or a button press there): recorded in M_h, no effect
+  kRobotsDoing,  ///< in Z_r while the robot works: the model takes it
+  kConfirmable,  ///< a still object meeting the danger zone: offered for ENABLE+CONFIRM
+  kHalts,        ///< anything else meeting Z_d, Z_r or unseen Z_d: a HALT reason
 };
 const char* toString(RegionOutcome outcome);
 

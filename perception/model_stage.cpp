@@ -18,13 +18,13 @@ ModelStage::ModelStage(const MonitorSetup& setup, const geometry::WorkspaceGrid&
 
 std::optional<geometry::Mask> ModelStage::learn(const HeightRaster& current, bool robot_moved,
                                                 std::uint64_t frame, double t,
-                                                const SafetyStateMachine& machine,
-                                                FrameResult& r) {
+                                                const SafetyStateMachine& machine, FrameResult& r) {
   // Learning trusts only a still robot and a scene that holds still: anything else would be
   // learnt as the empty cell. Each reason to start again is announced once.
   auto restart = [&](const std::string& why) {
     builder_.reset();
-    if (why != waiting_) machine.note(Reason::kLearning, frame, t, "learning waits: " + why, r.events);
+    if (why != waiting_)
+      machine.note(Reason::kLearning, frame, t, "learning waits: " + why, r.events);
     waiting_ = why;
   };
   if (robot_moved) {
@@ -46,8 +46,7 @@ std::optional<geometry::Mask> ModelStage::learn(const HeightRaster& current, boo
   model_ = BackgroundModel::fromHeights(grid_, setup_.table_height, setup_.max_height,
                                         builder_.heights(), builder_.observed());
   machine.note(Reason::kLearning, frame, t,
-               "background learnt from " + std::to_string(builder_.frames()) + " frames",
-               r.events);
+               "background learnt from " + std::to_string(builder_.frames()) + " frames", r.events);
   geometry::Mask rest(grid_.width(), grid_.height());
   rest.data() = builder_.robotHidden();
   if (!rest.any()) return std::nullopt;

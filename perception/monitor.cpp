@@ -40,8 +40,8 @@ Monitor::Impl::Impl(const MonitorSetup& s, std::optional<BackgroundModel> backgr
       grid(setup.grid),
       camera(setup.camera),
       guard(setup.monitor.fail_safe, 1.0 / setup.camera.rate_hz, camera.width(), camera.height()),
-      self_filter(grid, perception::selfFilterPadding(setup.monitor.self_filter,
-                                                      setup.monitor.fail_safe)),
+      self_filter(
+          grid, perception::selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe)),
       rasteriser(grid, camera, setup.table_height, setup.max_height,
                  setup.monitor.depth.mixed_pixel_gap),
       panel(makePanel(grid, setup)),

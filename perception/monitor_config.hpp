@@ -58,10 +58,10 @@ struct BackgroundConfig {
 
 /// When a change in the human zone may be offered for CONFIRM (paper, section 3.4).
 struct ConfirmConfig {
-  double still_time = 2.0;        ///< a region must have stayed put this long [s]
-  double still_tolerance = 0.02;  ///< "put": each cell's height stays within this [m]
-  double release_settle = 1.0;    ///< where an object was set down or picked up stays in Z_r
-                                  ///< this long, so that the model takes what is there now [s]
+  double still_time = 2.0;         ///< a region must have stayed put this long [s]
+  double still_tolerance = 0.02;   ///< "put": each cell's height stays within this [m]
+  double release_settle = 1.0;     ///< where an object was set down or picked up stays in Z_r
+                                   ///< this long, so that the model takes what is there now [s]
   double max_object_height = 0.4;  ///< a region reaching higher above the table is no object
                                    ///< put down (an arm, a body) and is never offered [m]
 };
@@ -84,7 +84,7 @@ struct NamedButtonConfig {
 /// The cell as one camera's monitor needs it; config::monitorSetup() fills it from a CellConfig.
 struct MonitorSetup {
   geometry::CameraConfig camera;
-  int camera_index = 0;       ///< which of the cell's cameras (DepthFrame::camera must match)
+  int camera_index = 0;  ///< which of the cell's cameras (DepthFrame::camera must match)
   /// The robot stops when this monitor says so (live, closed loop): then HALT and WAIT_CONFIRM
   /// mean it stands, and nothing in Z_r is its doing. False only to replay a recording whose
   /// robot obeyed no monitor (open loop): its joints alone say whether it works.

@@ -29,8 +29,7 @@ std::string regionDetail(const FrameFacts& facts, const Judgement& j) {
 
 }  // namespace
 
-void Monitor::Impl::gatherFacts(double t, FrameFacts& facts, std::string& detail,
-                                FrameResult& r) {
+void Monitor::Impl::gatherFacts(double t, FrameFacts& facts, std::string& detail, FrameResult& r) {
   const BackgroundModel& bg = model.model();
   const bool may_move = machine.state() == SafetyState::kRun || !setup.robot_obeys;
   facts.robot_working = may_move && robot.actedWithin(t, setup.monitor.confirm.release_settle);

@@ -18,8 +18,7 @@ struct Monitor::Impl {
   Impl(const MonitorSetup& setup, std::optional<BackgroundModel> background);
 
   // The per-frame path (monitor.cpp).
-  bool admit(const DepthFrame& frame, const RobotState& reading, FrameFacts& facts,
-             FrameResult& r);
+  bool admit(const DepthFrame& frame, const RobotState& reading, FrameFacts& facts, FrameResult& r);
   void learn(const DepthFrame& frame, FrameResult& r);
   void absorbRobotsDoing(FrameResult& r);
   void measureDistance(FrameResult& r);

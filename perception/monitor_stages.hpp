@@ -44,8 +44,9 @@ class RobotStage {
   bool zoneAtGridEdge() const;
   /// The robot's own doing explains this cell's change: it lies where an object was set down
   /// and reads the object's top (within τ), where one was picked up and reads lower than the
-  /// model (the surface it left), or under the arm's rest pose and was never seen (`observed`
-  /// false: what the arm uncovers as it first moves). Heights [m].
+  /// model or no higher than the object's top (the surface it left, the object leaving), or
+  /// under the arm's rest pose and was never seen (`observed` false: what the arm uncovers as
+  /// it first moves). Heights [m].
   bool explains(int cell, float height, float model_height, bool observed) const;
   /// Makes `area` (the cells the resting arm hid while learning) a footprint whose never-seen
   /// cells explains() accepts.
@@ -75,8 +76,10 @@ class RobotStage {
   // robot's own Z_r last covered the cell. 0 = no footprint.
   std::vector<double> footprint_until_;
   std::vector<int> footprint_list_;  ///< the cells with footprint_until_ > 0
-  /// Per footprint cell: the top [m] of the object set down there, -inf where one was picked up,
-  /// +inf under the rest pose, NaN elsewhere. Cleared with the footprint cell.
+  /// Per footprint cell, what the robot did there and the top [m] of the object it handled.
+  /// Cleared with the footprint cell.
+  enum class Place : std::uint8_t { kNone, kReleased, kPicked, kRest };
+  std::vector<Place> place_;
   std::vector<float> place_top_;
   geometry::Mask footprint_cells_;
   bool had_footprints_ = false;
@@ -117,8 +120,8 @@ class SceneStage {
  public:
   SceneStage(const MonitorSetup& setup, const geometry::WorkspaceGrid& grid);
   /// Counts the zone cells, marks the unseen-danger region and the blind cells.
-  void scan(const geometry::Zones& zones, const BackgroundModel& model,
-            const HeightRaster& current, const std::vector<std::uint8_t>& wide_changes);
+  void scan(const geometry::Zones& zones, const BackgroundModel& model, const HeightRaster& current,
+            const std::vector<std::uint8_t>& wide_changes);
   /// The blind and camera-moved rules; fills facts.blind_danger / facts.fault and the counts.
   void judge(const geometry::Zones& zones, const ChangeClusters& clusters, FrameFacts& facts,
              std::string& detail, FrameResult& r);
@@ -156,8 +159,8 @@ class RegionStage {
   /// Summaries and facts of this frame's clusters (FrameResult::clusters, FrameFacts::regions).
   void assess(double t, const ChangeClusters& clusters, const std::vector<std::uint8_t>& changed,
               const HeightRaster& current, const BackgroundModel& model, const RobotStage& robot,
-              const SceneStage& scene, const std::vector<std::uint8_t>& is_press,
-              FrameResult& r, FrameFacts& facts);
+              const SceneStage& scene, const std::vector<std::uint8_t>& is_press, FrameResult& r,
+              FrameFacts& facts);
   /// The confirmable regions' known cells, one request per region.
   std::vector<ConfirmRequest> confirmRequests(const Judgement& j, const ChangeClusters& clusters,
                                               const HeightRaster& current) const;

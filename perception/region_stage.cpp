@@ -71,8 +71,9 @@ void RegionStage::summarise(const ChangeClusters& clusters, const HeightRaster& 
       s.top = std::max(s.top, height);
       const float under = model.heights()[static_cast<size_t>(c)];
       s.max_rise = std::max(s.max_rise, height - under);
-      s.robot_explained = s.robot_explained &&
-                          robot.explains(c, height, under, model.observed()[static_cast<size_t>(c)]);
+      s.robot_explained =
+          s.robot_explained &&
+          robot.explains(c, height, under, model.observed()[static_cast<size_t>(c)]);
       const Eigen::Vector2d centre = grid_.center(grid_.cellAt(c));
       sx += centre.x();
       sy += centre.y();
@@ -120,8 +121,8 @@ void RegionStage::markObjectLike(const ChangeClusters& clusters, const Backgroun
   for (int k = 0; k < clusters.count; ++k) {
     RegionFacts& f = facts.regions[static_cast<size_t>(k)];
     // Only still regions can be offered; the neighbourhood search is only needed for them.
-    f.object_like = fits[static_cast<size_t>(k)] && (!f.still || !any_unfit ||
-                                                    !nearAny(clusters, k, unfit_));
+    f.object_like =
+        fits[static_cast<size_t>(k)] && (!f.still || !any_unfit || !nearAny(clusters, k, unfit_));
   }
   if (!any_unfit) return;
   for (int k = 0; k < clusters.count; ++k) {
@@ -136,8 +137,8 @@ void RegionStage::markObjectLike(const ChangeClusters& clusters, const Backgroun
 bool RegionStage::nearAny(const ChangeClusters& clusters, int k,
                           const std::vector<std::uint8_t>& marks) const {
   // "Near": within twice the cluster tolerance in the grid, across cells a hand can hide.
-  const int reach = static_cast<int>(
-      std::ceil(2.0 * setup_.detection.cluster_tolerance / grid_.cellSize()));
+  const int reach =
+      static_cast<int>(std::ceil(2.0 * setup_.detection.cluster_tolerance / grid_.cellSize()));
   const int w = grid_.width(), h = grid_.height();
   for (int i = clusters.start[static_cast<size_t>(k)];
        i < clusters.start[static_cast<size_t>(k) + 1]; ++i) {

@@ -26,6 +26,7 @@ RobotStage::RobotStage(const MonitorSetup& setup, const geometry::WorkspaceGrid&
       grid_(grid),
       model_(setup.robot),
       footprint_until_(static_cast<size_t>(grid.size()), 0.0),
+      place_(static_cast<size_t>(grid.size()), Place::kNone),
       place_top_(static_cast<size_t>(grid.size()), NAN),
       footprint_cells_(grid.width(), grid.height()) {}
 
@@ -72,8 +73,7 @@ void RobotStage::update(double t, SelfFilter& filter) {
     geometry::RobotBody box;
     box.object = picked ? body_.object : carried_box_;
     addFootprint(
-        geometry::objectMask(grid_, box, setup_.zones.robot_margin, setup_.zones.disk_segments),
-        t);
+        geometry::objectMask(grid_, box, setup_.zones.robot_margin, setup_.zones.disk_segments), t);
     addPlace(*box.object, picked);
   }
   carried_ = pose_.carried_object;
@@ -105,7 +105,7 @@ void RobotStage::updateFootprints(double t) {
     if (zones_.robot.at(c)) until = t + settle;
     if (until <= t) {
       until = 0.0;
-      place_top_[static_cast<size_t>(c)] = NAN;
+      place_[static_cast<size_t>(c)] = Place::kNone;
       continue;
     }
     footprint_list_[kept++] = c;
@@ -135,7 +135,8 @@ void RobotStage::addPlace(const geometry::OrientedBox& box, bool picked) {
   }
   for (int c = 0; c < cells.size(); ++c) {
     if (cells.at(c) && footprint_until_[static_cast<size_t>(c)] > 0.0) {
-      place_top_[static_cast<size_t>(c)] = picked ? -INFINITY : static_cast<float>(top);
+      place_[static_cast<size_t>(c)] = picked ? Place::kPicked : Place::kReleased;
+      place_top_[static_cast<size_t>(c)] = static_cast<float>(top);
     }
   }
 }
@@ -143,16 +144,24 @@ void RobotStage::addPlace(const geometry::OrientedBox& box, bool picked) {
 void RobotStage::addRestFootprint(const geometry::Mask& area, double t) {
   addFootprint(area, t);
   for (int c = 0; c < area.size(); ++c) {
-    if (area.at(c)) place_top_[static_cast<size_t>(c)] = INFINITY;
+    if (area.at(c)) place_[static_cast<size_t>(c)] = Place::kRest;
   }
 }
 
 bool RobotStage::explains(int cell, float height, float model_height, bool observed) const {
+  const float tau = static_cast<float>(setup_.detection.change_threshold);
   const float top = place_top_[static_cast<size_t>(cell)];
-  if (std::isnan(top)) return false;
-  if (top == INFINITY) return !observed;               // first seen, as the resting arm leaves
-  if (top == -INFINITY) return height < model_height;  // the surface a pick-up left
-  return std::abs(height - top) <= static_cast<float>(setup_.detection.change_threshold);
+  switch (place_[static_cast<size_t>(cell)]) {
+    case Place::kRest:
+      return !observed;  // first seen, as the resting arm leaves
+    case Place::kPicked:
+      return height < model_height || height <= top + tau;  // the surface left, the object going
+    case Place::kReleased:
+      return std::abs(height - top) <= tau;  // the object's top
+    case Place::kNone:
+      break;
+  }
+  return false;
 }
 
 bool RobotStage::zoneAtGridEdge() const {

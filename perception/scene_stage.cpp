@@ -129,8 +129,8 @@ void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model
   // Unseen cells joined to an unseen part of Z_d: a hand there may reach into Z_d unseen. The
   // flood runs through cells that are unseen now, not through those never seen (the floor in
   // the table's shadow), which would join every change along the table's edge to Z_d.
-  floodUnseen(grid_.width(), grid_.height(), current.height.data(), model.observed().data(),
-              stack_, unseen_danger_.data(), unseen_cells_, flood_runs_);
+  floodUnseen(grid_.width(), grid_.height(), current.height.data(), model.observed().data(), stack_,
+              unseen_danger_.data(), unseen_cells_, flood_runs_);
 }
 
 bool SceneStage::insideDanger(const geometry::Zones& zones, int cell) const {

@@ -124,6 +124,8 @@ std::vector<FrameSet> renderSet(const SetSpec& spec, const std::vector<double>& 
     set.name = spec.name + scaleSuffix(s);
     set.description = spec.description;
     set.setup = setup;
+    set.setup.robot_obeys =
+        false;  // the recorded robot obeys no monitor: its joints say when it moves
     set.setup.camera = scaledCamera(setup.camera, s);
     renderers.push_back(std::make_unique<FrameRenderer>(set.setup.camera, 1000 + out.size()));
     out.push_back(std::move(set));

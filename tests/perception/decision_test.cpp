@@ -96,8 +96,8 @@ std::vector<Row> table() {
   };
   Input confirm = withRegion("CONFIRM of a still object", stillObjectInDanger());
   confirm.command = Command{CommandKind::kConfirm, "test"};
-  Input go_blocked = withRegion("GO with a change in Z_d",
-                                region([](RegionFacts& r) { r.in_danger = true; }));
+  Input go_blocked =
+      withRegion("GO with a change in Z_d", region([](RegionFacts& r) { r.in_danger = true; }));
   go_blocked.command = Command{CommandKind::kResume, "test"};
   Input go_robot_zone = withRegion(
       "GO with a tool left in Z_r while the robot stands",
@@ -114,8 +114,10 @@ std::vector<Row> table() {
        halts},
       {frameWith("blind", [](FrameFacts& f) { f.blind_danger = true; }), halts},
       {frameWith("zone past the grid", [](FrameFacts& f) { f.zone_outside_grid = true; }), halts},
-      {withRegion("still object in Z_d", stillObjectInDanger()), {kWait, kHalt, kWait, kStop, kFault}},
-      {withRegion("still person in Z_d", region([](RegionFacts& r) { r.in_danger = r.still = true; })),
+      {withRegion("still object in Z_d", stillObjectInDanger()),
+       {kWait, kHalt, kWait, kStop, kFault}},
+      {withRegion("still person in Z_d",
+                  region([](RegionFacts& r) { r.in_danger = r.still = true; })),
        halts},
       {withRegion("press in Z_d", region([](RegionFacts& r) {
                     r.in_danger = r.still = r.object_like = r.press = true;
@@ -166,7 +168,9 @@ TEST(Decision, OnlyAStillObjectLikeRegionIsOffered) {
                 RegionOutcome::kHalts},
       std::pair{region([](RegionFacts& r) { r.in_danger = r.object_like = true; }),
                 RegionOutcome::kHalts},
-      std::pair{region([](RegionFacts& r) { r.runs_into_unseen_danger = r.still = r.object_like = true; }),
+      std::pair{region([](RegionFacts& r) {
+                  r.runs_into_unseen_danger = r.still = r.object_like = true;
+                }),
                 RegionOutcome::kConfirmable},
       std::pair{region([](RegionFacts&) {}), RegionOutcome::kHumanZone},
   };
