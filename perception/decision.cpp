@@ -70,6 +70,7 @@ Judgement judge(const FrameFacts& facts) {
   if (facts.frame_late) addOnce(j.halt_reasons, Reason::kWatchdog);
   if (facts.blind_danger) addOnce(j.halt_reasons, Reason::kBlindDangerZone);
   if (facts.zone_outside_grid) addOnce(j.halt_reasons, Reason::kZoneOutsideGrid);
+  if (facts.separation_lost) addOnce(j.halt_reasons, Reason::kSeparationLost);
   if (facts.fault) {
     j.fault = facts.fault;
     addOnce(j.halt_reasons, *facts.fault);

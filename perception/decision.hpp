@@ -39,9 +39,12 @@ struct FrameFacts {
   /// acted (its joints moved, it picked up or released an object) within release_settle. Only
   /// then are changes inside Z_r the robot's doing.
   bool robot_working = false;
-  bool blind_danger = false;       ///< invalid depth persists in Z_d, or a blind patch as large
-                                   ///< as the detection capability touches a change or Z_d's edge
-  bool zone_outside_grid = false;  ///< Z_r ∪ Z_d reaches the grid's edge: part of it is unwatched
+  bool blind_danger = false;  ///< invalid depth persists in Z_d, or a blind patch as large
+                              ///< as the detection capability touches a change or Z_d's edge
+  bool zone_outside_grid = false;
+  /// zones.mode speed_separation: a change is nearer the robot than a standing robot's
+  /// protective separation (v_h·T_r + C + Z).
+  bool separation_lost = false;  ///< Z_r ∪ Z_d reaches the grid's edge: part of it is unwatched
   std::vector<RegionFacts> regions;
 };
 

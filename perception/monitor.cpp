@@ -23,6 +23,26 @@ MonitorSetup checked(const MonitorSetup& s) {
   return s;
 }
 
+// The speed-and-separation terms that do not change from frame to frame.
+std::optional<SpeedSeparationInput> ssmInput(const MonitorSetup& s) {
+  if (s.separation.mode != ZoneMode::kSpeedSeparation) return std::nullopt;
+  SeparationInputs in;
+  in.robot = s.robot;
+  in.detection = s.detection;
+  in.cell_size = s.grid.cell_size;
+  in.frame_period = 1.0 / s.camera.rate_hz;
+  in.robot_margin = s.zones.robot_margin;
+  in.danger_margin = s.zones.danger_margin;
+  const SeparationReport report = requiredSeparation(s.separation, in);
+  SpeedSeparationInput pair;
+  pair.human_speed = s.separation.approach_speed;
+  pair.reaction_time = report.reaction_time;
+  pair.deceleration = s.separation.deceleration;
+  pair.intrusion = report.intrusion;
+  pair.uncertainty = s.separation.position_uncertainty;
+  return pair;
+}
+
 ButtonPanel makePanel(const geometry::WorkspaceGrid& grid, const MonitorSetup& s) {
   std::vector<std::string> names;
   std::vector<ButtonConfig> buttons;
@@ -49,7 +69,8 @@ Monitor::Impl::Impl(const MonitorSetup& s, std::optional<BackgroundModel> backgr
       changes(setup, grid),
       scene(setup, grid),
       regions(setup, grid),
-      model(setup, grid, std::move(background)) {
+      model(setup, grid, std::move(background)),
+      ssm(ssmInput(setup)) {
   // Validates the zone config before the first frame.
   geometry::computeZones(grid, geometry::RobotModel(setup.robot).bodyAt({}), setup.zones);
   const size_t cells = static_cast<size_t>(grid.size());
@@ -121,6 +142,15 @@ void Monitor::Impl::absorbRobotsDoing(FrameResult& r) {
   r.model_cells_updated += static_cast<int>(accept_cells.size());
 }
 
+double Monitor::Impl::speedFraction(const FrameResult& r) const {
+  if (!r.robotMayMove()) return 0.0;
+  if (!ssm || !std::isfinite(r.min_distance)) return 1.0;
+  SpeedSeparationInput pair = *ssm;
+  pair.distance = r.min_distance;
+  pair.robot_speed = robot.bodySpeed();
+  return allowedSpeedFraction(pair);
+}
+
 void Monitor::Impl::measureDistance(FrameResult& r) {
   cluster_points.clear();
   for (const int cell : changes.clusters.cells) {
@@ -164,19 +194,19 @@ FrameResult Monitor::process(const DepthFrame& frame, const RobotState& reading)
     r.times.compare = lap();
     m.changes.cluster(frame, m.rasteriser, m.current);  // step 5
     r.times.cluster = lap();
+    m.measureDistance(r);  // changes ↔ robot body, for speed and separation
+    r.times.distance = lap();
     std::string detail = facts.not_evaluated_detail;
     m.gatherFacts(frame.timestamp, facts, detail, r);  // step 7: what the frame shows
     m.decide(frame, facts, detail, r);                 // step 7: the decision, then commands
     r.times.decide = lap();
     m.absorbRobotsDoing(r);  // only after the decision (DESIGN rule 2)
     r.times.model_update = lap();
-    m.measureDistance(r);
-    r.times.distance = lap();
   } else {
     m.decideUnevaluated(facts, r);
   }
   r.state = m.machine.state();
-  r.speed_fraction = r.robotMayMove() ? 1.0 : 0.0;
+  r.speed_fraction = m.speedFraction(r);
   const StepTimes& t = r.times;
   r.times.total = t.admit + t.zones + t.deproject + t.self_filter_rasterise + t.compare +
                   t.cluster + t.decide + t.model_update + t.distance;

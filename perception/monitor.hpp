@@ -94,7 +94,8 @@ struct FrameResult {
 class Monitor {
  public:
   /// Throws std::invalid_argument for an inconsistent setup (invalid camera, grid, zones or
-  /// robot; self-filter padding larger than the robot margin ω; a background of another size).
+  /// robot; self-filter padding larger than the robot margin ω; a background of another size;
+  /// zones.mode speed_separation without stopping data for the robot model).
   explicit Monitor(const MonitorSetup& setup, std::optional<BackgroundModel> background = {});
   ~Monitor();
   Monitor(const Monitor&) = delete;

@@ -11,6 +11,7 @@
 #include "perception/decision.hpp"
 #include "perception/monitor.hpp"
 #include "perception/monitor_stages.hpp"
+#include "perception/separation.hpp"
 
 namespace cellguard::perception {
 
@@ -53,6 +54,10 @@ struct Monitor::Impl {
     Judgement judgement;     ///< of the latest evaluated frame
     std::vector<ConfirmRequest> requests;
   } memory;
+
+  /// zones.mode speed_separation: the pair's constant terms (distance and speed set per frame).
+  std::optional<SpeedSeparationInput> ssm;
+  double speedFraction(const FrameResult& r) const;
 
   std::vector<std::uint8_t> is_press;
   std::vector<std::string> pending_presses;  ///< this frame's button presses, for the log

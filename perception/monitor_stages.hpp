@@ -56,9 +56,12 @@ class RobotStage {
   const geometry::Mask& footprintCells() const { return footprint_cells_; }
   const geometry::RobotBody& body() const { return body_; }
   double skew() const { return pose_.skew; }
+  /// The fastest control point's speed between the last two frames [m/s] (0 for the first).
+  double bodySpeed() const { return body_speed_; }
 
  private:
   void updateFootprints(double t);
+  void updateSpeed(double t);
   /// Records where an object was set down (its top) or picked up, for explains().
   void addPlace(const geometry::OrientedBox& box, bool picked);
 
@@ -84,6 +87,9 @@ class RobotStage {
   geometry::Mask footprint_cells_;
   bool had_footprints_ = false;
   std::optional<geometry::JointVector> last_q_;
+  std::vector<Eigen::Vector3d> last_points_;  ///< the control points at the previous frame
+  double last_t_ = 0.0;
+  double body_speed_ = 0.0;
   bool moved_last_frame_ = false;
   double last_action_ = -1e300;  ///< [s] the last frame in which the robot acted
 };

@@ -69,6 +69,7 @@ void RobotStage::update(double t, SelfFilter& filter) {
   // it leaves or the object itself, instead of reading them as changes in Z_d.
   const bool picked = object && carried_.empty(), released = !object && !carried_.empty();
   if (moved_last_frame_ || picked || released) last_action_ = t;
+  updateSpeed(t);
   if ((picked || released) && (picked ? body_.object : carried_box_)) {
     geometry::RobotBody box;
     box.object = picked ? body_.object : carried_box_;
@@ -81,6 +82,19 @@ void RobotStage::update(double t, SelfFilter& filter) {
   geometry::computeZones(grid_, body_, setup_.zones, zones_);
   updateFootprints(t);
   filter.setBody(body_, zones_.robot);
+}
+
+void RobotStage::updateSpeed(double t) {
+  std::vector<Eigen::Vector3d> points = body_.controlPoints();
+  for (const Eigen::Vector3d& p : body_.objectControlPoints()) points.push_back(p);
+  body_speed_ = 0.0;
+  if (points.size() == last_points_.size() && t > last_t_) {
+    for (size_t i = 0; i < points.size(); ++i) {
+      body_speed_ = std::max(body_speed_, (points[i] - last_points_[i]).norm() / (t - last_t_));
+    }
+  }
+  last_points_ = std::move(points);
+  last_t_ = t;
 }
 
 void RobotStage::addFootprint(const geometry::Mask& area, double t) {

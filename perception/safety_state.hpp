@@ -41,6 +41,8 @@ enum class Reason {
   kBackgroundMismatch,  ///< a loaded background does not match what the camera sees (FAULT)
   kButtonObstructed,    ///< a virtual button covered longer than its obstruction time
   kStopObstructed,      ///< the STOP button is obstructed: the operator cannot stop (FAULT)
+  kSeparationLost,      ///< speed and separation: a change is closer to the robot than even a
+                        ///< standing robot's protective separation
 };
 
 const char* toString(SafetyState state);
