@@ -181,26 +181,28 @@ TEST(ScenariosTest, IntrusionsEnterFromSeveralSidesWithStaticAndMovingRobot) {
 
 // Eight approaches to the moving arm from the front, both table ends and above, at hand (2.0 m/s)
 // and walking (1.6 m/s) speed, each followed by a retreat and ENABLE+GO. Under the truth-based
-// stand-in, through the safety chain (0.111 s to the robot, then 0.5 s of braking), started
-// halted like the monitor so that the robot's path matches the monitor's closed loop.
+// stand-in, through the cell's safety chain (0.111 s to the robot, then a 0.25 s stopping ramp:
+// see SafetyChainTest), started halted like the monitor so that the robot's path matches the
+// monitor's closed loop.
 TEST(ScenariosTest, ApproachesReachTheMovingArmFromEverySideAndRestartAfterEach) {
   const auto s = test::scenario("approaches");
   EXPECT_EQ(s.mode, "closed_loop");
-  EXPECT_LE(s.duration, 70.0);  // its evaluate run stays short
+  EXPECT_LE(s.duration, 60.0);  // its evaluate run stays short
   checkRenders(s);
   const Summary r = runTruth(s, true);
+  // One danger interval per approach, each beginning while the robot moves: the operator starts
+  // every approach from outside the 0.80 m zone of the whole sweep.
   EXPECT_EQ(r.danger_intervals, 8);
-  EXPECT_EQ(r.danger_while_moving, 8);  // the robot moves as each approach starts
+  EXPECT_EQ(r.danger_while_moving, 8);
   EXPECT_EQ(r.sides, (std::set<std::string>{"front", "+x end", "-x end", "above"}));
   const Restarts restarts = runRestarts(s, Restart::kManual, true);
   EXPECT_EQ(restarts.halts, 9);  // the start-up HALT, then one per approach
   EXPECT_EQ(restarts.restarted, restarts.halts);
-  // Measured with the 0.25 m danger ring of the reference cell: no contact under the stand-in
-  // (it has no detection delay), the closest approach 4.7 cm. Zone sizing must keep contacts at
-  // 0 under the monitor too (cellguard evaluate, docs/simulator.md).
+  // Measured with the sized zone (ω + Δω = 0.80 m): no contact, the closest approach 0.109 m
+  // (the hand from above, stopped by the operator's reach while the arm was still braking).
   EXPECT_EQ(r.contacts, 0);
-  EXPECT_GT(r.closest_m, 0.03);
-  EXPECT_LT(r.closest_m, 0.07);
+  EXPECT_GT(r.closest_m, 0.08);
+  EXPECT_LT(r.closest_m, 0.14);
   RecordProperty("closest_m", std::to_string(r.closest_m));
   RecordProperty("idle_manual", std::to_string(restarts.idle_fraction));
 }
