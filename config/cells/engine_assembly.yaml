@@ -168,4 +168,7 @@ separation:
   max_tool_speed: 0.25       # [m/s] tool AND elbow speed limit set in the safety configuration
   approach_speed: 1.6        # [m/s] lowest K; ISO 13855's rule picks 2.0 or 1.6 above it
   position_uncertainty: 0.02 # [m] calibration error of the zones (docs/calibration.md)
-  deceleration: 1.0          # [m/s²] braking, used by zones.mode speed_separation only
+  # [m/s²] braking, for zones.mode speed_separation and the simulator. The simulated robot
+  # stops in max(robot_stop_time, max_tool_speed / deceleration) = 0.25 s, longer than the
+  # 0.15 s limit the zone is sized for: the closed-loop scenarios test the slower chain.
+  deceleration: 1.0
