@@ -1,7 +1,6 @@
-# The per-frame safety monitor. PCL and OctoMap stay private: only deprojection.hpp and
-# height_raster.hpp (which name the cloud type) include PCL headers, and no public header
-# includes OctoMap.
-find_package(PCL 1.13 REQUIRED COMPONENTS common segmentation kdtree search octree)
+# The per-frame safety monitor. It needs no PCL: the PCL reference path (the Deprojector's
+# organized cloud and the Rasteriser's cloud entry point) is cellguard_test_pcl in tests/support,
+# for the tests and the benchmark. OctoMap stays private: no public header includes it.
 find_package(octomap REQUIRED)
 
 add_library(cellguard_perception
@@ -9,7 +8,6 @@ add_library(cellguard_perception
   buttons.cpp
   change_detection.cpp
   decision.cpp
-  deprojection.cpp
   fail_safe.cpp
   grid_clusterer.cpp
   height_raster.cpp
@@ -34,7 +32,6 @@ target_include_directories(cellguard_perception PUBLIC ${PROJECT_SOURCE_DIR})
 # row_locate.cpp passes GCC vectors by value between inlined helpers of its own; GCC's note that
 # AVX changes how 32-byte vectors are passed between functions concerns calls across files.
 set_source_files_properties(row_locate.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
-# pcl_common carries the headers of pcl::PointCloud, which deprojection.hpp exposes.
 target_link_libraries(cellguard_perception
-  PUBLIC cellguard_geometry pcl_common
+  PUBLIC cellguard_geometry
   PRIVATE octomap octomath cellguard_warnings)

@@ -13,8 +13,8 @@
 
 namespace cellguard::perception {
 
-// The per-point work shared by both entry points; everything it touches stays in registers or
-// in the cell arrays.
+// The per-point work shared by both entry points (rasterise and rasterisePoints); everything it
+// touches stays in registers or in the cell arrays.
 struct Rasteriser::Pass {
   Pass(const Rasteriser& r, const SelfFilter& f, HeightRaster& out)
       : filter(f),
@@ -221,15 +221,15 @@ Eigen::Vector3f Rasteriser::pointOf(int pixel, std::uint16_t depth_mm) const {
   return {o.x() + s * ray_x_[i], o.y() + s * ray_y_[i], o.z() + s * ray_z_[i]};
 }
 
-void Rasteriser::rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,
-                           const DepthFrame* frame) const {
+void Rasteriser::rasterisePoints(const float* xyz, std::size_t stride, const SelfFilter& filter,
+                                 HeightRaster& out, const DepthFrame* frame) const {
   begin(out);
   Pass pass(*this, filter, out);
-  const pcl::PointXYZ* pts = cloud.points.data();
   for (size_t v = 0; v < row_span_.size(); ++v) {
     const int row = static_cast<int>(v) * image_width_;
     for (int i = row + row_span_[v].first; i <= row + row_span_[v].second; ++i) {
-      pass.add(i, Eigen::Vector3f(pts[i].x, pts[i].y, pts[i].z));
+      const float* p = xyz + static_cast<size_t>(i) * stride;
+      pass.add(i, Eigen::Vector3f(p[0], p[1], p[2]));
     }
   }
   finish(pass.robot, frame, out);

@@ -2,14 +2,15 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "geometry/camera.hpp"
 #include "geometry/grid.hpp"
-#include "perception/deprojection.hpp"
+#include "perception/depth_frame.hpp"
 #include "perception/monitor_config.hpp"
+#include "perception/row_spans.hpp"
 #include "perception/self_filter.hpp"
 
 namespace cellguard::perception {
@@ -43,7 +44,8 @@ class Rasteriser {
  public:
   /// Precomputes, per pixel, the cell where its ray meets the table plane, and per cell the
   /// pixel that images the table surface in it.
-  /// `mixed_pixel_gap` [m] is used by the depth-frame overload (see DeprojectOptions).
+  /// `mixed_pixel_gap` [m] is used by the depth-frame overload (flagMixedPixels' gap, as the
+  /// Deprojector's DeprojectOptions in tests/support/deprojector.hpp).
   Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
              double table_height, double max_height, double mixed_pixel_gap = 0.0);
 
@@ -59,10 +61,13 @@ class Rasteriser {
   /// `occluded` too. Precondition: the frame has the camera's size (Monitor checks this).
   void rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out) const;
 
-  /// Resets and fills `out` from `cloud` (organized, the camera's size), dropping robot points.
-  /// With the depth frame the cloud came from, also fills `occluded` (else it stays all 0).
-  void rasterise(const Cloud& cloud, const SelfFilter& filter, HeightRaster& out,
-                 const DepthFrame* frame = nullptr) const;
+  /// Resets and fills `out` from organized robot-frame points [m], one per pixel of the camera
+  /// (NaN = none), dropping robot points: pixel i's x, y, z are xyz[i * stride + 0, 1, 2]. Only
+  /// the pixels of rowSpans() are read. With the depth frame the points came from, also fills
+  /// `occluded` (else it stays all 0). The reference path's entry: rasterise(rasteriser, cloud,
+  /// ...) in tests/support/cloud_raster.hpp hands it a Deprojector's PCL cloud.
+  void rasterisePoints(const float* xyz, std::size_t stride, const SelfFilter& filter,
+                       HeightRaster& out, const DepthFrame* frame = nullptr) const;
 
   /// Fills `out.point` for the known cells c with cells[c] != 0 from the frame `out` was
   /// rasterised from (the monitor asks for the changed cells only; the others keep stale values).
@@ -71,7 +76,7 @@ class Rasteriser {
 
   const geometry::WorkspaceGrid& grid() const { return grid_; }
   /// Per image row, the pixels whose ray can cross the grid at a kept height (the only ones
-  /// rasterise() reads; give them to the Deprojector).
+  /// rasterise() reads; the reference path gives them to the Deprojector).
   const RowSpans& rowSpans() const { return row_span_; }
 
  private:

@@ -15,7 +15,7 @@ add_executable(cellguard_bench
   baseline_bench.cpp
 )
 target_include_directories(cellguard_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cellguard_bench PRIVATE cellguard_sim cellguard_perception cellguard_config
+target_link_libraries(cellguard_bench PRIVATE cellguard_sim cellguard_perception cellguard_test_pcl cellguard_config
                       pcl_common pcl_filters pcl_octree pcl_kdtree pcl_search pcl_segmentation
                       octomap octomath nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
                       benchmark::benchmark cellguard_warnings)

@@ -24,10 +24,10 @@
 #include "geometry/robot_body.hpp"
 #include "geometry/zones.hpp"
 #include "perception/change_detection.hpp"
-#include "perception/deprojection.hpp"
 #include "perception/lap_timer.hpp"
 #include "perception/self_filter.hpp"
 #include "tests/bench/bench_frames.hpp"
+#include "tests/support/deprojector.hpp"
 
 namespace cellguard::bench {
 

@@ -3,4 +3,4 @@ file(GLOB PERCEPTION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 cellguard_add_test(cellguard_perception_tests
   SOURCES ${PERCEPTION_TEST_SOURCES} monitor_fixture.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/synthetic_scene.cpp
-  LIBS cellguard_perception cellguard_config pcl_segmentation pcl_kdtree pcl_search)
+  LIBS cellguard_perception cellguard_test_pcl cellguard_config pcl_segmentation pcl_kdtree pcl_search)

@@ -1,7 +1,5 @@
 // Step 1's Deprojector and its options (mixed-pixel gap, row spans), on the shipped camera.
 
-#include "perception/deprojection.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +10,7 @@
 
 #include "perception/mixed_pixels.hpp"
 #include "tests/perception/monitor_fixture.hpp"
+#include "tests/support/deprojector.hpp"
 
 namespace cellguard::perception {
 namespace {

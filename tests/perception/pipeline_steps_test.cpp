@@ -9,10 +9,11 @@
 #include <vector>
 
 #include "geometry/zones.hpp"
-#include "perception/deprojection.hpp"
 #include "perception/height_raster.hpp"
 #include "perception/self_filter.hpp"
 #include "tests/perception/monitor_fixture.hpp"
+#include "tests/support/cloud_raster.hpp"
+#include "tests/support/deprojector.hpp"
 
 namespace cellguard::perception {
 namespace {
@@ -139,7 +140,7 @@ TEST_F(Steps, RasterKeepsTheHighestPointAndMarksUnknownAndRobotHiddenCells) {
   Cloud cloud;
   Deprojector(camera).deproject(f, cloud);
   HeightRaster raster;
-  Rasteriser(grid, camera, setup.table_height, setup.max_height).rasterise(cloud, filter, raster);
+  rasterise(Rasteriser(grid, camera, setup.table_height, setup.max_height), cloud, filter, raster);
   EXPECT_GT(raster.robot_points, 1000);
   const int box_cell = grid.index(*grid.cellOf(0.5, 0.6));
   EXPECT_NEAR(raster.height[static_cast<size_t>(box_cell)], 0.1, 0.003);
@@ -207,10 +208,10 @@ TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
   Deprojector(camera).deproject(f, cloud);
   Rasteriser rasteriser(grid, camera, setup.table_height, setup.max_height);
   HeightRaster table_only, raster, no_frame;
-  rasteriser.rasterise(cloud, filter, table_only, &f);  // background: the table plane
+  rasterise(rasteriser, cloud, filter, table_only, &f);  // background: the table plane
   rasteriser.setBackground(background);
-  rasteriser.rasterise(cloud, filter, raster, &f);
-  rasteriser.rasterise(cloud, filter, no_frame);
+  rasterise(rasteriser, cloud, filter, raster, &f);
+  rasterise(rasteriser, cloud, filter, no_frame);
   ASSERT_GT(raster.robot_points, 100);
 
   auto cellsIn = [&](double x0, double x1, double y0, double y1) {
@@ -271,11 +272,11 @@ TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
 
 // The monitor's fused pass (Rasteriser::rasterise(frame, ...), steps 1-3 straight from the depth
 // image) gives exactly what a Deprojector with the same mixed-pixel gap and the rasteriser's row
-// spans followed by rasterise(cloud, ..., &frame) gives: heights, points, source pixels, hidden,
-// occluded and the robot point count. Scene: the arm over the table, a box, a sphere (mixed pixels
-// at their edges), 2 mm noise, a dead patch, a background with a raised block. Four frames with
-// fresh noise go through one rasteriser (which keeps per-frame scratch state); in the last the
-// arm and the sphere have moved.
+// spans followed by rasterise(rasteriser, cloud, ..., &frame) gives: heights, points, source
+// pixels, hidden, occluded and the robot point count. Scene: the arm over the table, a box, a
+// sphere (mixed pixels at their edges), 2 mm noise, a dead patch, a background with a raised block.
+// Four frames with fresh noise go through one rasteriser (which keeps per-frame scratch state); in
+// the last the arm and the sphere have moved.
 void expectSameRaster(const HeightRaster& fused, const HeightRaster& two, const Cloud& cloud,
                       int cells, const std::string& what) {
   EXPECT_EQ(fused.robot_points, two.robot_points) << what;
@@ -330,7 +331,7 @@ TEST_F(Steps, FusedRasterisationEqualsDeprojectThenRasterise) {
       Cloud cloud;
       Deprojector(camera, {gap, rasteriser.rowSpans()}).deproject(f, cloud);
       HeightRaster two, fused;
-      rasteriser.rasterise(cloud, filter, two, &f);
+      rasterise(rasteriser, cloud, filter, two, &f);
       rasteriser.rasterise(f, filter, fused);
       rasteriser.fillPoints(f, std::vector<std::uint8_t>(fused.height.size(), 1), fused);
       const std::string what = "gap " + std::to_string(gap) + " frame " + std::to_string(k);
@@ -355,7 +356,7 @@ TEST_F(Steps, FusedRasterisationAgreesAtTheKeptBoxFaces) {
     Cloud cloud;
     Deprojector(camera, {gap, rasteriser.rowSpans()}).deproject(f, cloud);
     HeightRaster two, fused;
-    rasteriser.rasterise(cloud, filter, two, &f);
+    rasterise(rasteriser, cloud, filter, two, &f);
     rasteriser.rasterise(f, filter, fused);
     int known = 0;
     for (int c = 0; c < grid.size(); ++c) {

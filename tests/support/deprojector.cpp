@@ -1,4 +1,4 @@
-#include "perception/deprojection.hpp"
+#include "tests/support/deprojector.hpp"
 
 #include <algorithm>
 #include <cmath>

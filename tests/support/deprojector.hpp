@@ -1,5 +1,9 @@
 #pragma once
 
+// The PCL reference path of step 1 (tests and the benchmark only; the monitor never builds a
+// cloud): an organized pcl::PointCloud from a depth frame. Part of cellguard_test_pcl, so that
+// PCL stays out of cellguard_perception.
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -9,14 +13,12 @@
 
 #include "geometry/camera.hpp"
 #include "perception/depth_frame.hpp"
+#include "perception/row_spans.hpp"
 
 namespace cellguard::perception {
 
 /// An organized cloud in the robot frame [m]: one point per pixel, NaN where the depth is invalid.
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-
-/// Per image row, the pixels [first, last] that are looked at; {0, -1} for none.
-using RowSpans = std::vector<std::pair<int, int>>;
 
 /// What step 1 drops and which pixels it writes.
 struct DeprojectOptions {
