@@ -39,6 +39,14 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
+# The plain config structs that config fills and the libraries take, header-only (no classes, no
+# .cpp): geometry's camera_config, grid_config, robot_config and zone_config headers, and
+# perception's button_config, change_detection_config, separation_config and monitor_config
+# headers (MonitorConfig, MonitorSetup). cellguard_config builds on them, not on perception.
+add_library(cellguard_config_types INTERFACE)
+target_include_directories(cellguard_config_types INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cellguard_config_types INTERFACE Eigen3::Eigen)
+
 add_subdirectory(geometry)
 add_subdirectory(perception)
 add_subdirectory(calib)

@@ -9,7 +9,13 @@ add_library(cellguard_config
   dataset_info.cpp
 )
 target_include_directories(cellguard_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cellguard_config PUBLIC cellguard_geometry cellguard_perception
-                      PRIVATE yaml-cpp cellguard_warnings)
+# The config structs come from cellguard_config_types; geometry's code checks cameras, grids,
+# robots and reach. perception is linked PRIVATE for one computation only: separationReport()
+# (separation_check.cpp), which loading a cell runs, calls perception::requiredSeparation and
+# perception::undersizedMessage (perception/separation.cpp, the ISO 13855 sizing of the danger
+# zone that the monitor's speed separation shares). Its public header names only the plain
+# perception::SeparationReport.
+target_link_libraries(cellguard_config PUBLIC cellguard_config_types cellguard_geometry
+                      PRIVATE yaml-cpp cellguard_perception cellguard_warnings)
 target_compile_definitions(cellguard_config PUBLIC
   CELLGUARD_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

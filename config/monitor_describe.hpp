@@ -7,7 +7,7 @@
 
 #include "config/yaml_io.hpp"
 #include "perception/monitor_config.hpp"
-#include "perception/separation.hpp"
+#include "perception/separation_config.hpp"
 
 namespace cellguard::config {
 

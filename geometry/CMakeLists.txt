@@ -12,4 +12,5 @@ add_library(cellguard_geometry
   zones.cpp
 )
 target_include_directories(cellguard_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cellguard_geometry PUBLIC Eigen3::Eigen PRIVATE fcl cellguard_warnings)
+target_link_libraries(cellguard_geometry PUBLIC cellguard_config_types Eigen3::Eigen
+                      PRIVATE fcl cellguard_warnings)

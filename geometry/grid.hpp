@@ -4,16 +4,9 @@
 #include <optional>
 #include <string>
 
-namespace cellguard::geometry {
+#include "geometry/grid_config.hpp"
 
-/// The workspace raster over the table, in the robot base frame (x, y; z is height).
-struct GridConfig {
-  double origin_x = -0.8;   ///< x of the grid's min corner (cell (0,0)'s outer corner) [m]
-  double origin_y = -0.8;   ///< y of the grid's min corner [m]
-  double cell_size = 0.01;  ///< edge length of a square cell [m]
-  int width = 160;          ///< cells along x
-  int height = 160;         ///< cells along y
-};
+namespace cellguard::geometry {
 
 /// Empty string when usable, else the reason (non-finite origin or cell size, non-positive cell
 /// size or dimensions, more than 100 million cells).

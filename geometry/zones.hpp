@@ -3,15 +3,9 @@
 #include "geometry/grid.hpp"
 #include "geometry/mask.hpp"
 #include "geometry/robot_body.hpp"
+#include "geometry/zone_config.hpp"
 
 namespace cellguard::geometry {
-
-/// The paper's zone parameters.
-struct ZoneConfig {
-  double robot_margin = 0.10;   ///< ω: robot zone margin around the body [m], > 0
-  double danger_margin = 0.25;  ///< Δω: width of the danger ring around the robot zone [m], > 0
-  int disk_segments = 32;       ///< polygon sides used for each control-point disk, >= 8
-};
 
 /// The three zone masks on the workspace grid; they partition it.
 struct Zones {

@@ -1,6 +1,7 @@
 # The per-frame safety monitor. It needs no PCL: the PCL reference path (the Deprojector's
 # organized cloud and the Rasteriser's cloud entry point) is cellguard_test_pcl in tests/support,
-# for the tests and the benchmark. OctoMap stays private: no public header includes it.
+# for the tests and the benchmark. OctoMap stays private: no public header includes it. The config
+# structs it takes (*_config.hpp) are the header-only cellguard_config_types (top CMakeLists.txt).
 find_package(octomap REQUIRED)
 
 add_library(cellguard_perception
@@ -33,5 +34,5 @@ target_include_directories(cellguard_perception PUBLIC ${PROJECT_SOURCE_DIR})
 # AVX changes how 32-byte vectors are passed between functions concerns calls across files.
 set_source_files_properties(row_locate.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_link_libraries(cellguard_perception
-  PUBLIC cellguard_geometry
+  PUBLIC cellguard_config_types cellguard_geometry
   PRIVATE octomap octomath cellguard_warnings)

@@ -3,13 +3,13 @@
 #include <string>
 #include <vector>
 
-#include "geometry/camera.hpp"
-#include "geometry/grid.hpp"
-#include "geometry/robot_body.hpp"
-#include "geometry/zones.hpp"
-#include "perception/buttons.hpp"
-#include "perception/change_detection.hpp"
-#include "perception/separation.hpp"
+#include "geometry/camera_config.hpp"
+#include "geometry/grid_config.hpp"
+#include "geometry/robot_config.hpp"
+#include "geometry/zone_config.hpp"
+#include "perception/button_config.hpp"
+#include "perception/change_detection_config.hpp"
+#include "perception/separation_config.hpp"
 
 namespace cellguard::perception {
 

@@ -62,21 +62,6 @@ void addTerm(SeparationReport& r, std::string name, double value, std::string un
 
 }  // namespace
 
-const char* toString(ZoneMode mode) {
-  return mode == ZoneMode::kSpeedSeparation ? "speed_separation" : "fixed";
-}
-
-bool parseZoneMode(const std::string& name, ZoneMode& mode) {
-  if (name == "fixed") {
-    mode = ZoneMode::kFixed;
-  } else if (name == "speed_separation") {
-    mode = ZoneMode::kSpeedSeparation;
-  } else {
-    return false;
-  }
-  return true;
-}
-
 double detectionCapability(const ChangeDetectionConfig& detection, double cell_size) {
   const double squares = std::round(detection.min_change_width / cell_size);
   const double width = squares > 1.0 ? squares * cell_size : 0.0;
