@@ -194,17 +194,21 @@ void BackgroundBuilder::reset() {
   std::fill(hidden_.begin(), hidden_.end(), 0);
 }
 
+void BackgroundBuilder::seenHeights(int c, std::vector<float>& column) const {
+  column.clear();
+  for (int f = 0; f < frames_; ++f) {
+    const float h =
+        samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) + static_cast<size_t>(c)];
+    if (!std::isnan(h)) column.push_back(h);
+  }
+}
+
 std::vector<std::uint8_t> BackgroundBuilder::unstable(float threshold) const {
   std::vector<std::uint8_t> out(static_cast<size_t>(cells_), 0);
   std::vector<float> column;
   column.reserve(static_cast<size_t>(frames_));
   for (int c = 0; c < cells_; ++c) {
-    column.clear();
-    for (int f = 0; f < frames_; ++f) {
-      const float h =
-          samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) + static_cast<size_t>(c)];
-      if (!std::isnan(h)) column.push_back(h);
-    }
+    seenHeights(c, column);
     if (column.size() < 2) continue;
     std::sort(column.begin(), column.end());
     const size_t lo = column.size() / 10, hi = column.size() - 1 - column.size() / 10;
@@ -254,12 +258,7 @@ std::vector<float> BackgroundBuilder::heights() const {
   std::vector<float> column;
   column.reserve(static_cast<size_t>(frames_));
   for (int c = 0; c < cells_; ++c) {
-    column.clear();
-    for (int f = 0; f < frames_; ++f) {
-      const float h =
-          samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) + static_cast<size_t>(c)];
-      if (!std::isnan(h)) column.push_back(h);
-    }
+    seenHeights(c, column);
     if (static_cast<int>(column.size()) < needed) continue;
     auto mid = column.begin() + static_cast<long>(column.size() / 2);
     std::nth_element(column.begin(), mid, column.end());

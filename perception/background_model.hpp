@@ -109,6 +109,8 @@ class BackgroundBuilder {
   float table_height_;
   int frames_ = 0;
   int seen(int cell) const;
+  /// The heights of cell `c` in the frames that saw it, into `column` (cleared first).
+  void seenHeights(int c, std::vector<float>& column) const;
 
   std::vector<float> samples_;  // frames × cells
   std::vector<int> hidden_;     // per cell, frames in which the robot hid it
