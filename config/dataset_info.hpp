@@ -16,7 +16,7 @@ struct DatasetCamera {
   std::string cloud_dir;  ///< folder of NNNNNN.pcd (camera frame, m), empty when not written
 };
 
-/// dataset.yaml: what a dataset folder holds (layout in docs/simulator.md and DESIGN.md).
+/// dataset.yaml: what a dataset folder holds (layout in docs/simulator.md).
 struct DatasetInfo {
   std::string name;                    ///< usually the scenario name
   std::vector<DatasetCamera> cameras;  ///< at least one

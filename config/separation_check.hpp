@@ -13,7 +13,7 @@ namespace cellguard::config {
 /// separation.robot_stop_time when the robot has no stopping table and the cell states none.
 perception::SeparationReport separationReport(const CellConfig& cell);
 
-/// DESIGN's "the zone is sized, not guessed": throws ConfigError(cell file,
+/// The zone is sized, not guessed: throws ConfigError(cell file,
 /// "zones.danger_margin", what ω + Δω leave of S and the shortfall) when the zone is smaller
 /// than the required separation, unless `allow_undersized` (the user's knowing override, the
 /// commands' --allow-undersized). Every command that runs a monitor on a cell calls this.

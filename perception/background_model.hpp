@@ -20,8 +20,8 @@ namespace cellguard::perception {
 /// loaded model knows which cells it never saw.
 /// Heights are quantised to the voxel size (±half a cell size). Accepting a change rewrites only
 /// the affected columns and re-renders only their cells; nothing here runs per frame unless the
-/// model accepts a change, and nothing ray-casts into the tree (DESIGN, "OctoMap").
-/// OctoMap types stay inside the implementation.
+/// model accepts a change, and nothing ray-casts into the tree (one insert of a whole frame takes
+/// seconds). OctoMap types stay inside the implementation.
 class BackgroundModel {
  public:
   /// An empty model (every column unknown). Columns span z in

@@ -29,8 +29,9 @@ class Persistence {
 /// A fast 64-bit content hash of a depth image (four independent FNV-style lanes).
 std::uint64_t hashDepth(const DepthFrame& frame);
 
-/// The checks a frame must pass before it is looked at (DESIGN rule 1): size, watchdog gap,
-/// frozen content or timestamp. Also answers the watchdog between frames (expired()).
+/// The checks a frame must pass before it is looked at (fail safe: what cannot be vouched for
+/// halts): size, watchdog gap, frozen content or timestamp. Also answers the watchdog between
+/// frames (expired()).
 class FrameGuard {
  public:
   /// `frame_period` = 1 / camera rate [s]; the watchdog limit is watchdog_periods of it.

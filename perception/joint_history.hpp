@@ -19,8 +19,8 @@ struct PoseAtFrame {
 };
 
 /// A short history of joint readings, so that the pose can be interpolated to each depth frame's
-/// timestamp (DESIGN, "timing skew"). Readings older than `horizon` before the newest are
-/// dropped; readings that do not advance in time replace nothing and are ignored.
+/// timestamp (joints and frames come on different clocks). Readings older than `horizon` before the
+/// newest are dropped; readings that do not advance in time replace nothing and are ignored.
 class JointHistory {
  public:
   explicit JointHistory(double horizon = 1.0) : horizon_(horizon) {}

@@ -200,7 +200,7 @@ FrameResult Monitor::process(const DepthFrame& frame, const RobotState& reading)
     m.gatherFacts(frame.timestamp, facts, detail, r);  // step 7: what the frame shows
     m.decide(frame, facts, detail, r);                 // step 7: the decision, then commands
     r.times.decide = lap();
-    m.absorbRobotsDoing(r);  // only after the decision (DESIGN rule 2)
+    m.absorbRobotsDoing(r);  // only after every region was judged
     r.times.model_update = lap();
   } else {
     m.decideUnevaluated(facts, r);

@@ -67,7 +67,7 @@ struct FrameResult {
                            ///< frame, or no usable pose); `state` still holds
   SafetyState state = SafetyState::kHalt;  ///< after this frame
   std::vector<Reason> halt_reasons;        ///< HALT/FAULT conditions found in this frame
-  std::vector<Event> events;               ///< write them before the next frame (DESIGN rule 5)
+  std::vector<Event> events;               ///< write them before the next frame (nothing is lost)
   int changed_cells = 0;                   ///< |I_S − I| >= τ before clustering
   int danger_cells = 0;                    ///< cells of Z_d
   int blind_cells = 0;  ///< of them without depth and not robot-hidden (the blind share)
@@ -86,8 +86,8 @@ struct FrameResult {
 };
 
 /// The safety monitor for one camera: the paper's shared-workspace model (section 3) with the
-/// fail-safe rules of DESIGN.md. process() is the only per-frame call; tick() and command() may
-/// be called between frames. Not thread-safe: call from one thread.
+/// fail-safe rules of docs/monitor.md. process() is the only per-frame call; tick() and command()
+/// may be called between frames. Not thread-safe: call from one thread.
 ///
 /// Without a background the first `monitor.background.frames` fresh frames (empty cell, robot at
 /// rest) build it; the monitor starts, and stays, HALT until ENABLE+GO.

@@ -13,8 +13,9 @@
 
 namespace cellguard::perception {
 
-/// How points of the robot are told from everything else (DESIGN, "ghosts" and "timing skew").
-/// A point is the robot when it lies inside the body (links, gripper, carried object) grown by
+/// How points of the robot are told from everything else (no ghosts of the robot, even with timing
+/// skew). A point is the robot when it lies inside the body (links, gripper, carried object) grown
+/// by
 ///   padding = base_padding + max_body_speed * max_joint_skew,
 /// i.e. the sensor's noise plus the farthest the body can travel while the joint reading used for
 /// the hull is older than the frame (FailSafeConfig::max_joint_skew caps that age).
@@ -31,7 +32,7 @@ struct DepthFilterConfig {
                                   ///< is a mixed pixel at a depth edge and dropped; 0 = keep all
 };
 
-/// The rules under "Fail safe" in DESIGN.md. Each one halts the robot (camera moved: FAULT).
+/// The fail-safe rules (docs/monitor.md). Each one halts the robot (camera moved: FAULT).
 struct FailSafeConfig {
   double watchdog_periods = 2.0;    ///< no frame for this many frame periods → HALT [periods]
   int frozen_frames = 3;            ///< identical content or non-increasing timestamp this many
@@ -48,7 +49,7 @@ struct FailSafeConfig {
   int camera_moved_frames = 3;      ///< for this many frames in a row → FAULT [frames]
 };
 
-/// The start-up background (DESIGN, "OctoMap").
+/// The start-up background (docs/monitor.md, "Background model").
 struct BackgroundConfig {
   int frames = 30;               ///< frames of the empty cell, robot at rest, to build from
   double min_valid_share = 0.5;  ///< a cell needs valid depth in this share of them, (0, 1];

@@ -1,6 +1,6 @@
 // Step 7 of the per-frame path: gather the frame's facts from the stages, hand them to the
 // decision (perception/decision.cpp), apply its verdict and the operator's commands. Every
-// region is judged before anything may update the model (DESIGN rule 2).
+// region is judged before anything may update the model (HALT first).
 
 #include <cmath>
 #include <string>

@@ -6,7 +6,8 @@
 
 namespace cellguard::perception {
 
-/// The monitor's verdict on whether the robot may move (paper, section 4.1; DESIGN rules 1, 4).
+/// The monitor's verdict on whether the robot may move (paper, section 4.1; fail safe, manual
+/// restart).
 enum class SafetyState {
   kRun,          ///< the robot may move
   kHalt,         ///< stopped by the monitor; only ENABLE+GO with a clear danger zone resumes
@@ -63,7 +64,8 @@ struct Command {
   std::string source = "buttons";  ///< who sent it, recorded in the event ("buttons", "hololens")
 };
 
-/// One entry of the event log (DESIGN rule 5): a state transition, a refusal or a button press.
+/// One entry of the event log (every HALT, confirm, press and fault): a state transition, a refusal
+/// or a button press.
 struct Event {
   SafetyState from = SafetyState::kHalt;
   SafetyState to = SafetyState::kHalt;  ///< equal to `from` for presses and refusals

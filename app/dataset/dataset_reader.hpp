@@ -63,7 +63,7 @@ struct ListOptions {
   bool clouds = false;    ///< read the dataset's clouds/ instead of its depth images
 };
 
-/// Lists a dataset folder: with dataset.yaml (DESIGN.md layout: frames.csv, joints.csv,
+/// Lists a dataset folder: with dataset.yaml (docs/simulator.md layout: frames.csv, joints.csv,
 /// truth.csv, depth/ or clouds/), or a plain folder of `*.pcd` clouds or 16-bit depth images
 /// (`*.png`, `*.tif`, `*.tiff`; when some stems end in `_depth`, only those), sorted by name.
 /// Throws InputError for a missing folder, an empty one, or a missing frames.csv, and

@@ -19,7 +19,7 @@ struct DatasetWriterOptions {
   int png_compression = 1;  ///< zlib level 0..9 of the PNGs; low is fast
 };
 
-/// Writes a synthetic dataset in the layout of DESIGN.md (see docs/simulator.md): depth PNGs,
+/// Writes a synthetic dataset in the layout of docs/simulator.md: depth PNGs,
 /// optional PCD clouds, frames.csv, joints.csv, truth.csv, truth masks, cell.yaml and, on
 /// finish(), dataset.yaml. Throws std::runtime_error naming the file when a write fails.
 class DatasetWriter {

@@ -28,7 +28,7 @@ EventKind classify(const perception::Event& event);
 
 /// events.jsonl: one JSON object per line ({"frame", "time", "kind", "from", "state", "reason",
 /// "detail"}), flushed to the OS after every line, so that each event is on disk before the
-/// next frame is processed (DESIGN rule 5).
+/// next frame is processed (nothing is lost).
 class EventLog {
  public:
   /// Creates (truncates) the file. Throws std::runtime_error naming it when it cannot.

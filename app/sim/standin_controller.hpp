@@ -7,7 +7,7 @@ namespace cellguard::sim {
 
 /// How the stand-in restarts after the person was in the danger zone.
 enum class Restart {
-  /// As the real monitor (DESIGN.md rule 4): the robot stays stopped until the danger zone is
+  /// As the real monitor (manual restart): the robot stays stopped until the danger zone is
   /// clear and the operator presses ENABLE together with GO.
   kManual,
   /// The robot resumes by itself once the person has left the danger zone (an upper bound on

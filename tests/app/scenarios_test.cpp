@@ -136,7 +136,7 @@ Restarts runRestarts(const config::ScenarioConfig& s, Restart rule, bool start_h
 }
 
 // After every intrusion (and the shaft positioning, Task 4, with both hands in Z_d) the operator
-// restarts the robot with ENABLE+GO, as the real monitor requires (DESIGN.md rule 4), so the robot
+// restarts the robot with ENABLE+GO, as the real monitor requires (manual restart), so the robot
 // finishes its task; without those presses it would wait from the first intrusion on.
 TEST(ScenariosTest, EngineAssemblyOperatorRestartsAfterEveryIntrusion) {
   const auto s = test::scenario("engine_assembly");

@@ -36,7 +36,7 @@ using perception::Cloud;
 using Lap = perception::LapTimer;
 
 /// Which points a baseline feeds to its costly steps (VoxelGrid, change detection, ray casting):
-///   kWholeFrame: every valid point that is not the robot, as the issue and DESIGN list the
+///   kWholeFrame: every valid point that is not the robot, as the targets name the
 ///                plain pipelines (and as MoveIt's occupancy map takes a cloud); changes outside
 ///                the workspace are dropped after change detection, since no zone lies there;
 ///   kWorkspace:  only the points in the workspace box (a crop first): the stronger baseline,

@@ -9,9 +9,9 @@
 // a corner of four cells), the voxels keeping a change point are clustered
 // (EuclideanClusterExtraction, cellguard's tolerance, its min size in cells converted to 2 cm
 // voxels) and the zone test runs on each cluster's change points. Clearing the tree every frame
-// keeps the decision free of OctoMap's slow forgetting (DESIGN "OctoMap's slow forgetting"); a
-// persistent map would cost about the same per insert and halt on ghosts. `discretize` is
-// insertPointCloud's option that casts one ray per end voxel instead of one per point.
+// keeps the decision free of OctoMap's slow forgetting (one hit marks a voxel, about nine misses
+// clear it); a persistent map would cost about the same per insert and halt on ghosts. `discretize`
+// is insertPointCloud's option that casts one ray per end voxel instead of one per point.
 
 #include <octomap/OcTree.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 
-// Baseline A: the plain PCL pipeline (DESIGN "Numbers to reach"): transform, self-filter (and,
-// for Extent::kWorkspace, a crop to the workspace), VoxelGrid, OctreePointCloudChangeDetector
+// Baseline A: the plain PCL pipeline (as the per-frame targets name it): transform, self-filter
+// (and, for Extent::kWorkspace, a crop to the workspace), VoxelGrid, OctreePointCloudChangeDetector
 // against the background cloud, cellguard's change rules on the new voxels
 // (BaselineScene::isChange, keepWide: at a 1 cm leaf a voxel is a cell's column),
 // EuclideanClusterExtraction with a kd-tree, zone test. Two variants of the clustering:

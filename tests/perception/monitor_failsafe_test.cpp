@@ -1,4 +1,4 @@
-// The fail-safe rules (DESIGN rule 1 and 3), each on the monitor as a whole.
+// The fail-safe rules (fail safe; unseen is not empty), each on the monitor as a whole.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// One test per "Pitfall that breaks a naive version" (DESIGN.md), on exact synthetic renders of
+// One test per pitfall that breaks a naive monitor (docs/monitor.md), on exact synthetic renders of
 // the engine-assembly cell with 1 mm depth noise. Each states the scene it relies on.
 
 #include <gtest/gtest.h>

@@ -96,7 +96,8 @@ TEST(ProcessTest, SetOverridesTheCellConfig) {
   EXPECT_THROW(processDataset(data, o), std::exception);
 }
 
-// DESIGN rule 7: a zone smaller than the required separation is refused unless overridden.
+// The zone is sized, not guessed: a zone smaller than the required separation is refused unless
+// overridden.
 TEST(ProcessTest, UndersizedZoneIsRefusedUnlessAllowed) {
   const fs::path data = test::simulateDataset("empty_cell", 1.5, test::freshDir("sized_data"));
   ProcessOptions o = quiet(test::freshDir("sized_out"));
