@@ -142,13 +142,18 @@ void Monitor::Impl::absorbRobotsDoing(FrameResult& r) {
   r.model_cells_updated += static_cast<int>(accept_cells.size());
 }
 
-double Monitor::Impl::speedFraction(const FrameResult& r) const {
-  if (!r.robotMayMove()) return 0.0;
-  if (!ssm || !std::isfinite(r.min_distance)) return 1.0;
+std::optional<SpeedSeparationInput> Monitor::Impl::ssmPair(const FrameResult& r) const {
+  if (!ssm || !std::isfinite(r.min_distance)) return std::nullopt;
   SpeedSeparationInput pair = *ssm;
   pair.distance = r.min_distance;
   pair.robot_speed = robot.bodySpeed();
-  return allowedSpeedFraction(pair);
+  return pair;
+}
+
+double Monitor::Impl::speedFraction(const FrameResult& r) const {
+  if (!r.robotMayMove()) return 0.0;
+  const std::optional<SpeedSeparationInput> pair = ssmPair(r);
+  return pair ? allowedSpeedFraction(*pair) : 1.0;
 }
 
 void Monitor::Impl::measureDistance(FrameResult& r) {

@@ -2,7 +2,6 @@
 // decision (perception/decision.cpp), apply its verdict and the operator's commands. Every
 // region is judged before anything may update the model (HALT first).
 
-#include <cmath>
 #include <string>
 
 #include "perception/monitor_impl.hpp"
@@ -36,11 +35,8 @@ void Monitor::Impl::gatherFacts(double t, FrameFacts& facts, std::string& detail
   facts.robot_working = may_move && robot.actedWithin(t, setup.monitor.confirm.release_settle);
   facts.zone_outside_grid = robot.zoneAtGridEdge();
   if (facts.zone_outside_grid) detail += "Z_r or Z_d reaches the grid's edge; ";
-  if (ssm && std::isfinite(r.min_distance)) {
-    SpeedSeparationInput pair = *ssm;
-    pair.distance = r.min_distance;
-    pair.robot_speed = robot.bodySpeed();
-    facts.separation_lost = separationLost(pair);
+  if (const std::optional<SpeedSeparationInput> pair = ssmPair(r)) {
+    facts.separation_lost = separationLost(*pair);
     if (facts.separation_lost) {
       detail += "a change " + std::to_string(r.min_distance) + " m from the robot; ";
     }

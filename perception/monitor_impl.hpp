@@ -57,6 +57,8 @@ struct Monitor::Impl {
 
   /// zones.mode speed_separation: the pair's constant terms (distance and speed set per frame).
   std::optional<SpeedSeparationInput> ssm;
+  /// This frame's human–robot pair (nullopt: fixed zones, or no change to measure from).
+  std::optional<SpeedSeparationInput> ssmPair(const FrameResult& r) const;
   double speedFraction(const FrameResult& r) const;
 
   std::vector<std::uint8_t> is_press;

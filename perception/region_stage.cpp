@@ -109,29 +109,23 @@ void RegionStage::markObjectLike(const ChangeClusters& clusters, const Backgroun
     fits[static_cast<size_t>(k)] = fit ? 1 : 0;
     any_unfit |= !fit;
   }
-  if (any_unfit) {
+  auto markUnfit = [&](std::uint8_t value) {
     for (int k = 0; k < clusters.count; ++k) {
       if (fits[static_cast<size_t>(k)]) continue;
       for (int i = clusters.start[static_cast<size_t>(k)];
            i < clusters.start[static_cast<size_t>(k) + 1]; ++i) {
-        unfit_[static_cast<size_t>(clusters.cells[static_cast<size_t>(i)])] = 1;
+        unfit_[static_cast<size_t>(clusters.cells[static_cast<size_t>(i)])] = value;
       }
     }
-  }
+  };
+  if (any_unfit) markUnfit(1);
   for (int k = 0; k < clusters.count; ++k) {
     RegionFacts& f = facts.regions[static_cast<size_t>(k)];
     // Only still regions can be offered; the neighbourhood search is only needed for them.
     f.object_like =
         fits[static_cast<size_t>(k)] && (!f.still || !any_unfit || !nearAny(clusters, k, unfit_));
   }
-  if (!any_unfit) return;
-  for (int k = 0; k < clusters.count; ++k) {
-    if (fits[static_cast<size_t>(k)]) continue;
-    for (int i = clusters.start[static_cast<size_t>(k)];
-         i < clusters.start[static_cast<size_t>(k) + 1]; ++i) {
-      unfit_[static_cast<size_t>(clusters.cells[static_cast<size_t>(i)])] = 0;
-    }
-  }
+  if (any_unfit) markUnfit(0);  // leave the scratch clear for the next frame
 }
 
 bool RegionStage::nearAny(const ChangeClusters& clusters, int k,
