@@ -48,3 +48,11 @@ target_link_libraries(cellguard PRIVATE cellguard_run cellguard_sim cellguard_co
                       cellguard_calib opencv_highgui opencv_videoio spdlog::spdlog cellguard_warnings)
 # The executable sits at the top of the build tree: build/cellguard.
 set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The live app's sources and robot links (docs/live.md, docs/integration.md); each folder is
+# optional so that a build without a library (libmodbus, roscpp, OpenNI2) still has the rest.
+foreach(dir live robot/ur robot/modbus ros1 sensors/openni2)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -11,7 +11,7 @@ function(cellguard_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir support geometry config calib perception app run scenarios bench)
+foreach(dir support geometry config calib perception app run scenarios bench tools live robot sensors ros1)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
