@@ -81,6 +81,12 @@ class FrameSource {
   /// then never waits for the wall clock.
   virtual bool unpaced() const { return false; }
 
+  /// True when a frame's timestamp is the moment it arrived at cellguard (live devices), which
+  /// the decision latency is measured from; false for stand-ins whose timestamps are recorded
+  /// or simulated capture times (replay, sim): latency then counts from the moment next()
+  /// returned the frame.
+  virtual bool timestampIsArrival() const { return true; }
+
   virtual LinkHealth health() const = 0;
 };
 

@@ -1,0 +1,86 @@
+#include "app/live/replay_source.hpp"
+
+#include <iostream>
+
+#include "app/live/paced_wait.hpp"
+#include "app/run/process_dataset.hpp"
+
+namespace cellguard::live {
+
+ReplaySource::ReplaySource(const std::filesystem::path& dataset, const config::CellConfig& cell,
+                           bool paced, const MonitorClock& clock)
+    : width_(cell.cameras.at(0).intrinsics.width),
+      height_(cell.cameras.at(0).intrinsics.height),
+      paced_(paced),
+      clock_(clock),
+      name_("replay:" + dataset.string() + (paced ? "" : "@max")) {
+  dataset::ListOptions list;
+  list.rate_hz = cell.cameras.at(0).rate_hz;
+  listing_ = dataset::listDataset(dataset, list);
+  if (listing_.info && !listing_.info->cameras.empty()) {
+    const config::DatasetCamera& c = listing_.info->cameras[0];
+    if (c.width != width_ || c.height != height_) {
+      throw dataset::InputError((dataset / "dataset.yaml").string() + ": camera is " +
+                                std::to_string(c.width) + "x" + std::to_string(c.height) +
+                                ", the cell's camera " + std::to_string(width_) + "x" +
+                                std::to_string(height_));
+    }
+  }
+  for (const auto& issue : listing_.issues) std::cerr << name_ << ": " << issue.message << "\n";
+}
+
+bool ReplaySource::robotObeys() const {
+  return !(listing_.info && listing_.info->mode == "open_loop");
+}
+
+SourceStatus ReplaySource::next(double deadline, perception::DepthFrame& frame,
+                                std::vector<perception::RobotState>& joints) {
+  while (next_frame_ < listing_.frames.size()) {
+    const dataset::FrameRef& ref = listing_.frames[next_frame_];
+    if (!started_) {
+      started_ = true;
+      offset_ = paced_ ? clock_.now() - ref.timestamp : 0.0;
+    }
+    const double due = ref.timestamp + offset_;
+    if (paced_ && due > deadline) {
+      sleepUntil(clock_, deadline);
+      return SourceStatus::kTimeout;
+    }
+    if (paced_) sleepUntil(clock_, due);
+    ++next_frame_;
+    for (; next_joint_ < listing_.joints.size() &&
+           listing_.joints[next_joint_].timestamp <= ref.timestamp;
+         ++next_joint_) {
+      perception::RobotState j = listing_.joints[next_joint_];
+      j.timestamp += offset_;
+      joints.push_back(j);
+    }
+    if (!listing_.has_joints) {
+      joints.push_back({due, run::kUprightJoints, 0.0, "", true});
+    }
+    try {
+      frame = dataset::readFrame(ref, width_, height_);
+    } catch (const dataset::InputError& e) {
+      detail_ = std::string("skipped a frame: ") + e.what();
+      std::cerr << name_ << ": " << detail_ << "\n";
+      continue;
+    }
+    frame.timestamp = due;
+    last_message_ = due;
+    rate_.add(std::chrono::steady_clock::now());
+    return SourceStatus::kFrame;
+  }
+  return SourceStatus::kEnd;
+}
+
+LinkHealth ReplaySource::health() const {
+  LinkHealth h;
+  h.name = name_;
+  h.connected = next_frame_ < listing_.frames.size();
+  h.detail = detail_;
+  h.rate_hz = rate_.rate(std::chrono::steady_clock::now());
+  h.last_message = last_message_;
+  return h;
+}
+
+}  // namespace cellguard::live

@@ -1,0 +1,80 @@
+#include "app/live/sim_source.hpp"
+
+#include <stdexcept>
+
+#include "app/live/paced_wait.hpp"
+#include "config/scenario.hpp"
+
+namespace cellguard::live {
+
+SimSource::SimSource(const std::filesystem::path& scenario, const config::CellConfig& cell,
+                     bool paced, const MonitorClock& clock)
+    : paced_(paced), clock_(clock), name_("sim:" + scenario.string() + (paced ? "" : "@max")) {
+  const config::ScenarioConfig s = config::loadScenario(scenario);
+  const auto& mine = s.cell.cameras.at(0).intrinsics;
+  const auto& theirs = cell.cameras.at(0).intrinsics;
+  if (mine.width != theirs.width || mine.height != theirs.height) {
+    throw std::runtime_error(scenario.string() + ": its cell's camera is " +
+                             std::to_string(mine.width) + "x" + std::to_string(mine.height) +
+                             ", the monitored cell's " + std::to_string(theirs.width) + "x" +
+                             std::to_string(theirs.height));
+  }
+  closed_ = s.mode == "closed_loop";
+  sim_ = std::make_unique<sim::Simulator>(s);
+}
+
+SimSource::~SimSource() = default;
+
+SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
+                             std::vector<perception::RobotState>& joints) {
+  while (!sim_->done()) {
+    if (!started_) {
+      started_ = true;
+      offset_ = paced_ ? clock_.now() : 0.0;
+    }
+    const double due = static_cast<double>(step_) * sim_->framePeriod() + offset_;
+    if (paced_ && due > deadline) {
+      sleepUntil(clock_, deadline);
+      return SourceStatus::kTimeout;
+    }
+    if (paced_) sleepUntil(clock_, due);
+    sim::SimFrame f = sim_->step(command_);
+    ++step_;
+    for (perception::RobotState r : f.joint_readings) {
+      r.timestamp += offset_;
+      joints.push_back(std::move(r));
+    }
+    if (!f.delivered) {
+      if (paced_) return SourceStatus::kTimeout;
+      continue;
+    }
+    frame = std::move(f.depth);
+    frame.timestamp += offset_;
+    last_message_ = frame.timestamp;
+    rate_.add(std::chrono::steady_clock::now());
+    return SourceStatus::kFrame;
+  }
+  return SourceStatus::kEnd;
+}
+
+void SimSource::decided(bool robot_may_move) { command_.may_move = !closed_ || robot_may_move; }
+
+void SimSource::followRobot(const std::vector<perception::RobotState>& readings) {
+  for (auto it = readings.rbegin(); it != readings.rend(); ++it) {
+    if (it->valid) {
+      sim_->followRobot(it->q);
+      return;
+    }
+  }
+}
+
+LinkHealth SimSource::health() const {
+  LinkHealth h;
+  h.name = name_;
+  h.connected = !sim_->done();
+  h.rate_hz = rate_.rate(std::chrono::steady_clock::now());
+  h.last_message = last_message_;
+  return h;
+}
+
+}  // namespace cellguard::live

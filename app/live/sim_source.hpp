@@ -1,0 +1,53 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "app/live/live_io.hpp"
+#include "app/live/live_status.hpp"
+#include "app/sim/simulator.hpp"
+#include "config/cell_config.hpp"
+
+namespace cellguard::live {
+
+/// `sim:SCENARIO[@max]`: the workcell simulator as a live camera and robot. Paced (the
+/// default), frame k is rendered and delivered when the monitor clock reaches k / rate; `@max`
+/// as fast as it renders, on simulated time. In a closed-loop scenario the monitor's decisions
+/// stop and resume the simulated robot through the simulated safety chain; with a robot link
+/// that reads joints (`--robot ur:...`), the arm is drawn at the joints the controller reports
+/// instead, so that the whole loop runs through the controller. Frames the scenario's faults
+/// drop are not delivered (the monitor's watchdog sees the gap).
+class SimSource : public FrameSource {
+ public:
+  /// Throws config::ConfigError for a bad scenario, std::runtime_error when its camera is not
+  /// the cell's size.
+  SimSource(const std::filesystem::path& scenario, const config::CellConfig& cell, bool paced,
+            const MonitorClock& clock);
+  ~SimSource() override;
+
+  SourceStatus next(double deadline, perception::DepthFrame& frame,
+                    std::vector<perception::RobotState>& joints) override;
+  void decided(bool robot_may_move) override;
+  void followRobot(const std::vector<perception::RobotState>& readings) override;
+  bool robotObeys() const override { return closed_; }
+  bool unpaced() const override { return !paced_; }
+  bool timestampIsArrival() const override { return false; }
+  LinkHealth health() const override;
+
+  const sim::Simulator& simulator() const { return *sim_; }
+
+ private:
+  std::unique_ptr<sim::Simulator> sim_;
+  bool paced_;
+  bool closed_;
+  const MonitorClock& clock_;
+  double offset_ = 0.0;  // monitor time - simulated time [s]
+  bool started_ = false;
+  std::uint64_t step_ = 0;
+  sim::RobotCommand command_;
+  std::string name_;
+  double last_message_ = -1.0;
+  mutable RateMeter rate_;
+};
+
+}  // namespace cellguard::live
