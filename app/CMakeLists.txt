@@ -1,6 +1,8 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.hpp @ONLY)
 
-# The workcell simulator and the dataset writer (docs/simulator.md).
+add_subdirectory(dataset)
+
+# The workcell simulator (docs/simulator.md).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 add_library(cellguard_sim
   sim/scene.cpp
@@ -18,11 +20,11 @@ add_library(cellguard_sim
   sim/simulator.cpp
   sim/standin_controller.cpp
   sim/safety_chain.cpp
-  dataset/dataset_writer.cpp
+  sim/sim_dataset_writer.cpp
 )
 target_include_directories(cellguard_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OpenCV_INCLUDE_DIRS}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cellguard_sim PUBLIC cellguard_config cellguard_geometry cellguard_perception
+target_link_libraries(cellguard_sim PUBLIC cellguard_dataset cellguard_config cellguard_geometry cellguard_perception
                       PRIVATE opencv_core opencv_imgcodecs cellguard_warnings)
 
 add_subdirectory(run)
@@ -41,10 +43,12 @@ add_executable(cellguard
   cmd_process.cpp
   cmd_demo.cpp
   cmd_evaluate.cpp
+  cmd_monitor.cpp
+  live/factory.cpp
 )
 target_include_directories(cellguard PRIVATE ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cellguard PRIVATE cellguard_run cellguard_sim cellguard_config cellguard_geometry cellguard_perception
+target_link_libraries(cellguard PRIVATE cellguard_live cellguard_run cellguard_run_sim cellguard_sim cellguard_config cellguard_geometry cellguard_perception
                       cellguard_calib opencv_highgui opencv_videoio spdlog::spdlog cellguard_warnings)
 # The executable sits at the top of the build tree: build/cellguard.
 set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -54,5 +58,16 @@ set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 foreach(dir live robot/ur robot/modbus ros1 sensors/openni2)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
+  endif()
+endforeach()
+
+# The optional sources and links the monitor command can use (app/live/factory.cpp).
+foreach(part ur modbus ros1 openni2)
+  string(TOUPPER ${part} PART)
+  if(TARGET cellguard_${part})
+    target_link_libraries(cellguard PRIVATE cellguard_${part})
+    target_compile_definitions(cellguard PRIVATE CELLGUARD_HAVE_${PART})
+  else()
+    message(STATUS "cellguard: built without ${part} support")
   endif()
 endforeach()

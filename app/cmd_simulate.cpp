@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "app/dataset/dataset_writer.hpp"
+#include "app/sim/sim_dataset_writer.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/sim/standin_controller.hpp"
 #include "app/version.hpp"
@@ -43,7 +43,7 @@ void runSimulation(const SimulateOptions& o) {
   sim::SimOptions options;
   options.robot_meshes = o.robot_meshes;
   sim::Simulator simulator(scenario, options);
-  dataset::DatasetWriter writer(o.out, scenario.cell, simulator.camera(), {o.pcd, 1});
+  sim::SimDatasetWriter writer(o.out, scenario.cell, simulator.camera(), {o.pcd, 1});
   sim::StandInController controller(scenario.cell);
   const bool closed = scenario.mode == "closed_loop";
   const auto start = std::chrono::steady_clock::now();

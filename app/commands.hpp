@@ -12,6 +12,7 @@ void addCalibrateCommand(CLI::App& app);
 void addProcessCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
+void addMonitorCommand(CLI::App& app);
 
 /// Adds --allow-undersized to a command that runs a monitor on a cell: without it the command
 /// refuses a cell whose ω + Δω is smaller than the required separation

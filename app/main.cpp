@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cellguard::app::addProcessCommand(app);
   cellguard::app::addDemoCommand(app);
   cellguard::app::addEvaluateCommand(app);
+  cellguard::app::addMonitorCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

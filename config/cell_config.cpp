@@ -4,6 +4,7 @@
 
 #include "config/camera_file.hpp"
 #include "config/extrinsics_file.hpp"
+#include "config/live_describe.hpp"
 #include "config/monitor_describe.hpp"
 #include "config/separation_check.hpp"
 #include "config/yaml_io.hpp"
@@ -177,6 +178,7 @@ void describeCell(V& v, CellConfig& c) {
   v.list("objects", c.objects, [](V& s, geometry::ObjectConfig& o) { describeObject(s, o); });
   v.section("monitor", [&](V& s) { describeMonitor(s, c.monitor); });
   v.section("separation", [&](V& s) { describeSeparation(s, c.separation); });
+  v.section("live", [&](V& s) { describeLive(s, c.live); });
 }
 
 void checkUnique(const std::vector<std::string>& names, const std::string& file, const char* list) {
@@ -203,8 +205,17 @@ void resolveRobotDefaults(geometry::RobotConfig& r, const std::string& file) {
 }
 
 // Cross-field rules that no single key can check.
+void checkLive(const LiveConfig& l, const std::string& file) {
+  if (l.reconnect_max < l.reconnect_min)
+    throw ConfigError(file, "live.reconnect_max", "is smaller than live.reconnect_min");
+  const UrLinkConfig& u = l.ur;
+  if (u.halt_register == u.heartbeat_register)
+    throw ConfigError(file, "live.ur.heartbeat_register", "is the same as live.ur.halt_register");
+}
+
 void checkCell(const CellConfig& c, const std::string& file) {
   if (c.cameras.empty()) throw ConfigError(file, "cameras", "needs at least one camera");
+  checkLive(c.live, file);
   std::vector<std::string> names;
   for (size_t i = 0; i < c.cameras.size(); ++i) {
     const auto& cam = c.cameras[i];

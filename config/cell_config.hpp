@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "config/live_config.hpp"
 #include "geometry/camera_config.hpp"
 #include "geometry/grid_config.hpp"
 #include "geometry/robot_config.hpp"
@@ -42,6 +43,7 @@ struct CellConfig {
   std::vector<geometry::ObjectConfig> objects;  ///< what the robot handles, by name
   perception::MonitorConfig monitor;            ///< self-filter, fail-safe, background, confirm
   perception::SeparationConfig separation;      ///< zone sizing: timing and stopping data
+  LiveConfig live;                              ///< `cellguard monitor`: links and reconnects
 };
 
 /// Loads a cell config strictly. `overrides` are "key.path=value" strings applied on top of

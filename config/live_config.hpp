@@ -7,10 +7,10 @@ namespace cellguard::config {
 
 /// `live.ur`: the Universal Robots link over RTDE. None of it is a safety-rated output.
 struct UrLinkConfig {
-  int heartbeat_register = 25;   ///< input_int_register_N written +1 per decision (24..47)
-  int halt_register = 24;        ///< input_int_register_N: 0 = may move, else the state code
-  int permit_bit = 64;           ///< input_bit_register_N: 1 = may move (64..127)
-  bool speed_slider = true;      ///< speed_separation mode: send speed_slider_fraction
+  int heartbeat_register = 25;       ///< input_int_register_N written +1 per decision (24..47)
+  int halt_register = 24;            ///< input_int_register_N: 0 = may move, else the state code
+  int permit_bit = 64;               ///< input_bit_register_N: 1 = may move (64..127)
+  bool speed_slider = true;          ///< speed_separation mode: send speed_slider_fraction
   double min_speed_fraction = 0.01;  ///< slider floor while moving (a slider of 0 and back
                                      ///< can protective-stop a UR)
   std::string dashboard = "off";     ///< "off", "pause_on_halt" or "stop_on_halt" (port 29999)

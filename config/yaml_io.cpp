@@ -209,6 +209,24 @@ void Reader::field(const char* key, std::string& value, const Check<std::string>
   value = n.Scalar();
 }
 
+void Reader::names(const char* key, std::vector<std::string>& value, size_t count, const char*) {
+  YAML::Node n = claim(key, false);
+  if (!n) return;
+  if (!n.IsSequence() || (count > 0 && n.size() != count)) {
+    fail(join(key),
+         "expected a list of " + (count > 0 ? std::to_string(count) + " " : std::string()) +
+             "names, got " + describeNode(n),
+         n);
+  }
+  std::vector<std::string> out;
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar() || n[i].Scalar().empty())
+      fail(join(key) + "[" + std::to_string(i) + "]", "expected a name", n[i]);
+    out.push_back(n[i].Scalar());
+  }
+  value = std::move(out);
+}
+
 void Reader::readNumbers(const char* key, double* out, size_t count, bool required) {
   YAML::Node n = claim(key, required);
   if (!n) return;
@@ -289,6 +307,12 @@ void Writer::field(const char* key, bool& value, const char* doc) {
 void Writer::field(const char* key, std::string& value, const Check<std::string>&, const char* doc,
                    bool) {
   out_ << YAML::Key << key << YAML::Value << value;
+  comment(doc);
+}
+void Writer::names(const char* key, std::vector<std::string>& value, size_t, const char* doc) {
+  out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& v : value) out_ << v;
+  out_ << YAML::EndSeq;
   comment(doc);
 }
 void Writer::writeNumbers(const char* key, const double* values, size_t n, const char* doc) {

@@ -49,6 +49,8 @@ class Reader {
   void field(const char* key, bool& value, const char* doc = "");
   void field(const char* key, std::string& value, const Check<std::string>& check = {},
              const char* doc = "", bool required = false);
+  /// A list of non-empty names, e.g. [a, b, c]; `count` > 0 demands exactly that many.
+  void names(const char* key, std::vector<std::string>& value, size_t count, const char* doc = "");
   template <size_t N>
   void field(const char* key, std::array<double, N>& value, const char* /*doc*/ = "",
              bool required = false) {
@@ -127,6 +129,7 @@ class Writer {
   void field(const char* key, bool& value, const char* doc = "");
   void field(const char* key, std::string& value, const Check<std::string>& = {},
              const char* doc = "", bool = false);
+  void names(const char* key, std::vector<std::string>& value, size_t count, const char* doc = "");
   template <size_t N>
   void field(const char* key, std::array<double, N>& value, const char* doc = "", bool = false) {
     writeNumbers(key, value.data(), N, doc);

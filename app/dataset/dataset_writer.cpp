@@ -26,30 +26,29 @@ std::string DatasetWriter::stem(std::uint64_t index) {
   return buf;
 }
 
+double roundMicro(double value) { return std::round(value * 1e6) / 1e6; }
+
 DatasetWriter::DatasetWriter(const fs::path& dir, const config::CellConfig& cell,
                              const geometry::PinholeCamera& camera,
                              const DatasetWriterOptions& options)
-    : dir_(dir), camera_(camera), options_(options) {
+    : dir_(dir), camera_config_(camera.config()), options_(options) {
   for (const char* old : {"depth", "clouds", "truth", "frames.csv", "joints.csv", "truth.csv",
                           "dataset.yaml", "cell.yaml"})
     fs::remove_all(dir_ / old);
   fs::create_directories(dir_ / "depth");
-  fs::create_directories(dir_ / "truth");
   if (options_.clouds) fs::create_directories(dir_ / "clouds");
-  std::ofstream(dir_ / "cell.yaml") << config::toYaml(cell);
+  std::ofstream cell_file(dir_ / "cell.yaml");
+  cell_file << config::toYaml(cell);
+  check(static_cast<bool>(cell_file), dir_ / "cell.yaml");
   frames_ = open("frames.csv", "index,timestamp\n");
   joints_ = open("joints.csv", "timestamp,q1,q2,q3,q4,q5,q6,gripper,carried_object\n");
-  truth_ = open("truth.csv",
-                "frame,timestamp,person_present,person_in_danger,danger_overlap_cells,"
-                "min_distance_xy_m,person_visible_cells,robot_moving,carried_object,"
-                "buttons_pressed,fault\n");
-  const Eigen::Matrix3f R = camera.config().T_robot_camera.linear().transpose().cast<float>();
+  const Eigen::Matrix3f R = camera_config_.T_robot_camera.linear().transpose().cast<float>();
   camera_rays_.reserve(camera.robotRays().size());
   for (const auto& r : camera.robotRays()) camera_rays_.push_back(R * r);
 }
 
 DatasetWriter::~DatasetWriter() {
-  for (std::FILE* f : {frames_, joints_, truth_})
+  for (std::FILE* f : {frames_, joints_})
     if (f) std::fclose(f);
 }
 
@@ -60,42 +59,29 @@ std::FILE* DatasetWriter::open(const std::string& name, const char* header) {
   return f;
 }
 
-void DatasetWriter::writeMask(const geometry::Mask& mask, const fs::path& path) const {
-  cv::Mat img(mask.height(), mask.width(), CV_8UC1);
-  for (int i = 0; i < mask.size(); ++i) img.data[i] = mask.at(i) ? 255 : 0;
-  check(cv::imwrite(path.string(), img, {cv::IMWRITE_PNG_COMPRESSION, options_.png_compression}),
-        path);
+void DatasetWriter::writeFrame(const perception::DepthFrame& d) {
+  const fs::path png = dir_ / "depth" / (stem(d.index) + ".png");
+  const cv::Mat img(d.height, d.width, CV_16UC1, const_cast<std::uint16_t*>(d.depth_mm.data()));
+  check(cv::imwrite(png.string(), img, {cv::IMWRITE_PNG_COMPRESSION, options_.png_compression}),
+        png);
+  if (options_.clouds) writeCloud(d);
+  check(std::fprintf(frames_, "%llu,%.6f\n", static_cast<unsigned long long>(d.index),
+                     d.timestamp) > 0,
+        dir_ / "frames.csv");
+  ++frames_written_;
 }
 
-void DatasetWriter::write(const sim::SimFrame& frame) {
-  const auto& d = frame.depth;
-  const sim::FrameTruth& t = frame.truth;
-  if (frame.delivered) {
-    const fs::path png = dir_ / "depth" / (stem(d.index) + ".png");
-    const cv::Mat img(d.height, d.width, CV_16UC1, const_cast<std::uint16_t*>(d.depth_mm.data()));
-    check(cv::imwrite(png.string(), img, {cv::IMWRITE_PNG_COMPRESSION, options_.png_compression}),
-          png);
-    if (options_.clouds) writeCloud(d);
-    std::fprintf(frames_, "%llu,%.6f\n", static_cast<unsigned long long>(d.index), d.timestamp);
-    ++frames_written_;
-  }
-  for (const auto& r : frame.joint_readings) {
-    std::fprintf(joints_, "%.6f", r.timestamp);
-    for (double q : r.q) std::fprintf(joints_, ",%.6f", q);
-    std::fprintf(joints_, ",%.1f,%s\n", r.gripper, r.carried_object.c_str());
-  }
-  char distance[32] = "";
-  if (std::isfinite(t.min_distance_xy_m))
-    std::snprintf(distance, sizeof(distance), "%.4f", t.min_distance_xy_m);
-  std::fprintf(truth_, "%llu,%.6f,%d,%d,%d,%s,%d,%d,%s,%s,%s\n",
-               static_cast<unsigned long long>(t.frame), t.timestamp, t.person_present ? 1 : 0,
-               t.person_in_danger ? 1 : 0, t.danger_overlap_cells, distance, t.person_visible_cells,
-               t.robot_moving ? 1 : 0, t.carried_object.c_str(), t.buttons_pressed.c_str(),
-               t.fault.c_str());
-  writeMask(t.person_mask, dir_ / "truth" / (stem(t.frame) + "_person.png"));
-  writeMask(t.objects_mask, dir_ / "truth" / (stem(t.frame) + "_objects.png"));
+void DatasetWriter::writeJoint(const perception::RobotState& r) {
+  std::fprintf(joints_, "%.6f", r.timestamp);
+  for (double q : r.q) std::fprintf(joints_, ",%.6f", q);
+  check(std::fprintf(joints_, ",%.1f,%s\n", r.gripper, r.carried_object.c_str()) > 0,
+        dir_ / "joints.csv");
 }
 
+void DatasetWriter::flush() {
+  for (std::FILE* f : {frames_, joints_})
+    if (f) std::fflush(f);
+}
 void DatasetWriter::writeCloud(const perception::DepthFrame& frame) const {
   const fs::path path = dir_ / "clouds" / (stem(frame.index) + ".pcd");
   std::ofstream out(path, std::ios::binary);
@@ -115,16 +101,15 @@ void DatasetWriter::writeCloud(const perception::DepthFrame& frame) const {
 }
 
 void DatasetWriter::finish(config::DatasetInfo info) {
-  for (std::FILE** f : {&frames_, &joints_, &truth_}) {
+  for (std::FILE** f : {&frames_, &joints_}) {
     if (*f) std::fclose(*f);
     *f = nullptr;
   }
-  const auto& cam = camera_.config();
+  const auto& cam = camera_config_;
   info.cameras = {{cam.name, cam.intrinsics.width, cam.intrinsics.height, cam.rate_hz, "depth",
                    options_.clouds ? "clouds" : ""}};
   info.frame_count = frames_written_;
   info.cell = "cell.yaml";
-  info.synthetic = true;
   if (info.version.empty()) info.version = kVersion;
   std::ofstream out(dir_ / "dataset.yaml");
   out << config::toYaml(info);

@@ -34,10 +34,10 @@ class MonitorClock {
 
 /// How one source or robot link is doing, for the progress line and `--status`.
 struct LinkHealth {
-  std::string name;        ///< as given on the command line, e.g. "ur:127.0.0.1:30004"
-  bool connected = false;  ///< delivering (source) or able to send (link)
-  std::string detail;      ///< the latest problem or state, e.g. "safety_mode PROTECTIVE_STOP"
-  double rate_hz = 0.0;    ///< messages received per second, over about the last second
+  std::string name;            ///< as given on the command line, e.g. "ur:127.0.0.1:30004"
+  bool connected = false;      ///< delivering (source) or able to send (link)
+  std::string detail;          ///< the latest problem or state, e.g. "safety_mode PROTECTIVE_STOP"
+  double rate_hz = 0.0;        ///< messages received per second, over about the last second
   double last_message = -1.0;  ///< monitor time of the latest message [s]; -1: none yet
   std::uint64_t reconnects = 0;
 };
@@ -69,9 +69,7 @@ class FrameSource {
 
   /// The joint readings a robot link reported (the real controller's). The simulator draws the
   /// arm at these instead of following its own script; other sources ignore them.
-  virtual void followRobot(const std::vector<perception::RobotState>& readings) {
-    (void)readings;
-  }
+  virtual void followRobot(const std::vector<perception::RobotState>& readings) { (void)readings; }
 
   /// False when the data was recorded with a robot that ignored every monitor (an open-loop
   /// recording or scenario): MonitorSetup::robot_obeys.

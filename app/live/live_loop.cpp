@@ -56,9 +56,7 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
   r.progress = false;
   r.robot_obeys = source.robotObeys();
   r.max_records = kMaxRecords;
-  r.deliver = [this](const perception::FrameResult& result) {
-    return deliver(result, arrived_);
-  };
+  r.deliver = [this](const perception::FrameResult& result) { return deliver(result, arrived_); };
   runner_ = std::make_unique<run::Runner>(cell, loadBackground(cell, options_), std::move(r));
 }
 
@@ -106,8 +104,8 @@ bool LiveLoop::finished(double t) {
     return true;
   }
   if (!options_.duration) return false;
-  const double elapsed = source_.unpaced() ? (have_frame_ ? t - first_frame_time_ + period_ : 0.0)
-                                           : t;
+  const double elapsed =
+      source_.unpaced() ? (have_frame_ ? t - first_frame_time_ + period_ : 0.0) : t;
   if (elapsed + 1e-9 < *options_.duration) return false;
   stop_reason_ = "--duration reached";
   return true;
@@ -125,8 +123,9 @@ void LiveLoop::pollLinks() {
     if (hold.empty() && !in.hold.empty()) hold = in.hold;
   }
   if (hold != hold_) {
-    std::cerr << "monitor: " << (hold.empty() ? "robot links fine again (restart with ENABLE+GO)"
-                                              : "robot may not move: " + hold)
+    std::cerr << "monitor: "
+              << (hold.empty() ? "robot links fine again (restart with ENABLE+GO)"
+                               : "robot may not move: " + hold)
               << "\n";
   }
   hold_ = hold;

@@ -19,13 +19,13 @@ namespace cellguard::live {
 
 /// Options of one live run (`cellguard monitor`).
 struct LiveOptions {
-  std::filesystem::path out;         ///< decisions: events.jsonl, frames.csv, summary.json, ...
-  std::filesystem::path record;      ///< empty: no recording; else a dataset folder
-  std::filesystem::path status;      ///< empty: no status file
-  std::optional<double> duration;    ///< [s] of monitor time; none: until stopped
+  std::filesystem::path out;       ///< decisions: events.jsonl, frames.csv, summary.json, ...
+  std::filesystem::path record;    ///< empty: no recording; else a dataset folder
+  std::filesystem::path status;    ///< empty: no status file
+  std::optional<double> duration;  ///< [s] of monitor time; none: until stopped
   std::optional<std::filesystem::path> background;  ///< a `.bt` model instead of learning
-  bool progress = true;              ///< one line a second on stderr
-  bool video = false;                ///< overlay.avi of the decisions (costs loop time)
+  bool progress = true;                             ///< one line a second on stderr
+  bool video = false;  ///< overlay.avi of the decisions (costs loop time)
   /// Set by a signal handler: the loop stops cleanly at its next turn (within a frame period).
   const std::atomic<bool>* stop = nullptr;
 };
@@ -33,9 +33,9 @@ struct LiveOptions {
 /// What a live run did.
 struct LiveResult {
   run::RunSummary summary;
-  run::Stats latency_ms;              ///< frame arrival to the permit leaving
-  std::uint64_t late_joints = 0;      ///< readings that arrived after a newer frame (dropped)
-  std::string stop_reason;            ///< "source ended", "duration", "signal"
+  run::Stats latency_ms;          ///< frame arrival to the permit leaving
+  std::uint64_t late_joints = 0;  ///< readings that arrived after a newer frame (dropped)
+  std::string stop_reason;        ///< "source ended", "duration", "signal"
 };
 
 /// The live monitor: one thread that takes frames from a source and joint readings from the

@@ -23,7 +23,8 @@ nlohmann::json linkJson(const LinkHealth& h, const char* role) {
   j["connected"] = h.connected;
   j["detail"] = h.detail;
   j["rate_hz"] = h.rate_hz;
-  j["last_message_s"] = h.last_message < 0 ? nlohmann::json(nullptr) : nlohmann::json(h.last_message);
+  j["last_message_s"] =
+      h.last_message < 0 ? nlohmann::json(nullptr) : nlohmann::json(h.last_message);
   j["reconnects"] = h.reconnects;
   return j;
 }
@@ -48,10 +49,11 @@ nlohmann::json toJson(const LiveStatus& s) {
   j["frames"] = s.frames;
   j["halts"] = s.halts;
   j["faults"] = s.faults;
-  j["latency_ms"] = {{"p50", s.latency_ms.median}, {"p99", s.latency_ms.p99},
-                     {"max", s.latency_ms.max}};
+  j["latency_ms"] = {
+      {"p50", s.latency_ms.median}, {"p99", s.latency_ms.p99}, {"max", s.latency_ms.max}};
   j["speed_fraction"] = s.speed_fraction;
-  j["min_distance_m"] = s.min_distance < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.min_distance);
+  j["min_distance_m"] =
+      s.min_distance < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.min_distance);
   nlohmann::json links = nlohmann::json::array();
   links.push_back(linkJson(s.source, "source"));
   for (const LinkHealth& h : s.links) links.push_back(linkJson(h, "robot"));
@@ -73,11 +75,11 @@ bool writeStatusFile(const std::filesystem::path& path, const LiveStatus& status
 
 std::string progressLine(const LiveStatus& s) {
   char head[160];
-  std::snprintf(head, sizeof(head),
-                "monitor: %.1f s %s%s %.1f fps, %llu frames, %d halts, latency p50 %.2f p99 %.2f ms",
-                s.time, s.state.c_str(), s.learning ? " (learning)" : "", s.fps,
-                static_cast<unsigned long long>(s.frames), s.halts, s.latency_ms.median,
-                s.latency_ms.p99);
+  std::snprintf(
+      head, sizeof(head),
+      "monitor: %.1f s %s%s %.1f fps, %llu frames, %d halts, latency p50 %.2f p99 %.2f ms", s.time,
+      s.state.c_str(), s.learning ? " (learning)" : "", s.fps,
+      static_cast<unsigned long long>(s.frames), s.halts, s.latency_ms.median, s.latency_ms.p99);
   std::string line = head;
   if (!s.reasons.empty()) {
     line += " [";

@@ -24,8 +24,8 @@ class RateMeter {
 
 /// A live run's state, as the progress line and the `--status` file show it.
 struct LiveStatus {
-  double time = 0.0;  ///< [s] monitor clock
-  std::string state;  ///< RUN, HALT, WAIT_CONFIRM, STOP, FAULT
+  double time = 0.0;                 ///< [s] monitor clock
+  std::string state;                 ///< RUN, HALT, WAIT_CONFIRM, STOP, FAULT
   std::vector<std::string> reasons;  ///< HALT/FAULT reasons of the latest frame
   bool learning = false;
   double fps = 0.0;  ///< frames processed over the last second

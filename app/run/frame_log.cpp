@@ -40,7 +40,7 @@ FrameLog::FrameLog(const std::filesystem::path& path) : path_(path) {
       "blind_cells,"
       "model_cells_updated,min_distance_m,joint_skew_s,admit_us,zones_us,deproject_us,"
       "self_filter_rasterise_us,compare_us,cluster_us,decide_us,model_update_us,distance_us,"
-      "total_us\n",
+      "total_us,latency_ms\n",
       file_);
 }
 
@@ -54,15 +54,17 @@ void FrameLog::write(const FrameRecord& f) {
   if (std::isfinite(f.min_distance))
     std::snprintf(distance, sizeof(distance), "%.4f", f.min_distance);
   const perception::StepTimes& t = f.times;
+  char latency[32] = "";
+  if (std::isfinite(f.latency_ms)) std::snprintf(latency, sizeof(latency), "%.3f", f.latency_ms);
   const int n = std::fprintf(
       file_,
       "%llu,%.6f,%d,%d,%s,%s,%s,%d,%d,%d,%d,%d,%s,%.4f,%.1f,%.1f,%.1f,%.1f,%.1f,%."
-      "1f,%.1f,%.1f,%.1f,%.1f\n",
+      "1f,%.1f,%.1f,%.1f,%.1f,%s\n",
       static_cast<unsigned long long>(f.index), f.timestamp, f.skipped ? 1 : 0, f.evaluated ? 1 : 0,
       perception::toString(f.state), f.skipped ? "skipped" : decision, f.reasons.c_str(),
       f.clusters, f.changed_cells, f.danger_cells, f.blind_cells, f.model_cells_updated, distance,
       f.joint_skew, t.admit, t.zones, t.deproject, t.self_filter_rasterise, t.compare, t.cluster,
-      t.decide, t.model_update, t.distance, t.total);
+      t.decide, t.model_update, t.distance, t.total, latency);
   if (n < 0) throw std::runtime_error(path_.string() + ": write failed");
 }
 

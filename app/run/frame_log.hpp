@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -27,7 +28,8 @@ struct FrameRecord {
   double min_distance = 0.0;  ///< [m], +inf without clusters
   double joint_skew = 0.0;    ///< [s]
   perception::StepTimes times;
-  std::string reasons;  ///< halt reasons joined by ';'
+  double latency_ms = std::nan("");  ///< live: frame arrival to the permit leaving; NaN offline
+  std::string reasons;               ///< halt reasons joined by ';'
 };
 
 /// Builds the record of a processed frame.
@@ -37,7 +39,8 @@ FrameRecord recordOf(const perception::FrameResult& result);
 /// confirm, clear, or none when not evaluated), reasons, clusters, changed_cells, danger_cells,
 /// blind_cells, model_cells_updated, min_distance_m (empty = no cluster), joint_skew_s, and the
 /// step times in µs: admit, zones, deproject, self_filter_rasterise, compare, cluster, decide,
-/// model_update, distance, total.
+/// model_update, distance, total; then latency_ms (live runs: from the frame's arrival at
+/// cellguard to the permit leaving for the robot; empty offline).
 class FrameLog {
  public:
   /// Throws std::runtime_error naming the file when it cannot be written.

@@ -1,7 +1,10 @@
 #include "app/run/process_dataset.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 
+#include "app/dataset/live_inputs.hpp"
 #include "config/cell_config.hpp"
 #include "config/separation_check.hpp"
 
@@ -14,7 +17,14 @@ namespace {
 struct Loaded {
   dataset::DatasetListing listing;
   config::CellConfig cell;
+  /// A live recording's ticks and commands (live_inputs.csv); absent for other datasets.
+  std::optional<std::vector<dataset::LiveInput>> live_inputs;
 };
+
+void loadLiveInputs(Loaded& l) {
+  const fs::path file = l.listing.dir / "live_inputs.csv";
+  if (fs::exists(file)) l.live_inputs = dataset::readLiveInputs(file);
+}
 
 Loaded load(const fs::path& dir, ProcessOptions& o) {
   Loaded l;
@@ -23,6 +33,7 @@ Loaded load(const fs::path& dir, ProcessOptions& o) {
     config::requireSizedZone(l.cell, o.allow_undersized);
     o.list.rate_hz = l.cell.cameras.at(0).rate_hz;
     l.listing = dataset::listDataset(dir, o.list);
+    loadLiveInputs(l);
     return l;
   }
   l.listing = dataset::listDataset(dir, o.list);
@@ -33,6 +44,7 @@ Loaded load(const fs::path& dir, ProcessOptions& o) {
   }
   l.cell = config::loadCellConfig(l.listing.cell_file, o.sets);
   config::requireSizedZone(l.cell, o.allow_undersized);
+  loadLiveInputs(l);
   return l;
 }
 
@@ -48,7 +60,9 @@ void checkCamera(const Loaded& l) {
   }
 }
 
-/// The frame loop state: where we are in the joint stream and the pending issues.
+/// The frame loop state: where we are in the joint stream and the pending issues. A live
+/// recording replays the recorded ticks and commands after the frame they followed; other
+/// datasets get a watchdog tick for every frame period missing between two frames.
 class Replay {
  public:
   Replay(const Loaded& l, const ProcessOptions& o, Runner& runner)
@@ -60,16 +74,19 @@ class Replay {
   void run() {
     const auto& issues = l_.listing.issues;
     if (!o_.keep_going && !issues.empty()) throw InputError(issues.front().message);
+    liveInputs(-1);
     for (const dataset::FrameRef& ref : l_.listing.frames) {
       while (issue_ < issues.size() && issues[issue_].time <= ref.timestamp) {
         runner_.fault(issues[issue_].frame, issues[issue_].time, issues[issue_].message);
         ++issue_;
       }
       frame(ref);
+      liveInputs(static_cast<std::int64_t>(ref.index));
     }
     for (; issue_ < issues.size(); ++issue_) {
       runner_.fault(issues[issue_].frame, issues[issue_].time, issues[issue_].message);
     }
+    liveInputs(std::numeric_limits<std::int64_t>::max());
   }
 
  private:
@@ -81,8 +98,22 @@ class Replay {
     }
   }
 
+  /// The recorded inputs that followed frame `after` (-1: before the first frame).
+  void liveInputs(std::int64_t after) {
+    if (!l_.live_inputs) return;
+    const auto& inputs = *l_.live_inputs;
+    for (; input_ < inputs.size() && inputs[input_].after_frame <= after; ++input_) {
+      const dataset::LiveInput& in = inputs[input_];
+      if (in.kind == dataset::LiveInput::Kind::kTick) {
+        runner_.tick(in.time);
+      } else {
+        runner_.command(in.command, in.time);
+      }
+    }
+  }
+
   void watchdog(double t) {
-    if (!has_prev_) return;
+    if (!has_prev_ || l_.live_inputs) return;
     for (double now = prev_t_ + 1.5 * period_; now < t; now += period_) runner_.tick(now);
   }
 
@@ -101,7 +132,10 @@ class Replay {
       feedJoints(ref.timestamp);
       const auto& joints = l_.listing.joints;
       const double tolerance = std::max(0.1, 3 * period_);
-      if (joints.empty() || ref.timestamp > joints.back().timestamp + tolerance) {
+      // A live recording's joints stop when the robot link is lost; the monitor halts on the
+      // stale pose then, as it did live.
+      const bool ended = joints.empty() || ref.timestamp > joints.back().timestamp + tolerance;
+      if (ended && !l_.live_inputs) {
         return bad(ref, (l_.listing.dir / "joints.csv").string() + ": ends at t = " +
                             std::to_string(joints.empty() ? 0.0 : joints.back().timestamp) +
                             " s, before frame " + std::to_string(ref.index) +
@@ -125,6 +159,7 @@ class Replay {
   std::optional<geometry::JointVector> static_q_;
   size_t joint_ = 0;
   size_t issue_ = 0;
+  size_t input_ = 0;
   perception::RobotState latest_;
   bool has_prev_ = false;
   double prev_t_ = 0.0;

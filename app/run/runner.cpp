@@ -1,5 +1,6 @@
 #include "app/run/runner.hpp"
 
+#include <cmath>
 #include <iostream>
 
 #include "app/dataset/dataset_writer.hpp"
@@ -34,6 +35,7 @@ Runner::Runner(const config::CellConfig& cell, std::optional<perception::Backgro
       events_(prepared(options_.out) / "events.jsonl"),
       frames_(options_.out / "frames.csv"),
       clusters_(options_.out / "clusters.csv"),
+      running_(1.0 / setup_.camera.rate_hz),
       start_(std::chrono::steady_clock::now()),
       last_progress_(start_) {
   summary_.name = options_.name;
@@ -90,9 +92,12 @@ void Runner::overlays(const perception::FrameResult& r) {
 const perception::FrameResult& Runner::process(const perception::DepthFrame& frame,
                                                const perception::RobotState& robot) {
   last_ = monitor_->process(frame, robot);
+  const double latency = options_.deliver ? options_.deliver(last_) : std::nan("");
   logEvents(last_.events, &last_);
-  records_.push_back(recordOf(last_));
-  frames_.write(records_.back());
+  FrameRecord record = recordOf(last_);
+  record.latency_ms = latency;
+  frames_.write(record);
+  keep(record);
   clusters_.write(last_);
   overlays(last_);
   progress(frame.index, frame.timestamp);
@@ -100,7 +105,22 @@ const perception::FrameResult& Runner::process(const perception::DepthFrame& fra
   return last_;
 }
 
+void Runner::keep(const FrameRecord& record) {
+  running_.add(record);
+  records_.push_back(record);
+  const std::size_t cap = options_.max_records;
+  if (cap > 0 && records_.size() >= 2 * cap) {
+    records_.erase(records_.begin(), records_.end() - static_cast<std::ptrdiff_t>(cap));
+  }
+}
+
 void Runner::tick(double now) { logEvents(monitor_->tick(now), nullptr); }
+
+std::vector<perception::Event> Runner::command(const perception::Command& command, double now) {
+  std::vector<perception::Event> events = monitor_->command(command, now);
+  logEvents(events, nullptr);
+  return events;
+}
 
 void Runner::fault(std::uint64_t frame, double time, const std::string& message) {
   events_.writeFault(frame, time, monitor_->state(), message);
@@ -116,8 +136,8 @@ void Runner::skip(std::uint64_t frame, double time, const std::string& message) 
   r.state = monitor_->state();
   r.halt = !robotMayMove();
   r.min_distance = std::numeric_limits<double>::infinity();
-  records_.push_back(r);
   frames_.write(r);
+  keep(r);
   if (keys_.size() < kMaxKeyFrames) keys_.push_back({frame, time, "skipped: " + message, ""});
 }
 
@@ -133,7 +153,11 @@ void Runner::progress(std::uint64_t frame, double time) {
 RunSummary Runner::finish(const std::vector<TruthSample>& truth) {
   const double period = 1.0 / setup_.camera.rate_hz;
   if (!monitor_->learning()) monitor_->saveBackground(options_.out / "background.bt");
-  summarise(records_, period, summary_);
+  if (options_.max_records > 0) {
+    running_.fill(summary_);
+  } else {
+    summarise(records_, period, summary_);
+  }
   if (!truth.empty()) {
     summary_.truth = evaluate(decisionsOf(records_), truth, period, summary_.duration_s);
   }

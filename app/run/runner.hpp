@@ -35,11 +35,20 @@ struct RunnerOptions {
   bool robot_obeys = true;
   /// Called after a frame's events and row are written, before the next frame (tests).
   std::function<void(const perception::FrameResult&)> on_frame;
+  /// Called with each frame's result right after the monitor made it, before anything is
+  /// logged: the live loop sends the decision to the robot here. Returns the frame's latency
+  /// [ms] (arrival to the permit leaving), written to frames.csv; NaN: none (offline).
+  std::function<double(const perception::FrameResult&)> deliver;
+  /// 0: keep every frame's record (offline runs). Otherwise the summary is kept as running
+  /// totals (RunningSummary) and only about the latest `max_records` records stay in memory
+  /// for the report's plots, so that a run of hours has flat memory; frames.csv has them all.
+  std::size_t max_records = 0;
 };
 
 /// The per-frame loop around one Monitor: feeds it joint readings and frames, writes every
 /// event (flushed) and frames.csv row before it returns, keeps the records, renders overlays,
-/// and at finish() writes summary.json, report.html and the background.
+/// and at finish() writes summary.json, report.html and the background. No simulator
+/// dependency: offline processing, scenario runs and the live monitor all use it.
 class Runner {
  public:
   /// Throws std::invalid_argument for a monitor setup it refuses, std::runtime_error when
@@ -59,6 +68,11 @@ class Runner {
   void skip(std::uint64_t frame, double time, const std::string& message);
   /// A fault event that is not a frame (a timeline problem).
   void fault(std::uint64_t frame, double time, const std::string& message);
+  /// A command from an input other than the table buttons (a PLC, a robot link, a UI);
+  /// logs the events it causes. Returns them.
+  std::vector<perception::Event> command(const perception::Command& command, double now);
+  /// Halts, faults and the other event counts so far.
+  const RunSummary& counts() const { return summary_; }
 
   bool robotMayMove() const { return monitor_->state() == perception::SafetyState::kRun; }
   const perception::Monitor& monitor() const { return *monitor_; }
@@ -73,6 +87,7 @@ class Runner {
   void keyFrame(const perception::FrameResult& r, const std::string& label);
   void overlays(const perception::FrameResult& r);
   void progress(std::uint64_t frame, double time);
+  void keep(const FrameRecord& record);
 
   config::CellConfig cell_;
   perception::MonitorSetup setup_;
@@ -85,6 +100,7 @@ class Runner {
   std::vector<FrameRecord> records_;
   std::vector<KeyFrame> keys_;
   RunSummary summary_;
+  RunningSummary running_;
   bool first_halt_ = true;
   perception::FrameResult last_;
   std::chrono::steady_clock::time_point start_, last_progress_;

@@ -26,6 +26,35 @@ void summarise(const std::vector<FrameRecord>& records, double period, RunSummar
   s.idle_fraction = idleFraction(decisionsOf(records), period);
 }
 
+void RunningSummary::add(const FrameRecord& r) {
+  if (frames_ > 0 && last_halt_) halt_time_ += r.timestamp - last_;
+  if (frames_ == 0) first_ = r.timestamp;
+  last_ = r.timestamp;
+  last_halt_ = r.state == perception::SafetyState::kHalt;
+  ++frames_;
+  evaluated_ += r.evaluated ? 1 : 0;
+  skipped_ += r.skipped ? 1 : 0;
+  if (r.evaluated) timing_.add(r.times.total / 1000.0);
+  if (r.skipped) return;
+  if (any_decision_ && last_idle_) idle_time_ += r.timestamp - last_decision_;
+  if (!any_decision_) first_decision_ = r.timestamp;
+  any_decision_ = true;
+  last_decision_ = r.timestamp;
+  last_idle_ = r.state != perception::SafetyState::kRun;
+}
+
+void RunningSummary::fill(RunSummary& s) const {
+  s.frames = frames_;
+  s.evaluated = evaluated_;
+  s.skipped = skipped_;
+  s.halt_time_s = halt_time_ + (frames_ > 0 && last_halt_ ? period_ : 0.0);
+  s.duration_s = frames_ > 0 ? last_ + period_ - first_ : 0.0;
+  s.timing_ms = timing_.stats();
+  const double idle = idle_time_ + (any_decision_ && last_idle_ ? period_ : 0.0);
+  const double total = any_decision_ ? last_decision_ + period_ - first_decision_ : 0.0;
+  s.idle_fraction = total > 0 ? idle / total : 0.0;
+}
+
 std::vector<Decision> decisionsOf(const std::vector<FrameRecord>& records) {
   std::vector<Decision> out;
   for (const FrameRecord& r : records) {

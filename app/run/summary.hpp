@@ -8,6 +8,7 @@
 
 #include "app/run/evaluation.hpp"
 #include "app/run/frame_log.hpp"
+#include "app/run/histogram.hpp"
 
 namespace cellguard::run {
 
@@ -32,6 +33,27 @@ struct RunSummary {
 /// Fills the frame-derived figures (frames, evaluated, skipped, duration, halt time, timing,
 /// idle fraction) from the records; `period` is the nominal frame period [s].
 void summarise(const std::vector<FrameRecord>& records, double period, RunSummary& summary);
+
+/// The figures summarise() derives from the records, kept as running totals in constant memory
+/// for runs that last hours (the live monitor): the counts, halt time, duration and idle
+/// fraction are exact; the timing percentiles come from a histogram of 1 µs bins (up to 100 ms).
+class RunningSummary {
+ public:
+  explicit RunningSummary(double period) : period_(period) {}
+  void add(const FrameRecord& record);
+  /// Fills the same fields as summarise().
+  void fill(RunSummary& summary) const;
+
+ private:
+  double period_;
+  int frames_ = 0, evaluated_ = 0, skipped_ = 0;
+  double halt_time_ = 0.0, idle_time_ = 0.0;
+  double first_ = 0.0, last_ = 0.0;  // first and latest record time
+  double first_decision_ = 0.0, last_decision_ = 0.0;
+  bool any_decision_ = false;
+  bool last_halt_ = false, last_idle_ = false;  // state of the latest record / decision
+  Histogram timing_{0.001, 100.0};
+};
 
 /// The decisions of processed (not skipped) frames, for evaluate().
 std::vector<Decision> decisionsOf(const std::vector<FrameRecord>& records);

@@ -58,6 +58,11 @@ void RobotMotion::advance(double dt, bool may_move) {
   updatePose();
 }
 
+void RobotMotion::follow(double dt, const geometry::JointVector& q) {
+  for (size_t j = 0; j < q.size(); ++j) qd_[j] = dt > 0 ? (q[j] - q_[j]) / dt : 0.0;
+  q_ = q;
+}
+
 void RobotMotion::advanceNominal(double dtau) {
   while (dtau > 0.0 && !finished_) {
     const Waypoint& wp = config_.waypoints[index_];

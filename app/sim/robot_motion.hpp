@@ -51,6 +51,10 @@ class RobotMotion {
 
   /// Advances time by dt [s] (small steps, e.g. 2 ms) under the command.
   void advance(double dt, bool may_move);
+  /// Advances time by dt [s] with the arm at `q` [rad], as a real controller reports it (the
+  /// live app's simulator drawing the robot a controller moves): the script and its gripper
+  /// events pause; the velocity is the change over dt.
+  void follow(double dt, const geometry::JointVector& q);
 
   const geometry::JointVector& q() const { return q_; }
   /// Joint velocities [rad/s] at the current instant.

@@ -126,8 +126,12 @@ void Simulator::advanceWorld(double t_end, SimFrame& frame) {
   const double t_start = time_;
   while (time_ < t_end - 1e-12) {
     const double dt = std::min(options_.substep, t_end - time_);
-    motion_->advance(dt, commands_.at(time_));
-    handleGripper();
+    if (external_q_) {
+      motion_->follow(dt, *external_q_);
+    } else {
+      motion_->advance(dt, commands_.at(time_));
+      handleGripper();
+    }
     if (person_) person_->advance(time_, dt, objects_);
     time_ += dt;
     history_.push_back({time_, motion_->q(), motion_->carried()});

@@ -3,6 +3,7 @@
 #include <deque>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -78,6 +79,11 @@ class Simulator {
   /// the command given (which applies over the period since the previous frame).
   SimFrame step(const RobotCommand& command = {});
 
+  /// From now on the arm is drawn at `q` [rad] (the latest pose a real controller reported)
+  /// instead of following the scenario's robot script; the script, its gripper events and the
+  /// command passed to step() no longer move it.
+  void followRobot(const geometry::JointVector& q) { external_q_ = q; }
+
   /// Number of frames in the scenario's duration.
   std::uint64_t frameCount() const { return frame_count_; }
   bool done() const { return next_frame_ >= frame_count_; }
@@ -138,6 +144,7 @@ class Simulator {
   double time_ = 0.0;
   std::uint64_t reading_count_ = 0;
   std::deque<Sample> history_;
+  std::optional<geometry::JointVector> external_q_;
   perception::RobotState last_reading_;
   std::vector<std::uint16_t> last_delivered_;
   std::vector<MovableObject> objects_;

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "app/dataset/dataset_writer.hpp"
+#include "app/sim/sim_dataset_writer.hpp"
 #include "config/config_error.hpp"
 #include "config/dataset_info.hpp"
 #include "config/scenario.hpp"
@@ -74,7 +74,7 @@ TEST(DatasetWriterTest, WritesTheLayout) {
   sim::Simulator sim(s);
   const auto dir = std::filesystem::temp_directory_path() / "cellguard_dataset_writer_test";
   std::filesystem::remove_all(dir);
-  dataset::DatasetWriter writer(dir, s.cell, sim.camera(), {true, 1});
+  sim::SimDatasetWriter writer(dir, s.cell, sim.camera(), {true, 1});
   sim::SimFrame first;
   while (!sim.done()) {
     const sim::SimFrame f = sim.step();

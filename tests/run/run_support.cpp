@@ -6,7 +6,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "app/dataset/dataset_writer.hpp"
+#include "app/sim/sim_dataset_writer.hpp"
 #include "app/sim/simulator.hpp"
 #include "config/scenario.hpp"
 #include "tests/support/data.hpp"
@@ -49,7 +49,7 @@ fs::path simulateDataset(const std::string& name, double seconds, const fs::path
   scenario.duration = seconds;
   scenario.mode = "open_loop";
   sim::Simulator simulator(scenario);
-  dataset::DatasetWriter writer(dir, scenario.cell, simulator.camera(), {clouds, 1});
+  sim::SimDatasetWriter writer(dir, scenario.cell, simulator.camera(), {clouds, 1});
   while (!simulator.done()) writer.write(simulator.step());
   config::DatasetInfo info;
   info.name = scenario.name;
