@@ -85,7 +85,7 @@ LiveResult LiveLoop::run() {
       onFrame(frame, arrival(frame));
     } else {
       fireTicksUpTo(now());
-      heartbeat();
+      heartbeat(now());
     }
     report(false);
   }
@@ -148,7 +148,7 @@ void LiveLoop::applyInput(const perception::Command* command, double time) {
   } else {
     runner_->tick(in.time);
   }
-  heartbeat();
+  heartbeat(in.time);
 }
 
 void LiveLoop::fireTicksUpTo(double time) {
@@ -232,8 +232,9 @@ double LiveLoop::deliver(const perception::FrameResult& r, SteadyTime arrived) {
   return ms;
 }
 
-void LiveLoop::heartbeat() {
-  const Decision d = decision(now(), last_speed_fraction_);
+void LiveLoop::heartbeat(double time) {
+  source_.decided(mayMove());
+  const Decision d = decision(time, last_speed_fraction_);
   for (auto& link : links_) link->send(d);
 }
 

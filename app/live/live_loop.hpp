@@ -68,7 +68,8 @@ class LiveLoop {
   void onFrame(perception::DepthFrame& frame, SteadyTime arrived);
   void feedJoints(double up_to);
   double deliver(const perception::FrameResult& result, SteadyTime arrived);
-  void heartbeat();
+  /// Sends the current state to every link (between frames: the controller's heartbeat).
+  void heartbeat(double time);
   bool mayMove() const;
   Decision decision(double time, double speed_fraction);
   double now() const;

@@ -1,0 +1,57 @@
+#include "tests/live/live_support.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace cellguard::test {
+
+live::LinkInput ScriptedLink::poll() {
+  live::LinkInput in;
+  if (decisions.empty()) return in;
+  const double t = decisions.back().time;
+  in.hold = hold_(t);
+  if (stop_at_ >= 0 && t >= stop_at_ && !stopped_) {
+    stopped_ = true;
+    in.commands.push_back({perception::CommandKind::kStop, "scripted PLC"});
+  }
+  return in;
+}
+
+std::filesystem::path freshDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("cellguard_live_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> lines(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> decisionRows(const std::filesystem::path& frames_csv) {
+  std::vector<std::string> out;
+  for (const std::string& line : lines(frames_csv)) {
+    std::stringstream ss(line);
+    std::string field, row;
+    // index..min_distance_m are the first 13 columns (skipped excluded: always 0 live).
+    for (int k = 0; k < 13 && std::getline(ss, field, ','); ++k) {
+      if (k != 2) row += field + ",";
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+int runCommand(const std::string& command) {
+  const int status = std::system(command.c_str());
+  if (status == -1 || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+}  // namespace cellguard::test

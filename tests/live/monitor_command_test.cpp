@@ -1,0 +1,59 @@
+// `cellguard monitor` as a user runs it: a signal stops it cleanly, the status file is valid
+// JSON with the documented keys, and bad arguments fail with a message.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/live/live_support.hpp"
+#include "tests/support/data.hpp"
+
+namespace cellguard::test {
+namespace {
+
+const std::string kExe = CELLGUARD_EXE;
+
+std::string cell() { return sourcePath("config/cells/engine_assembly.yaml").string(); }
+
+// Paced simulation, SIGINT after 4 s (the --duration of 60 s is only a bound).
+TEST(MonitorCommand, SigintStopsCleanlyAndTheStatusFileHasItsKeys) {
+  const auto dir = freshDir("sigint");
+  const std::string status = (dir / "status.json").string();
+  const std::string cmd =
+      kExe + " monitor " + cell() +
+      " --source sim:" + sourcePath("datasets/scenarios/empty_cell.yaml").string() +
+      " --duration 60 --quiet --status " + status + " --out " + (dir / "out").string() + " 2>" +
+      (dir / "log.txt").string() + " & pid=$!; sleep 4; kill -INT $pid; wait $pid";
+  ASSERT_EQ(runCommand("sh -c '" + cmd + "'"), 0) << lines(dir / "log.txt").back();
+  const auto log = lines(dir / "log.txt");
+  ASSERT_FALSE(log.empty());
+  EXPECT_NE(log[log.size() - 2].find("stopped (stopped by a signal)"), std::string::npos)
+      << log[log.size() - 2];
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "out" / "summary.json"));
+  EXPECT_GT(summary["frames"].get<int>(), 10);
+  EXPECT_LT(summary["frames"].get<int>(), 60 * 30);
+  const auto s = nlohmann::json::parse(std::ifstream(status));
+  for (const char* key : {"state", "reasons", "fps", "frames", "halts", "latency_ms", "links"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_TRUE(s["latency_ms"].contains("p50"));
+  EXPECT_TRUE(s["latency_ms"].contains("p99"));
+  EXPECT_EQ(s["links"][0]["role"], "source");
+  EXPECT_GT(s["fps"].get<double>(), 0.0);
+  EXPECT_FALSE(std::filesystem::exists(status + ".tmp"));
+}
+
+TEST(MonitorCommand, UnknownSourceAndLinkFailWithTheForms) {
+  const auto dir = freshDir("badargs");
+  const std::string log = (dir / "log.txt").string();
+  EXPECT_EQ(runCommand(kExe + " monitor " + cell() + " --source usb:0 2>" + log), 1);
+  EXPECT_NE(lines(log).back().find("expected one of replay:DATASET"), std::string::npos)
+      << lines(log).back();
+  EXPECT_EQ(runCommand(kExe + " monitor " + cell() + " --source sim:x.yaml --robot kuka 2>" + log),
+            1);
+  EXPECT_FALSE(lines(log).empty());
+  EXPECT_EQ(runCommand(kExe + " monitor " + cell() + " --source replay:/nonexistent 2>" + log), 1);
+  EXPECT_NE(lines(log).back().find("/nonexistent"), std::string::npos) << lines(log).back();
+}
+
+}  // namespace
+}  // namespace cellguard::test
