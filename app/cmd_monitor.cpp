@@ -43,7 +43,7 @@ int runMonitor(const MonitorArgs& a) {
   const config::CellConfig cell = config::loadCellConfig(a.cell, a.sets);
   config::requireSizedZone(cell, a.allow_undersized);
   live::MonitorClock clock;
-  std::unique_ptr<live::FrameSource> source = live::makeSource(a.source, cell, clock);
+  std::unique_ptr<live::FrameSource> source = live::makeSource(a.source, cell, clock, a.duration);
   std::vector<std::unique_ptr<live::RobotLink>> links;
   for (const std::string& spec : a.robots) {
     if (auto link = live::makeLink(spec, cell, clock)) links.push_back(std::move(link));
@@ -101,7 +101,8 @@ void addMonitorCommand(CLI::App& app) {
   cmd->add_option("--background", a->background,
                   "background model (.bt) instead of learning it from the first frames")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--duration", a->duration, "stop after S seconds of monitor time")
+  cmd->add_option("--duration", a->duration,
+                  "stop after S seconds of monitor time (a shorter sim: scenario repeats)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--status", a->status,
                   "JSON status rewritten once a second (atomically): state, reasons, fps, "

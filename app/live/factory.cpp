@@ -67,12 +67,12 @@ std::string sourceForms() {
 std::string linkForms() { return "none, ur:HOST[:RTDE_PORT[:DASHBOARD_PORT]], modbus:PORT, ros1"; }
 
 std::unique_ptr<FrameSource> makeSource(const std::string& spec, const config::CellConfig& cell,
-                                        const MonitorClock& clock) {
+                                        const MonitorClock& clock, double run_duration) {
   const auto [kind, rest] = split(spec);
   if ((kind == "replay" || kind == "sim") && !rest.empty()) {
     const auto [path, paced] = pacing(rest);
     if (kind == "replay") return std::make_unique<ReplaySource>(path, cell, paced, clock);
-    return std::make_unique<SimSource>(path, cell, paced, clock);
+    return std::make_unique<SimSource>(path, cell, paced, clock, run_duration);
   }
   if (kind == "openni2") {
 #ifdef CELLGUARD_HAVE_OPENNI2

@@ -18,8 +18,9 @@ std::string linkForms();
 /// ros1:DEPTH_TOPIC. Throws std::invalid_argument for an unknown form or one this build lacks
 /// (saying what to install), and the source's own errors (a missing dataset, a device that
 /// cannot be opened) as std::runtime_error or config::ConfigError.
+/// `run_duration` [s]: how long the run will be (0: unbounded); a shorter scenario repeats.
 std::unique_ptr<FrameSource> makeSource(const std::string& spec, const config::CellConfig& cell,
-                                        const MonitorClock& clock);
+                                        const MonitorClock& clock, double run_duration = 0.0);
 
 /// Makes the robot link `spec` names: none (nullptr), ur:HOST[:RTDE_PORT[:DASHBOARD_PORT]],
 /// modbus:PORT, ros1. Throws as makeSource.

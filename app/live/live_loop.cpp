@@ -45,8 +45,10 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
   for (auto& link : links_) {
     if (!joint_link_ && link->providesJoints()) joint_link_ = link.get();
   }
+  // A controller that reads the permit obeys it, whatever the scenario or recording says.
+  const bool obeys = joint_link_ != nullptr || source.robotObeys();
   if (!options_.record.empty()) {
-    recorder_ = std::make_unique<Recorder>(options_.record, cell, "monitor", source.robotObeys());
+    recorder_ = std::make_unique<Recorder>(options_.record, cell, "monitor", obeys);
   }
   run::RunnerOptions r;
   r.out = options_.out;
@@ -54,7 +56,7 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
   r.source = source.health().name;
   r.video = options_.video;
   r.progress = false;
-  r.robot_obeys = source.robotObeys();
+  r.robot_obeys = obeys;
   r.max_records = kMaxRecords;
   r.deliver = [this](const perception::FrameResult& result) { return deliver(result, arrived_); };
   runner_ = std::make_unique<run::Runner>(cell, loadBackground(cell, options_), std::move(r));
@@ -241,6 +243,8 @@ void LiveLoop::heartbeat(double time) {
 LiveStatus LiveLoop::status() {
   LiveStatus s;
   s.time = now();
+  s.unix_time =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   s.state = perception::toString(runner_->monitor().state());
   for (perception::Reason r : last_reasons_) s.reasons.push_back(perception::toString(r));
   if (!hold_.empty()) s.reasons.push_back(hold_);
@@ -252,6 +256,7 @@ LiveStatus LiveLoop::status() {
   s.latency_ms = latency_.stats();
   s.speed_fraction = mayMove() ? last_speed_fraction_ : 0.0;
   s.min_distance = last_min_distance_;
+  s.rss_mb = residentMemoryMb();
   s.source = source_.health();
   for (const auto& link : links_) s.links.push_back(link->health());
   return s;

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <string>
 #include <system_error>
 
 namespace cellguard::live {
@@ -39,9 +41,18 @@ std::string linkText(const LinkHealth& h) {
 
 }  // namespace
 
+double residentMemoryMb() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;  // kB
+  }
+  return 0.0;
+}
+
 nlohmann::json toJson(const LiveStatus& s) {
   nlohmann::json j;
   j["time_s"] = s.time;
+  j["unix_time_s"] = s.unix_time;
   j["state"] = s.state;
   j["reasons"] = s.reasons;
   j["learning"] = s.learning;
@@ -52,6 +63,7 @@ nlohmann::json toJson(const LiveStatus& s) {
   j["latency_ms"] = {
       {"p50", s.latency_ms.median}, {"p99", s.latency_ms.p99}, {"max", s.latency_ms.max}};
   j["speed_fraction"] = s.speed_fraction;
+  j["rss_mb"] = s.rss_mb;
   j["min_distance_m"] =
       s.min_distance < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.min_distance);
   nlohmann::json links = nlohmann::json::array();

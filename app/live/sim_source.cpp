@@ -8,9 +8,13 @@
 namespace cellguard::live {
 
 SimSource::SimSource(const std::filesystem::path& scenario, const config::CellConfig& cell,
-                     bool paced, const MonitorClock& clock)
-    : paced_(paced), clock_(clock), name_("sim:" + scenario.string() + (paced ? "" : "@max")) {
-  const config::ScenarioConfig s = config::loadScenario(scenario);
+                     bool paced, const MonitorClock& clock, double run_duration)
+    : scenario_(config::loadScenario(scenario)),
+      run_duration_(run_duration),
+      paced_(paced),
+      clock_(clock),
+      name_("sim:" + scenario.string() + (paced ? "" : "@max")) {
+  const config::ScenarioConfig& s = scenario_;
   const auto& mine = s.cell.cameras.at(0).intrinsics;
   const auto& theirs = cell.cameras.at(0).intrinsics;
   if (mine.width != theirs.width || mine.height != theirs.height) {
@@ -25,9 +29,18 @@ SimSource::SimSource(const std::filesystem::path& scenario, const config::CellCo
 
 SimSource::~SimSource() = default;
 
+bool SimSource::nextCycle() {
+  const double played = static_cast<double>(cycle_ + 1) * scenario_.duration;
+  if (played + 1e-9 >= run_duration_) return false;
+  ++cycle_;
+  frame_base_ = step_;
+  sim_ = std::make_unique<sim::Simulator>(scenario_);
+  return true;
+}
+
 SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
                              std::vector<perception::RobotState>& joints) {
-  while (!sim_->done()) {
+  while (!sim_->done() || nextCycle()) {
     if (!started_) {
       started_ = true;
       offset_ = paced_ ? clock_.now() : 0.0;
@@ -40,8 +53,9 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
     if (paced_) sleepUntil(clock_, due);
     sim::SimFrame f = sim_->step(command_);
     ++step_;
+    const double cycle_start = static_cast<double>(frame_base_) * sim_->framePeriod();
     for (perception::RobotState r : f.joint_readings) {
-      r.timestamp += offset_;
+      r.timestamp += offset_ + cycle_start;
       joints.push_back(std::move(r));
     }
     if (!f.delivered) {
@@ -49,7 +63,8 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
       continue;
     }
     frame = std::move(f.depth);
-    frame.timestamp += offset_;
+    frame.timestamp += offset_ + cycle_start;
+    frame.index += frame_base_;
     last_message_ = frame.timestamp;
     rate_.add(std::chrono::steady_clock::now());
     return SourceStatus::kFrame;

@@ -7,6 +7,7 @@
 #include "app/live/live_status.hpp"
 #include "app/sim/simulator.hpp"
 #include "config/cell_config.hpp"
+#include "config/scenario.hpp"
 
 namespace cellguard::live {
 
@@ -16,13 +17,16 @@ namespace cellguard::live {
 /// stop and resume the simulated robot through the simulated safety chain; with a robot link
 /// that reads joints (`--robot ur:...`), the arm is drawn at the joints the controller reports
 /// instead, so that the whole loop runs through the controller. Frames the scenario's faults
-/// drop are not delivered (the monitor's watchdog sees the gap).
+/// drop are not delivered (the monitor's watchdog sees the gap). Given a run longer than the
+/// scenario, the scenario plays again from its start (its initial scene, person and robot
+/// script) until the run ends: long-run tests of the live app.
 class SimSource : public FrameSource {
  public:
   /// Throws config::ConfigError for a bad scenario, std::runtime_error when its camera is not
   /// the cell's size.
+  /// `run_duration` [s]: repeat the scenario to fill this much simulated time; 0: play it once.
   SimSource(const std::filesystem::path& scenario, const config::CellConfig& cell, bool paced,
-            const MonitorClock& clock);
+            const MonitorClock& clock, double run_duration = 0.0);
   ~SimSource() override;
 
   SourceStatus next(double deadline, perception::DepthFrame& frame,
@@ -37,6 +41,12 @@ class SimSource : public FrameSource {
   const sim::Simulator& simulator() const { return *sim_; }
 
  private:
+  bool nextCycle();
+
+  config::ScenarioConfig scenario_;
+  double run_duration_;
+  std::uint64_t cycle_ = 0;
+  std::uint64_t frame_base_ = 0;  // frames of the earlier cycles
   std::unique_ptr<sim::Simulator> sim_;
   bool paced_;
   bool closed_;

@@ -4,3 +4,14 @@ cellguard_add_test(cellguard_live_tests SOURCES ${LIVE_TEST_SOURCES} live_suppor
 # The command-line tests run the real executable.
 add_dependencies(cellguard_live_tests cellguard)
 target_compile_definitions(cellguard_live_tests PRIVATE CELLGUARD_EXE="$<TARGET_FILE:cellguard>")
+
+# The hour-long run (label `long`: scripts/test leaves it out unless asked, `scripts/test -L long`).
+add_executable(cellguard_long_tests long/long_run_test.cpp live_support.cpp)
+target_include_directories(cellguard_long_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cellguard_long_tests PRIVATE cellguard_live cellguard_test_support
+                      GTest::gtest_main nlohmann_json::nlohmann_json cellguard_warnings)
+add_dependencies(cellguard_long_tests cellguard)
+target_compile_definitions(cellguard_long_tests PRIVATE CELLGUARD_EXE="$<TARGET_FILE:cellguard>")
+add_test(NAME LongRun.MonitorKeepsMemoryFlatAndTheEventLogComplete COMMAND cellguard_long_tests)
+set_tests_properties(LongRun.MonitorKeepsMemoryFlatAndTheEventLogComplete PROPERTIES
+                     LABELS long TIMEOUT 10800)
