@@ -1,6 +1,13 @@
 file(GLOB LIVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(LIVE_TEST_LIBS cellguard_live cellguard_run)
+# The end-to-end UR test needs fake_ur (tests/tools), built with the UR link.
+if(TARGET cellguard_fake_ur_path)
+  list(APPEND LIVE_TEST_LIBS cellguard_fake_ur_path)
+else()
+  list(REMOVE_ITEM LIVE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ur_loop_test.cpp)
+endif()
 cellguard_add_test(cellguard_live_tests SOURCES ${LIVE_TEST_SOURCES} live_support.cpp
-                   LIBS cellguard_live cellguard_run)
+                   LIBS ${LIVE_TEST_LIBS})
 # The command-line tests run the real executable.
 add_dependencies(cellguard_live_tests cellguard)
 target_compile_definitions(cellguard_live_tests PRIVATE CELLGUARD_EXE="$<TARGET_FILE:cellguard>")
