@@ -73,10 +73,14 @@ FakeUr::FakeUr(const std::string& dir, std::vector<std::string> extra, int rtde_
                int dashboard_port) {
   log_ = dir + "/fake_ur_" + std::to_string(Clock::now().time_since_epoch().count()) + ".jsonl";
   std::vector<std::string> args = {CELLGUARD_FAKE_UR,
-                                   "--rtde-port",      std::to_string(rtde_port),
-                                   "--dashboard-port", std::to_string(dashboard_port),
-                                   "--trajectory",     writeLinearTrajectory(dir),
-                                   "--log",            log_};
+                                   "--rtde-port",
+                                   std::to_string(rtde_port),
+                                   "--dashboard-port",
+                                   std::to_string(dashboard_port),
+                                   "--trajectory",
+                                   writeLinearTrajectory(dir),
+                                   "--log",
+                                   log_};
   args.insert(args.end(), extra.begin(), extra.end());
   int out[2];
   if (::pipe(out) != 0) throw std::runtime_error("pipe failed");

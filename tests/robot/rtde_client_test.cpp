@@ -48,18 +48,19 @@ double medianStep(const std::vector<RtdeSample>& s) {
 /// Writes inputs at 100 Hz on its own thread, like the monitor loop, until destroyed.
 class Writer {
  public:
-  Writer(RtdeClient& c, bool permit, bool count) : thread_([this, &c, permit, count] {
-      for (std::int32_t hb = 1; !stop_; ++hb) {
-        RtdeInputs in;
-        in.permit = permit;
-        in.halt = permit ? 0 : 2;
-        in.heartbeat = count && !freeze_ ? hb : frozen_;
-        if (count && !freeze_) frozen_ = hb;
-        in.speed_fraction = fraction_;
-        c.write(in);
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
-    }) {}
+  Writer(RtdeClient& c, bool permit, bool count)
+      : thread_([this, &c, permit, count] {
+          for (std::int32_t hb = 1; !stop_; ++hb) {
+            RtdeInputs in;
+            in.permit = permit;
+            in.halt = permit ? 0 : 2;
+            in.heartbeat = count && !freeze_ ? hb : frozen_;
+            if (count && !freeze_) frozen_ = hb;
+            in.speed_fraction = fraction_;
+            c.write(in);
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+          }
+        }) {}
   ~Writer() {
     stop_ = true;
     thread_.join();
@@ -243,7 +244,10 @@ TEST(RtdeClient, SecondClientOnTheSameInputsIsInUse) {
 TEST(RtdeClient, RefusedConnectionThrowsNetError) {
   TempDir dir;
   int port = 0;
-  { FakeUr ur(dir.path()); port = ur.rtdePort(); }  // gone: nothing listens there now
+  {
+    FakeUr ur(dir.path());
+    port = ur.rtdePort();
+  }  // gone: nothing listens there now
   RtdeClientOptions o;
   o.port = port;
   o.connect_timeout = 0.5;

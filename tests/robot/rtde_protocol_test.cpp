@@ -108,8 +108,8 @@ TEST(RtdeProtocol, EveryValueTypeRoundTrips) {
   ASSERT_TRUE(d) << error;
   EXPECT_EQ(d->recipe_id, 9);
   EXPECT_EQ(d->values, values);
-  const auto no_id = decodeData(false, types, parseOne(encodeOutputData(false, 0, values)).payload,
-                                error);
+  const auto no_id =
+      decodeData(false, types, parseOne(encodeOutputData(false, 0, values)).payload, error);
   ASSERT_TRUE(no_id);
   EXPECT_EQ(no_id->values, values);
   EXPECT_FALSE(parseTypeName("FLOAT"));
@@ -187,9 +187,9 @@ StreamParser::Status statusOf(const Bytes& b, std::size_t max = kMaxPackageSize)
 }
 
 TEST(RtdeProtocol, BadSizesAndUnknownTypesAreErrorsThatStick) {
-  EXPECT_EQ(statusOf({0, 0, 'U'}), StreamParser::Status::kError);     // zero size
-  EXPECT_EQ(statusOf({0, 2, 'U', 0}), StreamParser::Status::kError);  // below the header
-  EXPECT_EQ(statusOf({0, 3, 'X'}), StreamParser::Status::kError);     // unknown type
+  EXPECT_EQ(statusOf({0, 0, 'U'}), StreamParser::Status::kError);              // zero size
+  EXPECT_EQ(statusOf({0, 2, 'U', 0}), StreamParser::Status::kError);           // below the header
+  EXPECT_EQ(statusOf({0, 3, 'X'}), StreamParser::Status::kError);              // unknown type
   EXPECT_EQ(statusOf({0xff, 0xff, 'U'}, 4096), StreamParser::Status::kError);  // oversize
   EXPECT_EQ(statusOf({0xff, 0xff, 'U'}), StreamParser::Status::kNeedMore);     // legal, short
   StreamParser parser;
