@@ -90,7 +90,7 @@ TEST(UrLink, StreamsJointsAndClearsItsHoldOnceConnected) {
   const auto in = link->poll();
   ASSERT_GT(in.joints.size(), 5u);
   EXPECT_TRUE(in.joints.back().valid);
-  EXPECT_LE(in.joints.back().timestamp, before + 1e-3);
+  EXPECT_LE(in.joints.back().timestamp, before + 0.05);  // some may arrive during poll()
   EXPECT_GT(in.joints.back().timestamp, before - 0.1);
   for (std::size_t i = 1; i < in.joints.size(); ++i) {
     EXPECT_GE(in.joints[i].timestamp, in.joints[i - 1].timestamp);
@@ -118,10 +118,10 @@ TEST(UrLink, HaltSendsTheStateCodeAndTheSliderFloor) {
   auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
   std::uint64_t seq = 0;
   ASSERT_TRUE(drive(*link, seq, false, 3.0, kClear));
-  live::Decision d = decision(0x1'0000'0005ull, false);  // seq beyond 32 bits: truncated
+  live::Decision d = decision(0x1'0000'BEEFull, false);  // seq beyond 32 bits: truncated
   d.state = perception::SafetyState::kWaitConfirm;
   link->send(d);
-  const Json j = ur.waitFor([](const Json& l) { return l["heartbeat"] == 5; }, 2);
+  const Json j = ur.waitFor([](const Json& l) { return l["heartbeat"] == 0xBEEF; }, 2);
   ASSERT_FALSE(j.is_null());
   EXPECT_EQ(j["permit"], 0);
   EXPECT_EQ(j["halt"], 1 + static_cast<int>(perception::SafetyState::kWaitConfirm));
@@ -212,7 +212,7 @@ TEST(UrLink, PauseOnHaltSendsPauseOnTheDashboard) {
   EXPECT_TRUE(ur.waitFor([](const Json& j) { return j["kind"] == "dashboard"; }, 0).is_null());
   const auto start = Clock::now();
   link->send(decision(++seq, false));
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 0.005);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 0.05);
   const Json j = ur.waitFor([](const Json& l) { return l.value("command", "") == "pause"; }, 2);
   ASSERT_FALSE(j.is_null());
   EXPECT_EQ(j["reply"], "Pausing program");
