@@ -224,6 +224,22 @@ TEST(UrLink, PauseOnHaltSendsPauseOnTheDashboard) {
   EXPECT_NE(link->health().detail.find("Pausing program"), std::string::npos);
 }
 
+TEST(UrLink, StopOnHaltSendsStopOnTheDashboard) {
+  TempDir dir;
+  FakeUr ur(dir.path());
+  auto config = fastConfig();
+  config.ur.dashboard = "stop_on_halt";
+  live::MonitorClock clock;
+  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, config, clock);
+  std::uint64_t seq = 0;
+  ASSERT_TRUE(drive(*link, seq, true, 3.0, kClear));
+  link->send(decision(++seq, false));
+  const Json j = ur.waitFor([](const Json& l) { return l.value("command", "") == "stop"; }, 2);
+  ASSERT_FALSE(j.is_null());
+  EXPECT_EQ(j["reply"], "Stopped");
+  EXPECT_EQ(j["program"], "STOPPED");
+}
+
 TEST(UrLink, UnknownDashboardOptionIsRejected) {
   auto config = fastConfig();
   config.ur.dashboard = "play_on_go";
