@@ -56,6 +56,7 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
   r.source = source.health().name;
   r.video = options_.video;
   r.progress = false;
+  r.key_frames = false;  // rendering them would stall the loop (and the heartbeat) for a period
   r.robot_obeys = obeys;
   r.max_records = kMaxRecords;
   r.deliver = [this](const perception::FrameResult& result) { return deliver(result, arrived_); };
@@ -171,6 +172,7 @@ void LiveLoop::onFrame(perception::DepthFrame& frame, SteadyTime arrived) {
   } else {
     first_frame_time_ = frame.timestamp;
   }
+  pollLinks();  // the readings that arrived while the source waited for this frame
   feedJoints(frame.timestamp);
   arrived_ = arrived;
   const perception::FrameResult& r = runner_->process(frame, latest_joint_);

@@ -49,7 +49,7 @@ Runner::~Runner() = default;
 void Runner::addJoint(const perception::RobotState& reading) { monitor_->addRobotState(reading); }
 
 void Runner::keyFrame(const perception::FrameResult& r, const std::string& label) {
-  if (keys_.size() >= kMaxKeyFrames) return;
+  if (!options_.key_frames || keys_.size() >= kMaxKeyFrames) return;
   const std::string png = "keyframes/" + dataset::DatasetWriter::stem(r.frame) + ".png";
   writePng(options_.out / png, renderOverlay(*monitor_, setup_, r));
   keys_.push_back({r.frame, r.timestamp, label, png});

@@ -30,6 +30,9 @@ struct RunnerOptions {
   bool frame_pngs = false;    ///< frames/NNNNNN.png: an overlay of every frame
   bool video = true;          ///< overlay.avi (MJPG) when OpenCV can write it
   bool progress = true;       ///< a progress line on stderr every few seconds
+  /// keyframes/NNNNNN.png at the first HALT and at each other event, for the report. The live
+  /// monitor turns them off: rendering one takes longer than a frame period.
+  bool key_frames = true;
   /// The robot stops when this monitor says so (live, closed loop, a recording made under
   /// cellguard). False for an open-loop recording: MonitorSetup::robot_obeys.
   bool robot_obeys = true;
