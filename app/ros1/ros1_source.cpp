@@ -52,15 +52,19 @@ class Ros1Source final : public live::FrameSource {
   live::LinkHealth health() const override {
     std::lock_guard<std::mutex> lock(mutex_);
     live::LinkHealth copy = health_;
-    copy.connected = node_->masterUp() && copy.last_message >= 0.0;
+    const double now = clock_.now();
+    const bool fresh = copy.last_message >= 0.0 && now - copy.last_message < 1.0;
+    copy.connected = node_->masterUp() && fresh;
     for (const std::string* p : {&frame_problem_, &info_problem_, &joint_problem_}) {
       if (!p->empty()) copy.detail += (copy.detail.empty() ? "" : "; ") + *p;
     }
     if (copy.detail.empty()) {
-      copy.detail = copy.last_message < 0.0 ? "waiting for " + topic_ : "receiving " + topic_;
+      copy.detail = fresh                     ? "receiving " + topic_
+                    : copy.last_message < 0.0 ? "waiting for " + topic_
+                                              : "no frame on " + topic_ + " for over 1 s";
     }
     if (!node_->masterUp()) copy.detail = "ROS master not reachable; " + copy.detail;
-    copy.rate_hz = rate_.rate(clock_.now());
+    copy.rate_hz = rate_.rate(now);
     copy.reconnects = node_->reconnects();
     return copy;
   }
