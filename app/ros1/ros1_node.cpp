@@ -58,7 +58,10 @@ void Ros1Node::spin() {
     queue.callAvailable(ros::WallDuration(0.02));
     if (ros::WallTime::now() < next_check) continue;
     next_check = ros::WallTime::now() + ros::WallDuration(0.5);
-    const bool up = ros::master::check();
+    // Two failed checks in a row (0.5 s apart) count as lost: a master busy for a moment is not
+    // worth subscribing everything anew.
+    failed_checks_ = ros::master::check() ? 0 : failed_checks_ + 1;
+    const bool up = failed_checks_ < 2;
     const bool came_back = up && !master_up_;
     master_up_ = up;
     if (!came_back) continue;

@@ -20,9 +20,9 @@ namespace cellguard::ros1 {
 /// process; the master is found through ROS_MASTER_URI, this host through ROS_IP/ROS_HOSTNAME.
 /// Master calls give up after 1 s instead of retrying for ever. A spinner thread, alive while
 /// any holder lives, runs the callbacks (subscriptions of both users) and checks the master
-/// every 0.5 s. When the master comes back after it was lost (a restarted roscore knows no
-/// registrations), it runs the reconnect hooks on the spinner thread so that the users
-/// subscribe and advertise again.
+/// every 0.5 s (two failed checks in a row: lost). When the master comes back after it was lost (a
+/// restarted roscore knows no registrations), it runs the reconnect hooks on the spinner thread so
+/// that the users subscribe and advertise again.
 class Ros1Node {
  public:
   /// The process's node, created on first use. Never throws for a missing master.
@@ -52,6 +52,7 @@ class Ros1Node {
   std::atomic<bool> master_up_{false};
   std::atomic<std::uint64_t> reconnects_{0};
   std::atomic<bool> stopping_{false};
+  int failed_checks_ = 0;  // spinner thread only
   std::mutex hooks_mutex_;
   std::map<int, std::function<void()>> hooks_;
   int next_hook_ = 0;

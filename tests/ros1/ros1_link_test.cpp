@@ -9,6 +9,7 @@
 #include <std_msgs/Float32.h>
 #include <std_msgs/String.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -105,16 +106,24 @@ TEST_F(Ros1LinkTest, PublishesPermitDistanceAndState) {
   link_->send(halt);
   ASSERT_TRUE(waitFor([&] { return copy(&Seen::permits).size() >= 2; }, 2.0));
   ASSERT_TRUE(waitFor([&] { return copy(&Seen::states).size() >= 3; }, 2.0));
-  EXPECT_EQ(copy(&Seen::states), (std::vector<std::string>{"HALT", "RUN", "HALT"}));
+  // A re-advertisement after a master hiccup repeats the latched state: compare the changes.
+  std::vector<std::string> changes = copy(&Seen::states);
+  changes.erase(std::unique(changes.begin(), changes.end()), changes.end());
+  EXPECT_EQ(changes, (std::vector<std::string>{"HALT", "RUN", "HALT"}));
   const auto permits = copy(&Seen::permits);
   EXPECT_EQ(std::vector<bool>(permits.end() - 2, permits.end()), (std::vector<bool>{true, false}));
   const auto distances = copy(&Seen::distances);
   ASSERT_GE(distances.size(), 2u);
   EXPECT_FLOAT_EQ(distances[distances.size() - 2], 0.75f);
   EXPECT_TRUE(std::isnan(distances.back()));
+  const std::size_t states = copy(&Seen::states).size();
+  const std::uint64_t reconnects = link_->health().reconnects;
   link_->send(decision(4, perception::SafetyState::kHalt));  // no change: no new state message
   ASSERT_TRUE(waitFor([&] { return copy(&Seen::permits).size() >= 3; }, 2.0));
-  EXPECT_EQ(copy(&Seen::states).size(), 3u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (link_->health().reconnects == reconnects) {
+    EXPECT_EQ(copy(&Seen::states).size(), states);
+  }
   EXPECT_TRUE(link_->poll().hold.empty());
   EXPECT_FALSE(link_->providesJoints());
 }

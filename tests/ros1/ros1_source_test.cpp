@@ -199,7 +199,7 @@ TEST_F(Ros1SourceTest, MasterLostIsDisconnectedAndComesBack) {
   perception::DepthFrame frame;
   ASSERT_EQ(next(frame), live::SourceStatus::kFrame);
   test::RosCore::instance().stop();
-  ASSERT_TRUE(waitFor([&] { return next(frame, 0.05) == live::SourceStatus::kDisconnected; }, 3.0));
+  ASSERT_TRUE(waitFor([&] { return next(frame, 0.05) == live::SourceStatus::kDisconnected; }, 5.0));
   EXPECT_FALSE(source_->health().connected);
   EXPECT_NE(source_->health().detail.find("master not reachable"), std::string::npos);
   // A new roscore knows nobody: the source subscribes again, and so must the test's publisher.
