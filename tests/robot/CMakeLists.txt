@@ -4,3 +4,12 @@ cellguard_add_test(cellguard_ur_tests
   SOURCES rtde_protocol_test.cpp fake_ur_process.cpp fake_ur_test.cpp rtde_client_test.cpp
           dashboard_client_test.cpp ur_link_test.cpp
   LIBS cellguard_ur cellguard_fake_ur_path nlohmann_json::nlohmann_json)
+
+# The Modbus link against a real libmodbus client (optional at build time, see app/CMakeLists.txt).
+if(TARGET cellguard_modbus)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBMODBUS_CLIENT REQUIRED IMPORTED_TARGET libmodbus)
+  cellguard_add_test(cellguard_modbus_tests
+    SOURCES modbus_link_test.cpp modbus_map_test.cpp
+    LIBS cellguard_modbus PkgConfig::LIBMODBUS_CLIENT Threads::Threads)
+endif()
