@@ -76,14 +76,14 @@ std::unique_ptr<FrameSource> makeSource(const std::string& spec, const config::C
   }
   if (kind == "openni2") {
 #ifdef CELLGUARD_HAVE_OPENNI2
-    return robot::makeOpenNi2Source(rest, cell.cameras.at(0), cell.live, clock);
+    return sensors::makeOpenNi2Source(rest, cell.cameras.at(0), cell.live, clock);
 #else
     missing(spec, "OpenNI2", "libopenni2-dev");
 #endif
   }
   if (kind == "ros1" && !rest.empty()) {
 #ifdef CELLGUARD_HAVE_ROS1
-    return robot::makeRos1Source(rest, cell.cameras.at(0), cell.live, clock);
+    return ros1::makeRos1Source(rest, cell.cameras.at(0), cell.live, clock);
 #else
     missing(spec, "ROS 1", "ros-core-dev libroscpp-dev libsensor-msgs-dev");
 #endif
@@ -113,7 +113,7 @@ std::unique_ptr<RobotLink> makeLink(const std::string& spec, const config::CellC
   }
   if (spec == "ros1") {
 #ifdef CELLGUARD_HAVE_ROS1
-    return robot::makeRos1Link(cell.live, clock);
+    return ros1::makeRos1Link(cell.live, clock, cell.workspace.grid);
 #else
     missing(spec, "ROS 1", "ros-core-dev libroscpp-dev libsensor-msgs-dev");
 #endif

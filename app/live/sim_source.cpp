@@ -63,7 +63,9 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
       continue;
     }
     frame = std::move(f.depth);
-    frame.timestamp += offset_ + cycle_start;
+    // Following a controller, the arm is drawn at its latest reading: the frame shows the cell
+    // at that reading's time, so that the monitor places the robot exactly where it is drawn.
+    frame.timestamp = follow_time_ ? *follow_time_ : frame.timestamp + offset_ + cycle_start;
     frame.index += frame_base_;
     last_message_ = frame.timestamp;
     rate_.add(std::chrono::steady_clock::now());
@@ -78,6 +80,7 @@ void SimSource::followRobot(const std::vector<perception::RobotState>& readings)
   for (auto it = readings.rbegin(); it != readings.rend(); ++it) {
     if (it->valid) {
       sim_->followRobot(it->q);
+      follow_time_ = it->timestamp;
       return;
     }
   }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/live/live_io.hpp"
 #include "app/live/live_status.hpp"
@@ -16,7 +17,8 @@ namespace cellguard::live {
 /// as fast as it renders, on simulated time. In a closed-loop scenario the monitor's decisions
 /// stop and resume the simulated robot through the simulated safety chain; with a robot link
 /// that reads joints (`--robot ur:...`), the arm is drawn at the joints the controller reports
-/// instead, so that the whole loop runs through the controller. Frames the scenario's faults
+/// instead, so that the whole loop runs through the controller, and each frame is stamped with
+/// the time of the reading it was drawn at. Frames the scenario's faults
 /// drop are not delivered (the monitor's watchdog sees the gap). Given a run longer than the
 /// scenario, the scenario plays again from its start (its initial scene, person and robot
 /// script) until the run ends: long-run tests of the live app.
@@ -55,6 +57,7 @@ class SimSource : public FrameSource {
   bool started_ = false;
   std::uint64_t step_ = 0;
   sim::RobotCommand command_;
+  std::optional<double> follow_time_;  // monitor time of the followed reading
   std::string name_;
   double last_message_ = -1.0;
   mutable RateMeter rate_;

@@ -77,6 +77,14 @@ class UrLink : public live::RobotLink {
   const DashboardAction dashboard_action_;
 
   // Loop thread only.
+  /// The controller's clock on the monitor clock: the smallest (arrival - controller time)
+  /// seen, i.e. the least-delayed package, rising by at most kDriftAllowance per second so
+  /// that a controller clock slower than ours is followed. Readings stamped with it keep the
+  /// controller's even spacing when the host delivers packages in bursts (a busy CPU).
+  double controllerOffset(const RtdeSample& s);
+  bool have_offset_ = false;
+  double offset_ = 0.0;
+  double last_controller_time_ = 0.0;
   bool last_may_move_ = false;
   std::uint64_t last_seq_ = 0;
   bool closed_ = false;
@@ -139,13 +147,28 @@ std::string UrLink::holdReason(const std::shared_ptr<RtdeClient>& c) const {
   return {};
 }
 
+constexpr double kDriftAllowance = 1e-4;  // [s/s] 100 ppm, above any quartz clock's drift
+
+double UrLink::controllerOffset(const RtdeSample& s) {
+  const double d = clock_.toMonitor(s.arrival) - s.controller_time;
+  const double dt = s.controller_time - last_controller_time_;
+  if (!have_offset_ || dt < 0) {  // first package, or the controller restarted
+    offset_ = d;
+  } else {
+    offset_ = std::min(d, offset_ + kDriftAllowance * dt);
+  }
+  have_offset_ = true;
+  last_controller_time_ = s.controller_time;
+  return offset_;
+}
+
 live::LinkInput UrLink::poll() {
   live::LinkInput in;
   const auto c = client();
   if (c) {
     for (const auto& s : c->take()) {
       perception::RobotState r;
-      r.timestamp = clock_.toMonitor(s.arrival);
+      r.timestamp = s.controller_time + controllerOffset(s);
       for (int j = 0; j < 6; ++j) r.q[j] = s.q[static_cast<std::size_t>(j)];
       r.valid = true;
       in.joints.push_back(r);

@@ -25,7 +25,8 @@ UrAddress parseUrAddress(const std::string& text);
 /// may move, else 1 + the SafetyState code), heartbeat register (Decision::seq truncated to
 /// int32), permit bit (may_move) and, with `live.ur.speed_slider`, speed_slider_fraction =
 /// clamp(speed_fraction, min_speed_fraction, 1) while moving (min_speed_fraction when not).
-/// poll() returns the joints received since the last poll (monitor clock of arrival) and a
+/// poll() returns the joints received since the last poll, each stamped with the controller's
+/// `timestamp` mapped onto the monitor clock (offset from the least-delayed package), and a
 /// hold while: not connected or the connection is lost, no RTDE data for link_timeout,
 /// safety_mode is not NORMAL, or robot_mode is not RUNNING.
 /// A background thread connects, reconnects with back-off (reconnect_min doubling up to
