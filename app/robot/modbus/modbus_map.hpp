@@ -1,6 +1,6 @@
 #pragma once
 
-// The Modbus register map of cellguard's PLC interface (docs/integration-modbus-ros-openni2.md).
+// The Modbus register map of cellguard's PLC interface (docs/integration.md).
 // Addresses are 0-based protocol addresses (a PLC that counts from 1 adds 1). None of these
 // outputs is safety-rated.
 
