@@ -178,7 +178,7 @@ void LiveLoop::onFrame(perception::DepthFrame& frame, SteadyTime arrived) {
   const perception::FrameResult& r = runner_->process(frame, latest_joint_);
   last_reasons_ = r.halt_reasons;
   last_min_distance_ = std::isfinite(r.min_distance) ? r.min_distance : -1.0;
-  fps_.add(std::chrono::steady_clock::now());
+  fps_.add(clock_.now());
   ++frames_;
   if (recorder_) recorder_->frame(frame);
   last_frame_ = static_cast<std::int64_t>(frame.index);
@@ -251,7 +251,7 @@ LiveStatus LiveLoop::status() {
   for (perception::Reason r : last_reasons_) s.reasons.push_back(perception::toString(r));
   if (!hold_.empty()) s.reasons.push_back(hold_);
   s.learning = runner_->monitor().learning();
-  s.fps = fps_.rate(std::chrono::steady_clock::now());
+  s.fps = fps_.rate(clock_.now());
   s.frames = frames_;
   s.halts = runner_->counts().halts;
   s.faults = runner_->counts().faults;

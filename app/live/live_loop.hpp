@@ -10,6 +10,7 @@
 
 #include "app/live/live_io.hpp"
 #include "app/live/live_status.hpp"
+#include "app/live/message_rate.hpp"
 #include "app/live/recorder.hpp"
 #include "app/run/histogram.hpp"
 #include "app/run/runner.hpp"
@@ -105,7 +106,7 @@ class LiveLoop {
   std::vector<perception::Reason> last_reasons_;
   double last_min_distance_ = -1.0;
   double last_speed_fraction_ = 0.0;
-  RateMeter fps_;
+  MessageRate fps_;  // frames processed, on the monitor clock
   SteadyTime last_report_{};
   bool status_warned_ = false;
   std::string stop_reason_;

@@ -9,13 +9,6 @@
 
 namespace cellguard::live {
 
-void RateMeter::add(SteadyTime t) { times_.push_back(t); }
-
-double RateMeter::rate(SteadyTime now) {
-  while (!times_.empty() && now - times_.front() > std::chrono::seconds(1)) times_.pop_front();
-  return static_cast<double>(times_.size());
-}
-
 namespace {
 
 nlohmann::json linkJson(const LinkHealth& h, const char* role) {

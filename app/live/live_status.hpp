@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,16 +10,6 @@
 #include "app/run/evaluation.hpp"
 
 namespace cellguard::live {
-
-/// Events per second over the last second of steady time.
-class RateMeter {
- public:
-  void add(SteadyTime t);
-  double rate(SteadyTime now);
-
- private:
-  std::deque<SteadyTime> times_;
-};
 
 /// A live run's state, as the progress line and the `--status` file show it.
 struct LiveStatus {

@@ -67,7 +67,7 @@ SourceStatus ReplaySource::next(double deadline, perception::DepthFrame& frame,
     }
     frame.timestamp = due;
     last_message_ = due;
-    rate_.add(std::chrono::steady_clock::now());
+    rate_.add(clock_.now());
     return SourceStatus::kFrame;
   }
   return SourceStatus::kEnd;
@@ -78,7 +78,7 @@ LinkHealth ReplaySource::health() const {
   h.name = name_;
   h.connected = next_frame_ < listing_.frames.size();
   h.detail = detail_;
-  h.rate_hz = rate_.rate(std::chrono::steady_clock::now());
+  h.rate_hz = rate_.rate(clock_.now());
   h.last_message = last_message_;
   return h;
 }

@@ -4,7 +4,7 @@
 
 #include "app/dataset/dataset_reader.hpp"
 #include "app/live/live_io.hpp"
-#include "app/live/live_status.hpp"
+#include "app/live/message_rate.hpp"
 #include "config/cell_config.hpp"
 
 namespace cellguard::live {
@@ -42,7 +42,7 @@ class ReplaySource : public FrameSource {
   std::string name_;
   std::string detail_;
   double last_message_ = -1.0;
-  mutable RateMeter rate_;
+  mutable MessageRate rate_;
 };
 
 }  // namespace cellguard::live

@@ -68,7 +68,7 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
     frame.timestamp = follow_time_ ? *follow_time_ : frame.timestamp + offset_ + cycle_start;
     frame.index += frame_base_;
     last_message_ = frame.timestamp;
-    rate_.add(std::chrono::steady_clock::now());
+    rate_.add(clock_.now());
     return SourceStatus::kFrame;
   }
   return SourceStatus::kEnd;
@@ -90,7 +90,7 @@ LinkHealth SimSource::health() const {
   LinkHealth h;
   h.name = name_;
   h.connected = !sim_->done();
-  h.rate_hz = rate_.rate(std::chrono::steady_clock::now());
+  h.rate_hz = rate_.rate(clock_.now());
   h.last_message = last_message_;
   return h;
 }

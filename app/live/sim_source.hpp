@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "app/live/live_io.hpp"
-#include "app/live/live_status.hpp"
+#include "app/live/message_rate.hpp"
 #include "app/sim/simulator.hpp"
 #include "config/cell_config.hpp"
 #include "config/scenario.hpp"
@@ -60,7 +60,7 @@ class SimSource : public FrameSource {
   std::optional<double> follow_time_;  // monitor time of the followed reading
   std::string name_;
   double last_message_ = -1.0;
-  mutable RateMeter rate_;
+  mutable MessageRate rate_;
 };
 
 }  // namespace cellguard::live

@@ -8,6 +8,9 @@ else()
 endif()
 cellguard_add_test(cellguard_live_tests SOURCES ${LIVE_TEST_SOURCES} live_support.cpp
                    LIBS ${LIVE_TEST_LIBS})
+if(TARGET cellguard_openni2)
+  target_compile_definitions(cellguard_live_tests PRIVATE CELLGUARD_TEST_OPENNI2)
+endif()
 # The command-line tests run the real executable.
 add_dependencies(cellguard_live_tests cellguard)
 target_compile_definitions(cellguard_live_tests PRIVATE CELLGUARD_EXE="$<TARGET_FILE:cellguard>")

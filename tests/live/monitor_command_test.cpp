@@ -57,3 +57,31 @@ TEST(MonitorCommand, UnknownSourceAndLinkFailWithTheForms) {
 
 }  // namespace
 }  // namespace cellguard::test
+
+namespace cellguard::test {
+namespace {
+
+// The real OpenNI2 library's Dummy device (320×240 at 30 Hz) through `cellguard monitor`.
+TEST(MonitorCommand, OpenNi2DummyDeviceFeedsTheMonitor) {
+#ifndef CELLGUARD_TEST_OPENNI2
+  GTEST_SKIP() << "this build has no OpenNI2 support (libopenni2-dev)";
+#else
+  const auto dir = freshDir("openni2");
+  const std::string cmd = kExe + " monitor " +
+                          sourcePath("config/cells/tabletop_kinect.yaml").string() +
+                          " --set cameras.0.intrinsics.width=320" +
+                          " --set cameras.0.intrinsics.height=240 --source openni2:Dummy" +
+                          " --duration 3 --quiet --status " + (dir / "status.json").string() +
+                          " --out " + (dir / "out").string() + " 2>" + (dir / "log.txt").string();
+  ASSERT_EQ(runCommand(cmd), 0) << lines(dir / "log.txt").back();
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "out" / "summary.json"));
+  EXPECT_GT(summary["frames"].get<int>(), 30);  // about 30 Hz for 3 s, less its start-up
+  const auto s = nlohmann::json::parse(std::ifstream(dir / "status.json"));
+  EXPECT_EQ(s["links"][0]["name"], "openni2:Dummy");
+  EXPECT_TRUE(s["links"][0]["connected"].get<bool>());
+  EXPECT_NE(s["state"], "RUN");  // no robot link, no joints: the pose is unknown
+#endif
+}
+
+}  // namespace
+}  // namespace cellguard::test
