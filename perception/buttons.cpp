@@ -6,6 +6,13 @@
 
 namespace cellguard::perception {
 
+namespace {
+/// Hold times are whole frame periods apart, and a recording keeps timestamps to the
+/// microsecond: a press held exactly the debounce time counts whether its times were rounded
+/// or not.
+constexpr double kTimeTolerance = 1e-6;  // [s]
+}  // namespace
+
 ButtonPanel::ButtonPanel(const geometry::WorkspaceGrid& grid, std::vector<std::string> names,
                          std::vector<ButtonConfig> buttons)
     : buttons_(std::move(buttons)),
@@ -47,7 +54,7 @@ void ButtonPanel::updateButton(size_t b, const ChangeClusters& clusters,
   s.cluster = s.touched ? best_cluster : -1;
   if (s.touched && !was_touched) s.touched_since = t;
   if (!s.touched) spent_[b] = 0;  // released: its next touch may command again
-  s.held = s.touched && t - s.touched_since >= cfg.debounce;
+  s.held = s.touched && t - s.touched_since >= cfg.debounce - kTimeTolerance;
   s.obstructed = s.touched && t - s.touched_since > cfg.obstruction_time;
   if (s.obstructed && !was_obstructed) out.obstructed.push_back(s.name);
   if (cfg.kind == ButtonKind::kStop) {

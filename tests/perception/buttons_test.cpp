@@ -74,6 +74,27 @@ TEST_F(Panel, EnableAndGoHeldForTheDebounceTimeResumeOnce) {
   EXPECT_NEAR(first, 0.3, 0.034);
 }
 
+// A live recording keeps timestamps to the microsecond: a press held exactly the debounce time
+// (9 frames at 30 Hz) counts on the same frame whether its times were rounded or not.
+TEST_F(Panel, MicrosecondRoundedTimesFireOnTheSameFrame) {
+  hand(0.1, 0.06, 0.08f, 0);
+  hand(0.3, 0.06, 0.08f, 1);
+  const double start = 2.9333333333333331;  // frame 88 at 30 Hz
+  for (const bool rounded : {false, true}) {
+    SetUp();
+    hand(0.1, 0.06, 0.08f, 0);
+    hand(0.3, 0.06, 0.08f, 1);
+    int fired_at = -1;
+    for (int i = 0; i < 20 && fired_at < 0; ++i) {
+      double t = start + i / 30.0;
+      if (rounded) t = std::round(t * 1e6) / 1e6;
+      for (const auto& c : run(t))
+        if (c.kind == CommandKind::kResume) fired_at = i;
+    }
+    EXPECT_EQ(fired_at, 9) << (rounded ? "rounded" : "exact") << " times";
+  }
+}
+
 TEST_F(Panel, OneHandOverBothButtonsIsNotTwoHands) {
   hand(0.2, 0.16, 0.08f, 0);
   for (int i = 0; i < 30; ++i) EXPECT_TRUE(run(i / 30.0).empty());
