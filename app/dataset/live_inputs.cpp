@@ -16,8 +16,8 @@ constexpr const char* kHeader = "after_frame,time,kind,source";
 
 bool parseKind(const std::string& text, LiveInput& input) {
   using perception::CommandKind;
-  if (text == "tick") {
-    input.kind = LiveInput::Kind::kTick;
+  if (text == "tick" || text == "fault") {
+    input.kind = text == "tick" ? LiveInput::Kind::kTick : LiveInput::Kind::kFault;
     return true;
   }
   input.kind = LiveInput::Kind::kCommand;
@@ -57,8 +57,8 @@ LiveInputWriter::~LiveInputWriter() {
 void LiveInputWriter::write(const LiveInput& in) {
   std::string source;
   const char* kind = "tick";
-  if (in.kind == LiveInput::Kind::kCommand) {
-    kind = perception::toString(in.command.kind);
+  if (in.kind != LiveInput::Kind::kTick) {
+    kind = in.kind == LiveInput::Kind::kFault ? "fault" : perception::toString(in.command.kind);
     source = in.command.source;
     std::replace(source.begin(), source.end(), ',', ';');
     std::replace(source.begin(), source.end(), '\n', ' ');
@@ -78,7 +78,7 @@ std::vector<LiveInput> readLiveInputs(const std::filesystem::path& path) {
     if (f.size() != 4 || !parseAfter(f[0], in.after_frame) || !toDouble(f[1], in.time) ||
         !parseKind(f[2], in)) {
       throw InputError(where(path, line) + "expected after_frame,time,kind,source with kind " +
-                       "tick, stop, resume or confirm; got '" + text + "'");
+                       "tick, stop, resume, confirm or fault; got '" + text + "'");
     }
     if (!out.empty() && in.after_frame < out.back().after_frame) {
       throw InputError(where(path, line) + "after_frame goes backwards");

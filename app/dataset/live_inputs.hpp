@@ -14,7 +14,9 @@ namespace cellguard::dataset {
 /// lists them in live_inputs.csv so that `cellguard process` gives the monitor exactly the same
 /// calls in the same order, and so reproduces every live decision.
 struct LiveInput {
-  enum class Kind { kTick, kCommand };
+  /// kFault: a fault event the live loop logged (a camera lost or back); its message is
+  /// command.source.
+  enum class Kind { kTick, kCommand, kFault };
   Kind kind = Kind::kTick;
   /// Index of the last frame the monitor had processed before this input; -1: none yet.
   std::int64_t after_frame = -1;
@@ -22,9 +24,9 @@ struct LiveInput {
   perception::Command command;  ///< kCommand only
 };
 
-/// live_inputs.csv: `after_frame,time,kind,source` with kind tick, stop, resume or confirm and
-/// the command's source (commas replaced by ';'). Flushed on every row. Throws
-/// std::runtime_error naming the file when it cannot be written.
+/// live_inputs.csv: `after_frame,time,kind,source` with kind tick, stop, resume, confirm or
+/// fault and the command's source or the fault's message (commas replaced by ';'). Flushed on every
+/// row. Throws std::runtime_error naming the file when it cannot be written.
 class LiveInputWriter {
  public:
   explicit LiveInputWriter(const std::filesystem::path& path);

@@ -84,6 +84,7 @@ LiveResult LiveLoop::run() {
       stop_reason_ = "the source ended";
       break;
     }
+    sourceHealth(status);
     if (status == SourceStatus::kFrame) {
       onFrame(frame, arrival(frame));
     } else {
@@ -93,6 +94,28 @@ LiveResult LiveLoop::run() {
     report(false);
   }
   return shutdown();
+}
+
+void LiveLoop::sourceHealth(SourceStatus status) {
+  const bool lost = status == SourceStatus::kDisconnected;
+  if (status == SourceStatus::kTimeout || lost == source_lost_) return;
+  source_lost_ = lost;
+  const LinkHealth h = source_.health();
+  const std::string what =
+      lost ? "camera lost: " + h.name + (h.detail.empty() ? "" : " (" + h.detail + ")")
+           : "camera back: " + h.name + "; HALT until ENABLE+GO";
+  std::cerr << "monitor: " << what << "\n";
+  dataset::LiveInput in;
+  in.kind = dataset::LiveInput::Kind::kFault;
+  in.after_frame = last_frame_;
+  in.time = dataset::roundMicro(now());
+  in.command.source = what;
+  if (recorder_) recorder_->input(in);
+  runner_->fault(last_frame_ < 0 ? 0 : static_cast<std::uint64_t>(last_frame_), in.time, what);
+  if (lost) {  // whatever the watchdog says by the time it is back, the robot restarts by hand
+    const perception::Command stop{perception::CommandKind::kStop, what};
+    applyInput(&stop, now());
+  }
 }
 
 SteadyTime LiveLoop::arrival(const perception::DepthFrame& frame) const {
@@ -203,7 +226,11 @@ void LiveLoop::feedJoints(double up_to) {
 }
 
 bool LiveLoop::mayMove() const {
-  return hold_.empty() && runner_->monitor().state() == SafetyState::kRun;
+  return hold_.empty() && !source_lost_ && runner_->monitor().state() == SafetyState::kRun;
+}
+
+SafetyState LiveLoop::state() const {
+  return source_lost_ ? SafetyState::kFault : runner_->monitor().state();
 }
 
 Decision LiveLoop::decision(double time, double speed_fraction) {
@@ -211,7 +238,7 @@ Decision LiveLoop::decision(double time, double speed_fraction) {
   d.seq = ++seq_;
   d.frame = last_frame_ < 0 ? 0 : static_cast<std::uint64_t>(last_frame_);
   d.time = time;
-  d.state = runner_->monitor().state();
+  d.state = state();
   d.may_move = mayMove();
   d.speed_fraction = d.may_move ? speed_fraction : 0.0;
   d.min_distance = last_min_distance_;
@@ -247,7 +274,7 @@ LiveStatus LiveLoop::status() {
   s.time = now();
   s.unix_time =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  s.state = perception::toString(runner_->monitor().state());
+  s.state = perception::toString(state());
   for (perception::Reason r : last_reasons_) s.reasons.push_back(perception::toString(r));
   if (!hold_.empty()) s.reasons.push_back(hold_);
   s.learning = runner_->monitor().learning();

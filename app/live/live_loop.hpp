@@ -72,6 +72,11 @@ class LiveLoop {
   /// Sends the current state to every link (between frames: the controller's heartbeat).
   void heartbeat(double time);
   bool mayMove() const;
+  /// The monitor's state, or FAULT while the camera is disconnected.
+  perception::SafetyState state() const;
+  /// A disconnected camera is a fault (event, FAULT shown and sent) and a STOP, so that the
+  /// robot restarts only by ENABLE+GO once it is back.
+  void sourceHealth(SourceStatus status);
   Decision decision(double time, double speed_fraction);
   double now() const;
   SteadyTime arrival(const perception::DepthFrame& frame) const;
@@ -97,6 +102,7 @@ class LiveLoop {
   double first_frame_time_ = 0.0;
   double next_tick_ = 0.0;
   bool have_frame_ = false;
+  bool source_lost_ = false;
   std::uint64_t frames_ = 0;
   std::uint64_t seq_ = 0;
   std::uint64_t late_joints_ = 0;

@@ -106,6 +106,9 @@ class Replay {
       const dataset::LiveInput& in = inputs[input_];
       if (in.kind == dataset::LiveInput::Kind::kTick) {
         runner_.tick(in.time);
+      } else if (in.kind == dataset::LiveInput::Kind::kFault) {
+        runner_.fault(in.after_frame < 0 ? 0 : static_cast<std::uint64_t>(in.after_frame), in.time,
+                      in.command.source);
       } else {
         runner_.command(in.command, in.time);
       }

@@ -123,6 +123,72 @@ TEST(LiveLoop, LinkHoldStopsTheRobotAndItStaysStoppedAfterwards) {
   expectReproduced(dir);
 }
 
+/// The simulator, with the camera unplugged for a while: frames in [from, to) of simulated time
+/// are swallowed and the source says kDisconnected instead.
+class UnpluggedSim : public FrameSource {
+ public:
+  UnpluggedSim(SimSource& inner, double from, double to) : inner_(inner), from_(from), to_(to) {}
+  SourceStatus next(double deadline, perception::DepthFrame& frame,
+                    std::vector<perception::RobotState>& joints) override {
+    const SourceStatus s = inner_.next(deadline, frame, joints);
+    if (s == SourceStatus::kFrame && frame.timestamp >= from_ && frame.timestamp < to_)
+      return SourceStatus::kDisconnected;
+    return s;
+  }
+  void decided(bool may_move) override { inner_.decided(may_move); }
+  bool robotObeys() const override { return inner_.robotObeys(); }
+  bool unpaced() const override { return inner_.unpaced(); }
+  bool timestampIsArrival() const override { return false; }
+  LinkHealth health() const override {
+    LinkHealth h = inner_.health();
+    h.name = "unplugged sim";
+    return h;
+  }
+
+ private:
+  SimSource& inner_;
+  double from_, to_;
+};
+
+// buttons.yaml again: the robot runs from 8 s; the camera is unplugged from 9.5 to 10 s. The
+// state is FAULT while it is away (and logged), and STOP once it is back: only ENABLE+GO
+// restarts the robot. The recording reproduces it, fault events included.
+TEST(LiveLoop, AnUnpluggedCameraIsAFaultAndTheRobotStaysStoppedAfterwards) {
+  const fs::path dir = test::freshDir("unplugged");
+  const fs::path file = test::sourcePath("datasets/scenarios/buttons.yaml");
+  const config::CellConfig cell = config::loadScenario(file).cell;
+  MonitorClock clock;
+  SimSource sim(file, cell, /*paced=*/false, clock);
+  UnpluggedSim source(sim, 9.5, 10.0);
+  std::vector<std::unique_ptr<RobotLink>> links;
+  links.push_back(std::make_unique<test::ScriptedLink>([](double) { return std::string(); }));
+  auto* link = static_cast<test::ScriptedLink*>(links.back().get());
+  LiveOptions o;
+  o.record = dir / "rec";
+  o.out = dir / "rec" / "decisions";
+  o.duration = 12.0;
+  o.progress = false;
+  LiveLoop(cell, source, links, clock, o).run();
+  bool ran = false, faulted = false;
+  for (const Decision& d : link->decisions) {
+    if (d.time > 8.8 && d.time < 9.4) ran = ran || d.may_move;
+    if (d.time >= 9.5) EXPECT_FALSE(d.may_move) << "at t = " << d.time;
+    faulted = faulted || d.state == SafetyState::kFault;
+    if (d.time >= 10.05) EXPECT_EQ(d.state, SafetyState::kStop) << "at t = " << d.time;
+  }
+  EXPECT_TRUE(ran);
+  EXPECT_TRUE(faulted);
+  int faults = 0;
+  for (const std::string& line : test::lines(dir / "rec" / "decisions" / "events.jsonl"))
+    faults += line.find("\"kind\":\"fault\"") != std::string::npos &&
+                      line.find("camera lost: unplugged sim") != std::string::npos
+                  ? 1
+                  : 0;
+  EXPECT_EQ(faults, 1);
+  processRecording(dir);
+  expectReproduced(dir);
+}
+
 // A recording replayed paced takes its recorded time, and live again reproduces its decisions.
 TEST(LiveLoop, PacedReplayKeepsTheRecordedRate) {
   const fs::path dir = test::freshDir("paced");
