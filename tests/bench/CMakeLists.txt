@@ -9,6 +9,7 @@ add_executable(cellguard_bench
   bench_frames.cpp
   bench_report.cpp
   monitor_bench.cpp
+  result_dump.cpp
   baseline_common.cpp
   pcl_baseline.cpp
   octomap_baseline.cpp

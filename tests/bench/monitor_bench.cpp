@@ -18,6 +18,7 @@
 #include "tests/bench/bench_frames.hpp"
 #include "tests/bench/bench_report.hpp"
 #include "tests/bench/benchmarks.hpp"
+#include "tests/bench/result_dump.hpp"
 
 namespace cellguard::bench {
 namespace {
@@ -74,6 +75,7 @@ void BM_Cellguard(benchmark::State& state, const std::string& pipeline, const st
     rec.sizes["changed_cells"].push_back(r.changed_cells);
     if (check && i < frames.size())
       Report::get().check(rec, pipeline, set, i, stops(r), reasons(r));
+    if (resultDumpEnabled()) dumpResult(pipeline, set.name, i, r, *monitor);
     ++i;
   }
   setCounters(state, rec);
