@@ -28,6 +28,7 @@ struct HeightRaster {
                                        ///< cell's background has a depth reading: something
                                        ///< else is in the way (not a sensor dropout)
   int robot_points = 0;                ///< points the self-filter removed this frame
+  int known_cells = 0;                 ///< cells with a height (not NaN)
 
   bool known(int cell) const { return !std::isnan(height[static_cast<size_t>(cell)]); }
   /// True when the cell has no valid point (unknown or robot-hidden): "unseen is not empty".
@@ -73,6 +74,9 @@ class Rasteriser {
   /// rasterised from (the monitor asks for the changed cells only; the others keep stale values).
   void fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
                   HeightRaster& out) const;
+  /// The same for the cells in [begin, end) only (the caller knows the others are not wanted).
+  void fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
+                  HeightRaster& out, std::size_t begin, std::size_t end) const;
 
   const geometry::WorkspaceGrid& grid() const { return grid_; }
   /// Per image row, the pixels whose ray can cross the grid at a kept height (the only ones
@@ -106,6 +110,10 @@ class Rasteriser {
   std::uint16_t max_mm_;
   std::vector<int> table_cell_;     // per pixel, -1 when the ray misses the grid
   std::vector<int> surface_pixel_;  // per cell, the pixel imaging its background; -1 = none
+  // Per cell, during a pass, the key of its highest point so far (0 = none; see pointKey in
+  // height_raster.cpp); all 0 between passes.
+  mutable std::vector<std::uint64_t> cell_key_;
+  mutable std::vector<int> unknown_cells_;  // scratch for finish(), one entry per cell
   // Per pixel, the Reach, as int16 for vector compares. Most pixels of the spans see the floor
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;
