@@ -84,8 +84,7 @@ class RobotStage {
   enum class Place : std::uint8_t { kNone, kReleased, kPicked, kRest };
   std::vector<Place> place_;
   std::vector<float> place_top_;
-  geometry::Mask footprint_cells_;
-  bool had_footprints_ = false;
+  geometry::Mask footprint_cells_;  ///< the cells of footprint_list_ as a mask
   std::optional<geometry::JointVector> last_q_;
   std::vector<Eigen::Vector3d> last_points_;  ///< the control points at the previous frame
   double last_t_ = 0.0;

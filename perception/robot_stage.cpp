@@ -111,8 +111,13 @@ void RobotStage::updateFootprints(double t) {
   // A footprint cell lasts until release_settle after the robot's own Z_r last covered it: the
   // robot has left it and the model has had time to take what it left there. Cells the robot
   // never leaves (around its base) stay, which changes nothing: they are in Z_r anyway.
+  // footprint_cells_ holds last frame's list: the cells of the list are all it has to clear.
+  // The zones change at the footprint cells alone, so they are visited through the list, not
+  // as whole-grid mask operations.
   const double settle = setup_.monitor.confirm.release_settle;
-  if (had_footprints_) footprint_cells_.fill(false);
+  for (const int c : footprint_list_) footprint_cells_.setAt(c, false);
+  const int w = grid_.width();
+  geometry::CellBox box{w, grid_.height(), 0, 0};
   size_t kept = 0;
   for (const int c : footprint_list_) {
     double& until = footprint_until_[static_cast<size_t>(c)];
@@ -124,14 +129,15 @@ void RobotStage::updateFootprints(double t) {
     }
     footprint_list_[kept++] = c;
     footprint_cells_.setAt(c);
+    zones_.robot.setAt(c);
+    zones_.danger.setAt(c, false);
+    zones_.human.setAt(c, false);
+    const int x = c % w, y = c / w;
+    box = {std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x + 1),
+           std::max(box.y1, y + 1)};
   }
   footprint_list_.resize(kept);
-  had_footprints_ = kept > 0;
-  if (!had_footprints_) return;
-  zones_.robot |= footprint_cells_;
-  zones_.danger -= footprint_cells_;
-  zones_.human -= footprint_cells_;
-  zones_.bounds.extend(footprint_cells_.bounds());
+  if (kept > 0) zones_.bounds.extend(box);
 }
 
 void RobotStage::addPlace(const geometry::OrientedBox& box, bool picked) {
