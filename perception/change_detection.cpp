@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 namespace cellguard::perception {
 
@@ -88,9 +89,10 @@ std::uint64_t fromBytes(const std::uint8_t* p) {
   return v;
 }
 
-void pack(const std::uint8_t* mask, int width, int height, BitRows& m) {
+// The rows are `height` rows of `width` cells, `stride` cells apart in `mask`.
+void pack(const std::uint8_t* mask, int stride, int width, int height, BitRows& m) {
   for (int y = 0; y < height; ++y) {
-    const std::uint8_t* row = mask + static_cast<size_t>(y) * static_cast<size_t>(width);
+    const std::uint8_t* row = mask + static_cast<size_t>(y) * static_cast<size_t>(stride);
     for (int j = 0; j < m.words; ++j) {
       const int x0 = 64 * j, x1 = std::min(width, x0 + 64);
       std::uint64_t word = 0;
@@ -102,22 +104,31 @@ void pack(const std::uint8_t* mask, int width, int height, BitRows& m) {
   }
 }
 
-// Writes the bits back as 0/1 bytes; returns the number of set cells.
-int unpack(const BitRows& m, int width, int height, std::uint8_t* mask) {
+// Writes the bits back as 0/1 bytes; returns the number of set cells. `kept_rows` (when given)
+// receives the first and one past the last row with a set cell ({0, 0} for none).
+int unpack(const BitRows& m, int stride, int width, int height, std::uint8_t* mask,
+           std::pair<int, int>* kept_rows) {
   static const Spread spread;
-  int count = 0;
+  int count = 0, first = -1, last = -1;
   for (int y = 0; y < height; ++y) {
-    std::uint8_t* row = mask + static_cast<size_t>(y) * static_cast<size_t>(width);
+    std::uint8_t* row = mask + static_cast<size_t>(y) * static_cast<size_t>(stride);
+    int row_count = 0;
     for (int j = 0; j < m.words; ++j) {
       const std::uint64_t word = m.get(y, j);
-      count += __builtin_popcountll(word);
+      row_count += __builtin_popcountll(word);
       const int x0 = 64 * j, x1 = std::min(width, x0 + 64);
       for (int x = x0; x < x1; x += 8) {
         const std::uint64_t v = spread.bytes[(word >> (x - x0)) & 0xffu];
         std::memcpy(row + x, &v, static_cast<size_t>(std::min(8, x1 - x)));
       }
     }
+    count += row_count;
+    if (row_count > 0) {
+      if (first < 0) first = y;
+      last = y;
+    }
   }
+  if (kept_rows) *kept_rows = first < 0 ? std::pair<int, int>{0, 0} : std::pair{first, last + 1};
   return count;
 }
 
@@ -177,20 +188,44 @@ void open(BitRows& m, int height, int k) {
 
 int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, int k,
                     std::vector<std::uint8_t>& scratch) {
+  return keepWideChanges(changed, width, height, k, {0, 0, width, height}, scratch);
+}
+
+int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, int k,
+                    const geometry::CellBox& box, std::vector<std::uint8_t>& scratch,
+                    std::pair<int, int>* kept_rows) {
   const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
-  if (k > 1 && changed.size() == n && width >= k && height >= k) {
-    const int words = (width + 63) / 64;
-    scratch.resize(8 * static_cast<size_t>(words) * static_cast<size_t>(height));
-    BitRows m{scratch.data(), words};
-    pack(changed.data(), width, height, m);
-    open(m, height, k);
-    return unpack(m, width, height, changed.data());
+  if (kept_rows) *kept_rows = {0, height};
+  if (k <= 1 || changed.size() != n) {
+    int count = 0;
+    for (const std::uint8_t v : changed) count += v;
+    return count;
   }
-  if (k > 1 && changed.size() == n) {
-    std::fill(changed.begin(), changed.end(), 0);  // no k × k square fits
+  // Clipped to the grid; every set cell lies in it, so every k × k square of set cells does,
+  // and the opening of the box is the opening of the whole grid.
+  const int x0 = std::max(0, box.x0), y0 = std::max(0, box.y0);
+  const int bw = std::min(width, box.x1) - x0, bh = std::min(height, box.y1) - y0;
+  if (bw <= 0 || bh <= 0) {
+    if (kept_rows) *kept_rows = {0, 0};
+    return 0;
   }
-  int count = 0;
-  for (const std::uint8_t v : changed) count += v;
+  std::uint8_t* corner = changed.data() + static_cast<size_t>(y0) * static_cast<size_t>(width) +
+                         static_cast<size_t>(x0);
+  if (bw < k || bh < k) {  // no k × k square fits
+    for (int y = 0; y < bh; ++y) {
+      std::memset(corner + static_cast<size_t>(y) * static_cast<size_t>(width), 0,
+                  static_cast<size_t>(bw));
+    }
+    if (kept_rows) *kept_rows = {0, 0};
+    return 0;
+  }
+  const int words = (bw + 63) / 64;
+  scratch.resize(8 * static_cast<size_t>(words) * static_cast<size_t>(bh));
+  BitRows m{scratch.data(), words};
+  pack(corner, width, bw, bh, m);
+  open(m, bh, k);
+  const int count = unpack(m, width, bw, bh, corner, kept_rows);
+  if (kept_rows && count > 0) *kept_rows = {kept_rows->first + y0, kept_rows->second + y0};
   return count;
 }
 

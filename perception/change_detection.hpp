@@ -2,8 +2,10 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
+#include "geometry/mask.hpp"
 #include "perception/change_detection_config.hpp"
 
 namespace cellguard::perception {
@@ -40,6 +42,14 @@ int markChanges(const std::vector<float>& model, const std::vector<float>& curre
 int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, int k,
                     std::vector<std::uint8_t>& scratch);
 
+/// The same, looking only at the cells of `box` (clipped to the grid), which must hold every set
+/// cell of `changed`: the result is then the same as over the whole grid, at the cost of the
+/// box. `kept_rows`, when given, receives the rows [first, second) that hold every cell left
+/// ({0, 0} when none is; the whole grid's rows when k <= 1).
+int keepWideChanges(std::vector<std::uint8_t>& changed, int width, int height, int k,
+                    const geometry::CellBox& box, std::vector<std::uint8_t>& scratch,
+                    std::pair<int, int>* kept_rows = nullptr);
+
 /// Step 5: Euclidean clustering of the changed cells on the grid. Two changed cells join when
 /// the 3-D distance between their points is at most `tolerance`; every pair of cells that close
 /// can be is examined (a window of floor(tolerance / cell_size) + 1 cells, which is the 8-
@@ -54,12 +64,17 @@ class GridClusterer {
   /// its clusters' cells are cleared).
   void cluster(const std::vector<std::uint8_t>& changed, const std::vector<Eigen::Vector3f>& points,
                ChangeClusters& out);
+  /// The same when every changed cell lies in the grid rows [rows.first, rows.second): only they
+  /// are looked at.
+  void cluster(const std::vector<std::uint8_t>& changed, const std::vector<Eigen::Vector3f>& points,
+               ChangeClusters& out, std::pair<int, int> rows);
 
   int window() const { return window_; }
 
  private:
   int find(int a);
-  void collect(const std::vector<std::uint8_t>& changed);  ///< changed_cells_, parent_
+  /// changed_cells_, parent_, from the cells [begin, end)
+  void collect(const std::vector<std::uint8_t>& changed, size_t begin, size_t end);
   void windowPass(int c, const std::vector<std::uint8_t>& changed,
                   const std::vector<Eigen::Vector3f>& points);
   void unite(int a, int b);

@@ -155,11 +155,11 @@ void GridClusterer::clearComponents() {
   }
 }
 
-void GridClusterer::collect(const std::vector<std::uint8_t>& changed) {
+void GridClusterer::collect(const std::vector<std::uint8_t>& changed, size_t begin, size_t end) {
   changed_cells_.clear();
   const std::uint8_t* m = changed.data();
-  const size_t n = changed.size();
-  size_t c = 0;
+  const size_t n = std::min(end, changed.size());
+  size_t c = begin;
   // Eight cells at a time: most of the grid is unchanged.
   for (; c + 8 <= n; c += 8) {
     std::uint64_t word;
@@ -177,7 +177,16 @@ void GridClusterer::collect(const std::vector<std::uint8_t>& changed) {
 
 void GridClusterer::cluster(const std::vector<std::uint8_t>& changed,
                             const std::vector<Eigen::Vector3f>& points, ChangeClusters& out) {
-  collect(changed);
+  cluster(changed, points, out, {0, height_});
+}
+
+void GridClusterer::cluster(const std::vector<std::uint8_t>& changed,
+                            const std::vector<Eigen::Vector3f>& points, ChangeClusters& out,
+                            std::pair<int, int> rows) {
+  const auto row = [&](int y) {
+    return static_cast<size_t>(std::clamp(y, 0, height_)) * static_cast<size_t>(width_);
+  };
+  collect(changed, row(rows.first), rows.second > rows.first ? row(rows.second) : row(rows.first));
   const int r = window_;
   // Pass 1: the 8-neighbourhood joins most pairs. Pass 2: the rest of the window, skipping pairs
   // already known to share a root (components only ever merge, so a stale equal root is exact).

@@ -41,7 +41,7 @@ void Monitor::Impl::gatherFacts(double t, FrameFacts& facts, std::string& detail
       detail += "a change " + std::to_string(r.min_distance) + " m from the robot; ";
     }
   }
-  scene.scan(robot.zones(), bg, current, changes.wide_changes);
+  scene.scan(robot.zones(), bg, current, changes.wide_changes, changes.wide_count);
   scene.judge(robot.zones(), changes.clusters, facts, detail, r);
   std::string mismatch;
   if (model.loadedMismatch(changes.clusters, robot, mismatch)) {

@@ -107,6 +107,8 @@ struct ChangeStage {
   GridClusterer clusterer;
   std::vector<std::uint8_t> changed;       ///< the compare
   std::vector<std::uint8_t> wide_changes;  ///< of them, those keepWideChanges keeps
+  int wide_count = 0;                      ///< cells set in wide_changes
+  std::pair<int, int> wide_rows{0, 0};     ///< grid rows [first, second) holding all of them
   std::vector<std::uint8_t> scratch;
   ChangeClusters clusters;
 };
@@ -125,8 +127,9 @@ class SceneStage {
  public:
   SceneStage(const MonitorSetup& setup, const geometry::WorkspaceGrid& grid);
   /// Counts the zone cells, marks the unseen-danger region and the blind cells.
+  /// `wide_count` is the number of cells set in wide_changes.
   void scan(const geometry::Zones& zones, const BackgroundModel& model, const HeightRaster& current,
-            const std::vector<std::uint8_t>& wide_changes);
+            const std::vector<std::uint8_t>& wide_changes, int wide_count);
   /// The blind and camera-moved rules; fills facts.blind_danger / facts.fault and the counts.
   void judge(const geometry::Zones& zones, const ChangeClusters& clusters, FrameFacts& facts,
              std::string& detail, FrameResult& r);
@@ -136,9 +139,14 @@ class SceneStage {
 
  private:
   void clear();
+  /// The seeds of one row's cells [begin, end) of zones.bounds (seed_row_): unseen danger, blind.
+  void seedRow(const geometry::Zones& zones, int begin, int end, const HeightRaster& current,
+               const std::uint8_t* observed);
   bool insideDanger(const geometry::Zones& zones, int cell) const;
   /// The largest connected patch of blind cells that touches a change or Z_d's outer edge.
   int largestExposedBlindPatch(const geometry::Zones& zones, const ChangeClusters& clusters);
+  /// Of it, the flood over wide_blind_ (the blind cells that hold the change square).
+  int largestWidePatch(const geometry::Zones& zones, const ChangeClusters& clusters);
 
   const MonitorSetup& setup_;
   geometry::WorkspaceGrid grid_;
@@ -154,6 +162,7 @@ class SceneStage {
   std::vector<std::uint8_t> seed_row_;
   std::vector<std::uint8_t> visited_;
   std::vector<std::uint8_t> wide_blind_;  ///< the blind cells that hold the change square
+                                          ///< (all 0 between frames)
   std::vector<std::uint8_t> scratch_;
 };
 

@@ -16,10 +16,25 @@ int SceneStage::largestExposedBlindPatch(const geometry::Zones& zones,
   const int min_cells = setup_.detection.min_cluster_size;
   if (static_cast<int>(blind_cells_.size()) < min_cells) return 0;
   const int w = grid_.width(), h = grid_.height();
-  wide_blind_ = blind_;
+  // wide_blind_ is all 0 between frames; the blind cells lie in Z_d, so the square filter needs
+  // only their box.
+  geometry::CellBox box{w, h, 0, 0};
+  for (const int c : blind_cells_) {
+    wide_blind_[static_cast<size_t>(c)] = 1;
+    const int x = c % w, y = c / w;
+    box = {std::min(box.x0, x), std::min(box.y0, y), std::max(box.x1, x + 1),
+           std::max(box.y1, y + 1)};
+  }
   const int square =
       static_cast<int>(std::lround(setup_.detection.min_change_width / grid_.cellSize()));
-  if (keepWideChanges(wide_blind_, w, h, square, scratch_) < min_cells) return 0;
+  const int wide = keepWideChanges(wide_blind_, w, h, square, box, scratch_);
+  const int largest = wide < min_cells ? 0 : largestWidePatch(zones, clusters);
+  for (const int c : blind_cells_) wide_blind_[static_cast<size_t>(c)] = 0;
+  return largest;
+}
+
+int SceneStage::largestWidePatch(const geometry::Zones& zones, const ChangeClusters& clusters) {
+  const int w = grid_.width(), h = grid_.height();
   int largest = 0;
   for (const int start : blind_cells_) {
     if (visited_[static_cast<size_t>(start)] || !wide_blind_[static_cast<size_t>(start)]) continue;

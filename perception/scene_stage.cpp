@@ -18,37 +18,59 @@ ChangeStage::ChangeStage(const MonitorSetup& s, const geometry::WorkspaceGrid& g
       grid(g),
       clusterer(g.width(), g.height(), g.cellSize(), s.detection) {}
 
+namespace {
+
+// The rows [first, second) of a width-wide row-major mask that hold every set cell ({0, 0} for
+// none): the zero runs before the first and after the last set cell, eight cells at a time.
+std::pair<int, int> setRows(const std::vector<std::uint8_t>& mask, int width) {
+  const std::uint8_t* m = mask.data();
+  size_t first = 0, last = mask.size();
+  std::uint64_t word = 0;
+  while (first + 8 <= last && (std::memcpy(&word, m + first, 8), word == 0)) first += 8;
+  while (first < last && !m[first]) ++first;
+  if (first == last) return {0, 0};
+  while (last > first + 8 && (std::memcpy(&word, m + last - 8, 8), word == 0)) last -= 8;
+  while (!m[last - 1]) --last;
+  const size_t w = static_cast<size_t>(width);
+  return {static_cast<int>(first / w), static_cast<int>((last - 1) / w + 1)};
+}
+
+// Zeroes the rows [rows.first, rows.second) of a width-wide row-major mask.
+void clearRows(std::vector<std::uint8_t>& mask, int width, std::pair<int, int> rows) {
+  const size_t w = static_cast<size_t>(width);
+  if (rows.second <= rows.first) return;
+  std::memset(mask.data() + static_cast<size_t>(rows.first) * w, 0,
+              static_cast<size_t>(rows.second - rows.first) * w);
+}
+
+}  // namespace
+
 int ChangeStage::compare(const BackgroundModel& model, const HeightRaster& current) {
   markChanges(model.heights(), current.height, tau, changed, &model.observed());
-  wide_changes = changed;
-  return keepWideChanges(wide_changes, grid.width(), grid.height(), wide_square, scratch);
+  // The thin-change filter looks only at the rows between the first and the last change: a
+  // hand or an arm covers a few of the grid's rows, and the rest of wide_changes stays 0.
+  const int w = grid.width();
+  const std::pair<int, int> rows = setRows(changed, w);
+  if (wide_changes.size() != changed.size()) {
+    wide_changes.assign(changed.size(), 0);
+  } else {
+    clearRows(wide_changes, w, wide_rows);
+  }
+  const size_t begin = static_cast<size_t>(rows.first) * static_cast<size_t>(w);
+  const size_t end = static_cast<size_t>(rows.second) * static_cast<size_t>(w);
+  std::memcpy(wide_changes.data() + begin, changed.data() + begin, end - begin);
+  wide_count = keepWideChanges(wide_changes, w, grid.height(), wide_square,
+                               {0, rows.first, w, rows.second}, scratch, &wide_rows);
+  return wide_count;
 }
 
 void ChangeStage::cluster(const DepthFrame& frame, const Rasteriser& rasteriser,
                           HeightRaster& current) {
-  rasteriser.fillPoints(frame, wide_changes, current);
-  clusterer.cluster(wide_changes, current.point, clusters);
+  const size_t w = static_cast<size_t>(grid.width());
+  rasteriser.fillPoints(frame, wide_changes, current, static_cast<size_t>(wide_rows.first) * w,
+                        static_cast<size_t>(wide_rows.second) * w);
+  clusterer.cluster(wide_changes, current.point, clusters, wide_rows);
 }
-
-namespace {
-
-// Cells of the whole grid with a known height, and cells set in `mask`: loops without branches,
-// which vectorise.
-int knownCells(const std::vector<float>& height) {
-  const float* h = height.data();
-  int n = 0;
-  for (size_t i = 0, size = height.size(); i < size; ++i) n += h[i] == h[i] ? 1 : 0;
-  return n;
-}
-
-int setCells(const std::vector<std::uint8_t>& mask) {
-  const std::uint8_t* m = mask.data();
-  int n = 0;
-  for (size_t i = 0, size = mask.size(); i < size; ++i) n += m[i];
-  return n;
-}
-
-}  // namespace
 
 SceneStage::SceneStage(const MonitorSetup& s, const geometry::WorkspaceGrid& g)
     : setup_(s),
@@ -57,7 +79,8 @@ SceneStage::SceneStage(const MonitorSetup& s, const geometry::WorkspaceGrid& g)
       camera_moved_(s.monitor.fail_safe.camera_moved_frames),
       unseen_danger_(static_cast<size_t>(g.size()), 0),
       blind_(static_cast<size_t>(g.size()), 0),
-      visited_(static_cast<size_t>(g.size()), 0) {}
+      visited_(static_cast<size_t>(g.size()), 0),
+      wide_blind_(static_cast<size_t>(g.size()), 0) {}
 
 void SceneStage::clear() {
   for (const int c : unseen_cells_) unseen_danger_[static_cast<size_t>(c)] = 0;
@@ -68,19 +91,22 @@ void SceneStage::clear() {
 }
 
 void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model,
-                      const HeightRaster& current, const std::vector<std::uint8_t>& wide) {
+                      const HeightRaster& current, const std::vector<std::uint8_t>& wide,
+                      int wide_count) {
   // Everything that looks at every cell: unseen-danger seeds, blind cells and the counts for
   // the scene checks. Z_d and Z_r lie within zones.bounds; outside it only the static counts
-  // need a look, which are whole-grid totals less those of Z_r.
+  // need a look, which are whole-grid totals (the raster's known cells, the kept changes) less
+  // those of Z_r.
   clear();
-  CellCounts& n = counts_ = {};
   const std::uint8_t* danger = zones.danger.data().data();
   const std::uint8_t* robot = zones.robot.data().data();
   const std::uint8_t* observed = model.observed().data();
   const std::uint8_t* hidden = current.hidden.data();
   const std::uint8_t* occluded = current.occluded.data();
   const float* height = current.height.data();
-  int robot_known = 0, robot_changed = 0;
+  // Local sums: kept in registers (through counts_ they would be stored at every cell, as the
+  // byte stores to the seeds could alias them), so that the counting loop vectorises.
+  int danger_cells = 0, watchable = 0, blind_cells = 0, robot_known = 0, robot_changed = 0;
   const geometry::CellBox& box = zones.bounds;
   seed_row_.resize(static_cast<size_t>(std::max(0, box.x1 - box.x0)) + 8);
   std::uint8_t* seed = seed_row_.data();
@@ -92,45 +118,56 @@ void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model
       const size_t i = static_cast<size_t>(c);
       const int known = height[i] == height[i] ? 1 : 0;
       const int in_danger = danger[i], in_robot = robot[i], seen_before = observed[i];
-      n.danger += in_danger;
-      n.watchable += in_danger & seen_before;
+      danger_cells += in_danger;
+      watchable += in_danger & seen_before;
       // Blind means no depth where the camera should see this cell's surface. A cell hidden by
       // the robot or by something else in front (its pixel reads a depth), or never seen while
       // learning (the floor in the table's shadow), says nothing about the sensor; an
       // intrusion there is caught where it is seen, or by the unseen-Z_d rule.
       const int excused = hidden[i] | occluded[i] | (seen_before ^ 1);
-      const int blind = in_danger & (known ^ 1) & (excused ^ 1);
-      n.blind += blind;
+      blind_cells += in_danger & (known ^ 1) & (excused ^ 1);
       robot_known += in_robot & known;
       robot_changed += in_robot & wide[i];
       seed[c - begin] = static_cast<std::uint8_t>(in_danger & (known ^ 1));
     }
-    // Eight at a time past the cells that are no seed (most). Only seeds next to a cell outside
-    // Z_d can spread the flood: every unseen cell of Z_d is a seed already.
-    for (int c = begin; c < end; ++c) {
-      std::uint64_t word = 0;
-      if (c + 8 <= end && (std::memcpy(&word, seed + (c - begin), 8), word == 0)) {
-        c += 7;
-        continue;
-      }
-      if (!seed[c - begin]) continue;
-      const size_t i = static_cast<size_t>(c);
-      unseen_danger_[i] = 1;
-      unseen_cells_.push_back(c);
-      if (!(hidden[i] | occluded[i] | (observed[i] ^ 1))) {
-        blind_[i] = 1;
-        blind_cells_.push_back(c);
-      }
-      if (!insideDanger(zones, c)) stack_.push_back(c);
-    }
+    seedRow(zones, begin, end, current, observed);
   }
-  n.static_known = knownCells(current.height) - robot_known;
-  n.static_changed = setCells(wide) - robot_changed;
+  CellCounts& n = counts_ = {};
+  n.danger = danger_cells;
+  n.watchable = watchable;
+  n.blind = blind_cells;
+  n.static_known = current.known_cells - robot_known;
+  n.static_changed = wide_count - robot_changed;
   // Unseen cells joined to an unseen part of Z_d: a hand there may reach into Z_d unseen. The
   // flood runs through cells that are unseen now, not through those never seen (the floor in
   // the table's shadow), which would join every change along the table's edge to Z_d.
   floodUnseen(grid_.width(), grid_.height(), current.height.data(), model.observed().data(), stack_,
               unseen_danger_.data(), unseen_cells_, flood_runs_);
+}
+
+void SceneStage::seedRow(const geometry::Zones& zones, int begin, int end,
+                         const HeightRaster& current, const std::uint8_t* observed) {
+  // Eight at a time past the cells that are no seed (most). Only seeds next to a cell outside
+  // Z_d can spread the flood: every unseen cell of Z_d is a seed already.
+  const std::uint8_t* seed = seed_row_.data();
+  const std::uint8_t* hidden = current.hidden.data();
+  const std::uint8_t* occluded = current.occluded.data();
+  for (int c = begin; c < end; ++c) {
+    std::uint64_t word = 0;
+    if (c + 8 <= end && (std::memcpy(&word, seed + (c - begin), 8), word == 0)) {
+      c += 7;
+      continue;
+    }
+    if (!seed[c - begin]) continue;
+    const size_t i = static_cast<size_t>(c);
+    unseen_danger_[i] = 1;
+    unseen_cells_.push_back(c);
+    if (!(hidden[i] | occluded[i] | (observed[i] ^ 1))) {
+      blind_[i] = 1;
+      blind_cells_.push_back(c);
+    }
+    if (!insideDanger(zones, c)) stack_.push_back(c);
+  }
 }
 
 bool SceneStage::insideDanger(const geometry::Zones& zones, int cell) const {
