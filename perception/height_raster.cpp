@@ -13,42 +13,14 @@
 
 namespace cellguard::perception {
 
-namespace {
-
-// A kept point's key: its height's float bits made monotone (as unsigned) in the high half, the
-// complement of its pixel index in the low half. The largest key of a cell is its highest point
-// and, among equally high ones, the one with the lowest pixel index, which is the one a
-// sequential "replace when strictly higher" pass in pixel order keeps: one 64-bit max per point
-// instead of a compare and two read-modify-writes, in any order. Every key of a point is above
-// 0, the empty cell's key (a finite z maps above 2^55). A point's z is never -0 (it is the sum
-// c.z + s * ray.z with the camera's c.z != -0), so the two zeros need no common key.
-inline std::uint64_t pointKey(float z, int pixel) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &z, sizeof bits);
-  const std::uint32_t flip = (0u - (bits >> 31)) | 0x80000000u;
-  return (static_cast<std::uint64_t>(bits ^ flip) << 32) |
-         (0xFFFFFFFFu - static_cast<std::uint32_t>(pixel));
-}
-
-// The key's z bits, back from the monotone form (the inverse of the flip above).
-inline std::uint32_t keyHeightBits(std::uint64_t key) {
-  const auto ordered = static_cast<std::uint32_t>(key >> 32);
-  return ordered ^ ((0u - ((ordered >> 31) ^ 1u)) | 0x80000000u);
-}
-
-inline int keyPixel(std::uint64_t key) {
-  return static_cast<int>(0xFFFFFFFFu - static_cast<std::uint32_t>(key));
-}
-
-}  // namespace
-
 // The per-point work shared by both entry points (rasterise and rasterisePoints); everything it
 // touches stays in registers or in the cell arrays.
 struct Rasteriser::Pass {
   Pass(const Rasteriser& r, const SelfFilter& f, HeightRaster& out)
       : filter(f),
         table_cell(r.table_cell_.data()),
-        key(r.cell_key_.data()),
+        best(out.height.data()),
+        source(out.source.data()),
         hidden(out.hidden.data()),
         robot_pixel(r.robot_pixel_.data()),
         robot_list(r.robot_list_) {
@@ -95,11 +67,19 @@ struct Rasteriser::Pass {
     if (shadow >= 0) hidden[shadow] = 1;
   }
 
-  void keep(int cell, float z, int i) { key[cell] = std::max(key[cell], pointKey(z, i)); }
+  void keep(int cell, float z, int i) {
+    // Branch-free max: which of two noisy neighbours is higher is a coin toss for the predictor.
+    // (The compiler turns a ternary back into a branch; masks and maxss it cannot.)
+    const float old = best[cell];
+    const int keep = -static_cast<int>(!(z > old));
+    best[cell] = std::max(old, z);
+    source[cell] = (source[cell] & keep) | (i & ~keep);
+  }
 
   const SelfFilter& filter;
   const int* table_cell;
-  std::uint64_t* key;
+  float* best;
+  int* source;
   std::uint8_t* hidden;
   std::uint8_t* robot_pixel;
   std::vector<int>& robot_list;
@@ -108,52 +88,35 @@ struct Rasteriser::Pass {
 };
 
 void Rasteriser::begin(HeightRaster& out) const {
-  // Heights, sources and the occluded flags are all written by finish(); only the robot-hidden
-  // flags are set during the pass. cell_key_ is all 0 between calls (finish() clears it).
   const size_t cells = static_cast<size_t>(grid_.size());
-  out.height.resize(cells);
+  out.height.assign(cells, -std::numeric_limits<float>::infinity());
   out.source.resize(cells);
   out.hidden.assign(cells, 0);
-  out.occluded.resize(cells);
+  out.occluded.assign(cells, 0);
   robot_list_.clear();
 }
 
 void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) const {
-  constexpr std::uint32_t kNaNBits = 0x7FC00000u;  // std::numeric_limits<float>::quiet_NaN()
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  constexpr float kNone = -std::numeric_limits<float>::infinity();
+  const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
   // Plain pointers: stores through them could alias the vectors' own members.
-  std::uint64_t* key = cell_key_.data();
   float* height = out.height.data();
   int* source = out.source.data();
   std::uint8_t* hidden = out.hidden.data();
   std::uint8_t* occluded = out.occluded.data();
-  const size_t n = out.height.size();
-  // Every cell, without branches (it vectorises): about two thirds of them are known, in no
-  // pattern a branch predictor could follow. A known cell is neither robot-hidden nor occluded.
-  for (size_t c = 0; c < n; ++c) {
-    const std::uint64_t k = key[c];
-    key[c] = 0;
-    const std::uint32_t known = k != 0 ? 1u : 0u, all = 0u - known;
-    const std::uint32_t bits = (keyHeightBits(k) & all) | (kNaNBits & ~all);
-    std::memcpy(height + c, &bits, sizeof bits);
-    source[c] = static_cast<int>((static_cast<std::uint32_t>(keyPixel(k)) & all) | ~all);
-    hidden[c] = static_cast<std::uint8_t>(hidden[c] & (known ^ 1u));
-    occluded[c] = 0;
-  }
-  // The unknown cells, listed without branches; then only they look up the pixel that images
-  // their background: robot-hidden when it sees the robot, occluded when it reads a depth in
-  // range instead.
-  int* unknown = unknown_cells_.data();
-  size_t count = 0;
-  for (size_t c = 0; c < n; ++c) {
-    unknown[count] = static_cast<int>(c);
-    count += source[c] < 0 ? 1 : 0;
-  }
-  const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
   const int* surface = surface_pixel_.data();
   const std::uint8_t* robot_pixel = robot_pixel_.data();
   const std::uint16_t min_mm = min_mm_, max_mm = max_mm_;
-  for (size_t j = 0; j < count; ++j) {
-    const int c = unknown[j];
+  int known = 0;
+  for (size_t c = 0, n = out.height.size(); c < n; ++c) {
+    if (height[c] != kNone) {
+      hidden[c] = 0;
+      ++known;
+      continue;
+    }
+    height[c] = kNaN;
+    source[c] = -1;
     const int pixel = surface[c];
     if (pixel < 0) continue;
     if (robot_pixel[pixel]) {
@@ -164,7 +127,7 @@ void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) c
     }
   }
   out.robot_points = robot;
-  out.known_cells = static_cast<int>(n - count);
+  out.known_cells = known;
   // Cleared pixel by pixel: the robot covers a small part of the image.
   for (const int i : robot_list_) robot_pixel_[static_cast<size_t>(i)] = 0;
 }
@@ -244,7 +207,6 @@ void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) con
   // A local copy: stores into the cell arrays could alias the members of a Pass in memory, so
   // the compiler would reload every constant once per pixel.
   Pass local = pass;
-  std::uint64_t* key = local.key;
   const int* cells = row_cell_.data();
   const float* z = row_z_.data();
   const std::int32_t* near_body = row_near_body_.data();
@@ -255,7 +217,7 @@ void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) con
       local.robotPoint(row + u, cell);
       continue;
     }
-    key[cell] = std::max(key[cell], pointKey(z[u], row + u));
+    local.keep(cell, z[u], row + u);
   }
   pass.robot = local.robot;
 }

@@ -110,10 +110,6 @@ class Rasteriser {
   std::uint16_t max_mm_;
   std::vector<int> table_cell_;     // per pixel, -1 when the ray misses the grid
   std::vector<int> surface_pixel_;  // per cell, the pixel imaging its background; -1 = none
-  // Per cell, during a pass, the key of its highest point so far (0 = none; see pointKey in
-  // height_raster.cpp); all 0 between passes.
-  mutable std::vector<std::uint64_t> cell_key_;
-  mutable std::vector<int> unknown_cells_;  // scratch for finish(), one entry per cell
   // Per pixel, the Reach, as int16 for vector compares. Most pixels of the spans see the floor
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;

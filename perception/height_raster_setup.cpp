@@ -83,8 +83,6 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
     if (cell) table_cell_[i] = grid_.index(*cell);
   }
   robot_pixel_.assign(rays.size(), 0);
-  cell_key_.assign(static_cast<size_t>(grid_.size()), 0);
-  unknown_cells_.assign(static_cast<size_t>(grid_.size()), 0);
   reach_lo_.assign(rays.size(), 1);
   reach_hi_.assign(rays.size(), 0);
   for (size_t i = 0; i < rays.size(); ++i) {
