@@ -160,6 +160,7 @@ class SceneStage {
   std::vector<int> stack_;
   std::vector<std::pair<int, int>> flood_runs_;
   std::vector<std::uint8_t> seed_row_;
+  std::vector<std::uint8_t> known_row_;  ///< scan's scratch: one row's known flags
   std::vector<std::uint8_t> visited_;
   std::vector<std::uint8_t> wide_blind_;  ///< the blind cells that hold the change square
                                           ///< (all 0 between frames)

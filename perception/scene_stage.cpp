@@ -104,19 +104,30 @@ void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model
   const std::uint8_t* hidden = current.hidden.data();
   const std::uint8_t* occluded = current.occluded.data();
   const float* height = current.height.data();
+  const std::uint8_t* wide_changed = wide.data();
   // Local sums: kept in registers (through counts_ they would be stored at every cell, as the
   // byte stores to the seeds could alias them), so that the counting loop vectorises.
   int danger_cells = 0, watchable = 0, blind_cells = 0, robot_known = 0, robot_changed = 0;
   const geometry::CellBox& box = zones.bounds;
   seed_row_.resize(static_cast<size_t>(std::max(0, box.x1 - box.x0)) + 8);
-  std::uint8_t* seed = seed_row_.data();
+  known_row_.resize(seed_row_.size());
+  // Restrict: the row scratch aliases none of the grid's arrays (else the compiler would need a
+  // run-time alias check per array, more than it makes, and would not vectorise).
+  std::uint8_t* __restrict seed = seed_row_.data();
+  std::uint8_t* __restrict known_row = known_row_.data();
   for (int y = box.y0; y < box.y1; ++y) {
     const int begin = y * grid_.width() + box.x0, end = y * grid_.width() + box.x1;
+    // The row's known flags first, as bytes: with the heights' floats among the byte masks the
+    // loop below would not vectorise.
+    for (int c = begin; c < end; ++c) {
+      const size_t i = static_cast<size_t>(c);
+      known_row[c - begin] = height[i] == height[i] ? 1 : 0;
+    }
     // The counts, without branches (they vectorise), and the seeds of the unseen-danger flood:
     // the unseen cells of Z_d.
     for (int c = begin; c < end; ++c) {
       const size_t i = static_cast<size_t>(c);
-      const int known = height[i] == height[i] ? 1 : 0;
+      const int known = known_row[c - begin];
       const int in_danger = danger[i], in_robot = robot[i], seen_before = observed[i];
       danger_cells += in_danger;
       watchable += in_danger & seen_before;
@@ -127,7 +138,7 @@ void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model
       const int excused = hidden[i] | occluded[i] | (seen_before ^ 1);
       blind_cells += in_danger & (known ^ 1) & (excused ^ 1);
       robot_known += in_robot & known;
-      robot_changed += in_robot & wide[i];
+      robot_changed += in_robot & wide_changed[i];
       seed[c - begin] = static_cast<std::uint8_t>(in_danger & (known ^ 1));
     }
     seedRow(zones, begin, end, current, observed);
