@@ -108,9 +108,11 @@ void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) c
   const int* surface = surface_pixel_.data();
   const std::uint8_t* robot_pixel = robot_pixel_.data();
   const std::uint16_t min_mm = min_mm_, max_mm = max_mm_;
+  int known = 0;
   for (size_t c = 0, n = out.height.size(); c < n; ++c) {
     if (height[c] != kNone) {
       hidden[c] = 0;
+      ++known;
       continue;
     }
     height[c] = kNaN;
@@ -125,17 +127,23 @@ void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) c
     }
   }
   out.robot_points = robot;
+  out.known_cells = known;
   // Cleared pixel by pixel: the robot covers a small part of the image.
   for (const int i : robot_list_) robot_pixel_[static_cast<size_t>(i)] = 0;
 }
 
 void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
                             HeightRaster& out) const {
+  fillPoints(frame, cells, out, 0, cells.size());
+}
+
+void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
+                            HeightRaster& out, std::size_t begin, std::size_t end) const {
   out.point.resize(out.height.size());
   const std::uint16_t* depth = frame.depth_mm.data();
   const std::uint8_t* wanted = cells.data();
-  const size_t n = std::min(cells.size(), out.source.size());
-  for (size_t c = 0; c < n; ++c) {
+  const size_t n = std::min({end, cells.size(), out.source.size()});
+  for (size_t c = begin; c < n; ++c) {
     // Eight cells at a time past the unwanted ones (most of the grid).
     std::uint64_t word = 0;
     if (c % 8 == 0 && c + 8 <= n && (std::memcpy(&word, wanted + c, 8), word == 0)) {

@@ -28,6 +28,7 @@ struct HeightRaster {
                                        ///< cell's background has a depth reading: something
                                        ///< else is in the way (not a sensor dropout)
   int robot_points = 0;                ///< points the self-filter removed this frame
+  int known_cells = 0;                 ///< cells with a height (not NaN)
 
   bool known(int cell) const { return !std::isnan(height[static_cast<size_t>(cell)]); }
   /// True when the cell has no valid point (unknown or robot-hidden): "unseen is not empty".
@@ -73,6 +74,9 @@ class Rasteriser {
   /// rasterised from (the monitor asks for the changed cells only; the others keep stale values).
   void fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
                   HeightRaster& out) const;
+  /// The same for the cells in [begin, end) only (the caller knows the others are not wanted).
+  void fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
+                  HeightRaster& out, std::size_t begin, std::size_t end) const;
 
   const geometry::WorkspaceGrid& grid() const { return grid_; }
   /// Per image row, the pixels whose ray can cross the grid at a kept height (the only ones
