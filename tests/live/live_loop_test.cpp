@@ -172,9 +172,13 @@ TEST(LiveLoop, AnUnpluggedCameraIsAFaultAndTheRobotStaysStoppedAfterwards) {
   bool ran = false, faulted = false;
   for (const Decision& d : link->decisions) {
     if (d.time > 8.8 && d.time < 9.4) ran = ran || d.may_move;
-    if (d.time >= 9.5) EXPECT_FALSE(d.may_move) << "at t = " << d.time;
+    if (d.time >= 9.5) {
+      EXPECT_FALSE(d.may_move) << "at t = " << d.time;
+    }
     faulted = faulted || d.state == SafetyState::kFault;
-    if (d.time >= 10.05) EXPECT_EQ(d.state, SafetyState::kStop) << "at t = " << d.time;
+    if (d.time >= 10.05) {
+      EXPECT_EQ(d.state, SafetyState::kStop) << "at t = " << d.time;
+    }
   }
   EXPECT_TRUE(ran);
   EXPECT_TRUE(faulted);

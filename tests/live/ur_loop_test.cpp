@@ -112,8 +112,11 @@ TEST(UrLoop, EveryHaltStopsTheFakeControllersTrajectoryWithinAFramePeriod) {
     for (const auto& c : changes)
       if (!stop && c.wall > t && !c.moving) stop = &c;
     ASSERT_NE(stop, nullptr) << "fake_ur kept moving after the HALT at " << e["time"];
-    const double ms = latency[e["frame"].get<std::uint64_t>()];
-    EXPECT_LE(stop->wall - t, period + ms / 1000.0 + render)
+    // A watchdog HALT comes from a tick, not a frame: the simulator renders on the loop's
+    // thread (a camera would not), so a late frame delays the tick by up to its render time.
+    const bool watchdog = e["reason"].get<std::string>().rfind("watchdog", 0) == 0;
+    const double ms = watchdog ? 0.0 : latency[e["frame"].get<std::uint64_t>()];
+    EXPECT_LE(stop->wall - t, period + ms / 1000.0 + (watchdog ? 2 * render : render))
         << "HALT at t = " << e["time"] << " (" << e["reason"] << "), latency " << ms << " ms";
     EXPECT_NE(stop->reason, "watchdog") << "the heartbeat stalled";
     std::cout << "HALT at " << e["time"] << ": fake_ur stopped " << (stop->wall - t) * 1000
