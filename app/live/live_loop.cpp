@@ -12,8 +12,8 @@ using perception::SafetyState;
 
 namespace {
 
-/// Records hold about the last minutes of frames for the report; the rest is on disk.
-constexpr std::size_t kMaxRecords = 3000;
+/// Records hold the last 1000 to 2000 frames (about a minute) for the report; the rest is on disk.
+constexpr std::size_t kMaxRecords = 1000;
 
 std::optional<perception::BackgroundModel> loadBackground(const config::CellConfig& cell,
                                                           const LiveOptions& o) {

@@ -108,7 +108,7 @@ class LiveLoop {
   std::uint64_t late_joints_ = 0;
   std::string hold_;  // why a link says the robot may not move; empty: none
   SteadyTime arrived_{};
-  run::Histogram latency_{0.001, 1000.0};
+  run::Histogram latency_{0.01, 1000.0};  // 10 µs bins to 1 s: 0.8 MB
   std::vector<perception::Reason> last_reasons_;
   double last_min_distance_ = -1.0;
   double last_speed_fraction_ = 0.0;

@@ -42,6 +42,8 @@ Runner::Runner(const config::CellConfig& cell, std::optional<perception::Backgro
   fs::remove_all(options_.out / "keyframes");
   fs::create_directories(options_.out / "keyframes");
   if (options_.frame_pngs) fs::create_directories(options_.out / "frames");
+  // Bounded runs keep their records in one allocation: no growth and no reallocation churn.
+  if (options_.max_records > 0) records_.reserve(2 * options_.max_records);
 }
 
 Runner::~Runner() = default;
