@@ -15,6 +15,9 @@ endif()
 
 option(CELLGUARD_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(CELLGUARD_BUILD_TESTS "Build the unit and scenario tests" ON)
+option(CELLGUARD_SANITIZE
+       "Build everything with AddressSanitizer and UBSan, in its own folder (scripts/test --sanitize)"
+       OFF)
 set(CELLGUARD_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party test data (see ../shared/data/SOURCES.md); tests that need it skip when absent")
 
@@ -22,6 +25,16 @@ find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# The sanitizers apply to every target (libraries, tests, tools, the executable), so that a bad
+# access is caught whichever of our files it happens in; any report ends the process with an error
+# (-fno-sanitize-recover=all), which fails its test. The benchmark stays out of this build.
+if(CELLGUARD_SANITIZE)
+  set(CELLGUARD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                               -fno-omit-frame-pointer)
+  add_compile_options(${CELLGUARD_SANITIZE_FLAGS})
+  add_link_options(${CELLGUARD_SANITIZE_FLAGS})
 endif()
 
 # Warnings apply to our own targets only, through this interface target.

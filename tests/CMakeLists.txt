@@ -2,17 +2,58 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test binary per library keeps link time and the binary count modest.
+#
+#   cellguard_add_test(name LABEL fast|slow [EXCEPT pattern...] SOURCES ... LIBS ...)
+#
+# Every test the binary holds gets the CTest label LABEL (docs/testing.md): `fast` for unit tests
+# that run in well under a second each, `slow` for scenario runs, simulations of seconds, and
+# tests that start processes (fake_ur, the cellguard executable, roscore). EXCEPT lists the
+# GoogleTest filter patterns (Suite.Name, `*` allowed) of the tests that get the other label.
+# The targets cellguard_tests_fast and cellguard_tests_slow build the binaries that hold tests of
+# that label (scripts/test --sanitize -L fast builds only the first).
 function(cellguard_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS;EXCEPT" ${ARGN})
+  if(ARG_LABEL STREQUAL "fast")
+    set(other slow)
+  elseif(ARG_LABEL STREQUAL "slow")
+    set(other fast)
+  else()
+    message(FATAL_ERROR "cellguard_add_test(${name}): LABEL must be fast or slow")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} cellguard_test_support GTest::gmock
                         GTest::gtest_main cellguard_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_EXCEPT)
+    list(JOIN ARG_EXCEPT ":" except_filter)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${except_filter}"
+                         PROPERTIES LABELS ${ARG_LABEL})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${except_filter}"
+                         PROPERTIES LABELS ${other})
+    set_property(GLOBAL APPEND PROPERTY CELLGUARD_TESTS_${other} ${name})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY CELLGUARD_TESTS_${ARG_LABEL} ${name})
 endfunction()
 
-foreach(dir support geometry config calib perception app run scenarios bench tools live robot sensors ros1)
+# The benchmark (tests/bench) stays out of the sanitizer build: it is a timing tool, PCL and
+# OctoMap under ASan would take long, and its smoke test checks decisions the unit tests cover.
+set(test_dirs support geometry config calib perception app run scenarios bench tools live robot
+              sensors ros1)
+if(CELLGUARD_SANITIZE)
+  list(REMOVE_ITEM test_dirs bench)
+endif()
+foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
+  endif()
+endforeach()
+
+foreach(label fast slow)
+  get_property(binaries GLOBAL PROPERTY CELLGUARD_TESTS_${label})
+  add_custom_target(cellguard_tests_${label})
+  if(binaries)
+    add_dependencies(cellguard_tests_${label} ${binaries})
   endif()
 endforeach()

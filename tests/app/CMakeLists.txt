@@ -1,11 +1,14 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-cellguard_add_test(cellguard_app_tests SOURCES ${APP_TEST_SOURCES} LIBS cellguard_sim
+cellguard_add_test(cellguard_app_tests LABEL fast EXCEPT ScenariosTest.* SOURCES ${APP_TEST_SOURCES} LIBS cellguard_sim
                    cellguard_config opencv_core opencv_imgcodecs)
 target_include_directories(cellguard_app_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-# Google Benchmark of the simulator's per-frame cost; not a ctest test.
-# Run: build-sim/tests/app/cellguard_sim_bench
+# Google Benchmark of the simulator's per-frame cost; not a ctest test, and not in the sanitizer
+# build. Run: build-sim/tests/app/cellguard_sim_bench
+if(CELLGUARD_SANITIZE)
+  return()
+endif()
 find_package(benchmark REQUIRED)
 add_executable(cellguard_sim_bench sim_bench.cpp)
 target_include_directories(cellguard_sim_bench PRIVATE ${PROJECT_SOURCE_DIR})

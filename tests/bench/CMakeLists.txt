@@ -28,4 +28,4 @@ add_test(NAME Bench.BaselinesDecideAsCellguardOnTheEmptyAndChangedSets
          COMMAND cellguard_bench --quiet --fail-on-mismatch
                  "--benchmark_filter=^(cellguard|pcl_changed_only_cropped|octomap_cropped)/(empty|changed)/")
 set_tests_properties(Bench.BaselinesDecideAsCellguardOnTheEmptyAndChangedSets PROPERTIES
-                     ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
+                     ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300 LABELS slow)

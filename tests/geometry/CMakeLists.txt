@@ -1,5 +1,5 @@
 file(GLOB GEOMETRY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-cellguard_add_test(cellguard_geometry_tests SOURCES ${GEOMETRY_TEST_SOURCES} LIBS cellguard_geometry)
+cellguard_add_test(cellguard_geometry_tests LABEL fast SOURCES ${GEOMETRY_TEST_SOURCES} LIBS cellguard_geometry)
 
 # The camera tests cross-check projection against OpenCV when it is installed.
 find_package(OpenCV QUIET COMPONENTS core calib3d)

@@ -1,6 +1,6 @@
 # The Universal Robots link: protocol unit tests, and the clients and the link against fake_ur
 # started as a real process on 127.0.0.1 (tests/tools/fake_ur).
-cellguard_add_test(cellguard_ur_tests
+cellguard_add_test(cellguard_ur_tests LABEL slow EXCEPT RtdeProtocol.* UrAddress.*
   SOURCES rtde_protocol_test.cpp fake_ur_process.cpp fake_ur_test.cpp rtde_client_test.cpp
           dashboard_client_test.cpp ur_link_test.cpp
   LIBS cellguard_ur cellguard_fake_ur_path nlohmann_json::nlohmann_json)
@@ -9,7 +9,7 @@ cellguard_add_test(cellguard_ur_tests
 if(TARGET cellguard_modbus)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(LIBMODBUS_CLIENT REQUIRED IMPORTED_TARGET libmodbus)
-  cellguard_add_test(cellguard_modbus_tests
+  cellguard_add_test(cellguard_modbus_tests LABEL fast
     SOURCES modbus_link_test.cpp modbus_map_test.cpp
     LIBS cellguard_modbus PkgConfig::LIBMODBUS_CLIENT Threads::Threads)
 endif()
