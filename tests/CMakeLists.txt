@@ -3,16 +3,18 @@ include(GoogleTest)
 
 # One test binary per library keeps link time and the binary count modest.
 #
-#   cellguard_add_test(name LABEL fast|slow [EXCEPT pattern...] SOURCES ... LIBS ...)
+#   cellguard_add_test(name LABEL fast|slow [EXCEPT pattern...] [ASAN_OPTIONS options]
+#                      SOURCES ... LIBS ...)
 #
 # Every test the binary holds gets the CTest label LABEL (docs/testing.md): `fast` for unit tests
 # that run in well under a second each, `slow` for scenario runs, simulations of seconds, and
 # tests that start processes (fake_ur, the cellguard executable, roscore). EXCEPT lists the
 # GoogleTest filter patterns (Suite.Name, `*` allowed) of the tests that get the other label.
 # The targets cellguard_tests_fast and cellguard_tests_slow build the binaries that hold tests of
-# that label (scripts/test --sanitize -L fast builds only the first).
+# that label (scripts/test --sanitize -L fast builds only the first). ASAN_OPTIONS are added to
+# scripts/test's for this binary's tests in the sanitizer build (say why where you use it).
 function(cellguard_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS;EXCEPT" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;ASAN_OPTIONS" "SOURCES;LIBS;EXCEPT" ${ARGN})
   if(ARG_LABEL STREQUAL "fast")
     set(other slow)
   elseif(ARG_LABEL STREQUAL "slow")
@@ -24,15 +26,19 @@ function(cellguard_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} cellguard_test_support GTest::gmock
                         GTest::gtest_main cellguard_warnings)
+  set(env "")
+  if(CELLGUARD_SANITIZE AND ARG_ASAN_OPTIONS)
+    set(env ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::${ARG_ASAN_OPTIONS})
+  endif()
   if(ARG_EXCEPT)
     list(JOIN ARG_EXCEPT ":" except_filter)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${except_filter}"
-                         PROPERTIES LABELS ${ARG_LABEL})
+                         PROPERTIES LABELS ${ARG_LABEL} ${env})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${except_filter}"
-                         PROPERTIES LABELS ${other})
+                         PROPERTIES LABELS ${other} ${env})
     set_property(GLOBAL APPEND PROPERTY CELLGUARD_TESTS_${other} ${name})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL} ${env})
   endif()
   set_property(GLOBAL APPEND PROPERTY CELLGUARD_TESTS_${ARG_LABEL} ${name})
 endfunction()
