@@ -6,6 +6,7 @@ if(TARGET cellguard_fake_ur_path)
 else()
   list(REMOVE_ITEM LIVE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ur_loop_test.cpp)
 endif()
+# Slow: the live loop runs and the tests that start the executable; the inputs CSV tests are fast.
 cellguard_add_test(cellguard_live_tests LABEL slow EXCEPT LiveInputs.* SOURCES ${LIVE_TEST_SOURCES} live_support.cpp
                    LIBS ${LIVE_TEST_LIBS})
 if(TARGET cellguard_openni2)

@@ -6,6 +6,7 @@ if(TARGET cellguard_ros1)
     return()
   endif()
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+  # Slow: the tests that start roscore; the message conversion tests are fast.
   cellguard_add_test(cellguard_ros1_tests LABEL slow EXCEPT Ros1Convert.*
     SOURCES ros1_convert_test.cpp ros1_source_test.cpp ros1_link_test.cpp
     LIBS cellguard_ros1 opencv_core opencv_imgcodecs Threads::Threads)
