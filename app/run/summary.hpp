@@ -52,7 +52,7 @@ class RunningSummary {
   double first_decision_ = 0.0, last_decision_ = 0.0;
   bool any_decision_ = false;
   bool last_halt_ = false, last_idle_ = false;  // state of the latest record / decision
-  Histogram timing_{0.001, 100.0};  // 1 µs bins to 100 ms: 0.8 MB
+  Histogram timing_{0.001, 100.0};              // 1 µs bins to 100 ms: 0.8 MB
 };
 
 /// The decisions of processed (not skipped) frames, for evaluate().
