@@ -310,6 +310,7 @@ LiveResult LiveLoop::shutdown() {
   result.late_joints = late_joints_;
   result.latency_ms = latency_.stats();
   report(true);
+  runner_->setLatency(result.latency_ms);
   result.summary = runner_->finish({});
   if (recorder_) recorder_->finish(result.summary.duration_s);
   return result;

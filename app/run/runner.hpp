@@ -74,6 +74,8 @@ class Runner {
   /// A command from an input other than the table buttons (a PLC, a robot link, a UI);
   /// logs the events it causes. Returns them.
   std::vector<perception::Event> command(const perception::Command& command, double now);
+  /// The live decision latency, for summary.json (set before finish()).
+  void setLatency(const Stats& latency_ms) { summary_.latency_ms = latency_ms; }
   /// Halts, faults and the other event counts so far.
   const RunSummary& counts() const { return summary_; }
 

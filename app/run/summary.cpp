@@ -108,6 +108,10 @@ nlohmann::json toJson(const RunSummary& s) {
        {{"median", s.timing_ms.median}, {"p99", s.timing_ms.p99}, {"max", s.timing_ms.max}}},
       {"wall_s", s.wall_s},
   };
+  if (s.latency_ms) {
+    j["latency_ms"] = {
+        {"p50", s.latency_ms->median}, {"p99", s.latency_ms->p99}, {"max", s.latency_ms->max}};
+  }
   if (s.truth) {
     const TruthMetrics& t = *s.truth;
     j["truth"] = {

@@ -25,6 +25,8 @@ struct RunSummary {
   int button_presses = 0;
   int faults = 0;   ///< input faults and the monitor's FAULT
   Stats timing_ms;  ///< per-frame path (FrameResult::times.total) of evaluated frames
+  /// Live runs: from a frame's arrival to the permit leaving for the robot (docs/live.md).
+  std::optional<Stats> latency_ms;
   double idle_fraction = 0.0;
   std::optional<TruthMetrics> truth;
   double wall_s = 0.0;  ///< wall time of the run

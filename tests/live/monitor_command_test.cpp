@@ -32,6 +32,7 @@ TEST(MonitorCommand, SigintStopsCleanlyAndTheStatusFileHasItsKeys) {
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "out" / "summary.json"));
   EXPECT_GT(summary["frames"].get<int>(), 10);
   EXPECT_LT(summary["frames"].get<int>(), 60 * 30);
+  EXPECT_TRUE(summary["latency_ms"].contains("p99"));
   const auto s = nlohmann::json::parse(std::ifstream(status));
   for (const char* key : {"state", "reasons", "fps", "frames", "halts", "latency_ms", "links"})
     EXPECT_TRUE(s.contains(key)) << key;

@@ -12,8 +12,6 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "app/sim/simulator.hpp"
-#include "config/scenario.hpp"
 #include "tests/live/live_support.hpp"
 #include "tests/support/data.hpp"
 
@@ -21,22 +19,6 @@ namespace cellguard::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// The scenario's robot script, played without stops, as a joints.csv for fake_ur.
-void writeTrajectory(const fs::path& scenario, const fs::path& out) {
-  sim::SimOptions o;
-  o.render = false;
-  sim::Simulator simulator(config::loadScenario(scenario), o);
-  std::ofstream csv(out);
-  csv << "timestamp,q1,q2,q3,q4,q5,q6,gripper,carried_object\n";
-  while (!simulator.done()) {
-    for (const auto& r : simulator.step().joint_readings) {
-      csv << r.timestamp;
-      for (double q : r.q) csv << "," << q;
-      csv << "," << r.gripper << "," << r.carried_object << "\n";
-    }
-  }
-}
 
 /// Starts fake_ur on free loopback ports; returns (rtde port, dashboard port), or {0, 0}.
 std::pair<int, int> startFakeUr(const fs::path& dir, const fs::path& trajectory) {
@@ -68,8 +50,8 @@ struct StateChange {
 TEST(UrLoop, EveryHaltStopsTheFakeControllersTrajectoryWithinAFramePeriod) {
   const fs::path dir = freshDir("ur_loop");
   const fs::path scenario = sourcePath("datasets/scenarios/approaches.yaml");
-  writeTrajectory(scenario, dir / "trajectory.csv");
-  const auto [rtde, dash] = startFakeUr(dir, dir / "trajectory.csv");
+  // fake_ur plays the scenario's robot script (as it would run without stops).
+  const auto [rtde, dash] = startFakeUr(dir, scenario);
   ASSERT_GT(rtde, 0) << "fake_ur did not start: " << lines(dir / "ports.txt").front();
   const std::string monitor =
       std::string(CELLGUARD_EXE) + " monitor " +

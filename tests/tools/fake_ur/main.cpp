@@ -53,7 +53,13 @@ void pollOnce(RtdeServer& rtde, DashboardServer& dash, double timeout) {
 }
 
 int run(const cellguard::fake_ur::Options& o) {
-  auto trajectory = cellguard::fake_ur::Trajectory::load(o.trajectory);
+  const auto ends = [&](const std::string& suffix) {
+    return o.trajectory.size() > suffix.size() &&
+           o.trajectory.compare(o.trajectory.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  auto trajectory = ends(".yaml") || ends(".yml")
+                        ? cellguard::fake_ur::Trajectory::fromScenario(o.trajectory)
+                        : cellguard::fake_ur::Trajectory::load(o.trajectory);
   EventLog log(o.log);
   cellguard::fake_ur::RobotSim sim(o, std::move(trajectory), log);
   int rtde_port = 0, dash_port = 0;

@@ -40,11 +40,13 @@ robot::rtde::ControllerVersion toVersion(const std::string& s) {
 }  // namespace
 
 const char* usage() {
-  return "usage: fake_ur --rtde-port P --dashboard-port Q --trajectory joints.csv --log FILE\n"
+  return "usage: fake_ur --rtde-port P --dashboard-port Q --trajectory FILE --log FILE\n"
          "               [--version 5.11] [--rate HZ] [--watchdog-hz 10] [--duration S]\n"
          "               [--protective-stop-at T] [--max-protocol 2] [--halt-register 24]\n"
          "               [--heartbeat-register 25] [--permit-bit 64]\n"
          "A test double of a Universal Robots controller on 127.0.0.1 (RTDE + dashboard).\n"
+         "--trajectory: a dataset's joints.csv, or a scenario (.yaml) whose robot script is\n"
+         "played without stops.\n"
          "Port 0 picks a free port; the ports are printed on stdout.\n";
 }
 
