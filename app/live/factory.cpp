@@ -39,7 +39,9 @@ std::pair<std::string, bool> pacing(const std::string& rest) {
   return {rest, true};
 }
 
-[[noreturn]] void missing(const std::string& spec, const char* what, const char* packages) {
+// Unused when the build has every optional part.
+[[noreturn, maybe_unused]] void missing(const std::string& spec, const char* what,
+                                        const char* packages) {
   throw std::invalid_argument("'" + spec + "': this build of cellguard has no " + what +
                               " support; install " + packages +
                               " (scripts/setup does) and rebuild");
