@@ -41,6 +41,12 @@ endif()
 add_library(cellguard_warnings INTERFACE)
 target_compile_options(cellguard_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                     -Wnon-virtual-dtor)
+if(CELLGUARD_SANITIZE)
+  # GCC's flow analysis under -fsanitize at -O1 reports maybe-uninitialized inside libstdc++
+  # (std::regex's std::function states); GCC documents that sanitizers make it unreliable.
+  # The normal build keeps the warning.
+  target_compile_options(cellguard_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 if(CELLGUARD_WERROR)
   target_compile_options(cellguard_warnings INTERFACE -Werror)
 endif()
