@@ -198,9 +198,7 @@ void LiveLoop::onFrame(perception::DepthFrame& frame, SteadyTime arrived) {
   pollLinks();  // the readings that arrived while the source waited for this frame
   feedJoints(frame.timestamp);
   arrived_ = arrived;
-  const perception::FrameResult& r = runner_->process(frame, latest_joint_);
-  last_reasons_ = r.halt_reasons;
-  last_min_distance_ = std::isfinite(r.min_distance) ? r.min_distance : -1.0;
+  runner_->process(frame, latest_joint_);  // deliver() keeps the result's reasons and distance
   fps_.add(clock_.now());
   ++frames_;
   if (recorder_) recorder_->frame(frame);
