@@ -136,10 +136,48 @@ void Monitor::Impl::absorbRobotsDoing(FrameResult& r) {
       const int cell = clusters.cells[static_cast<size_t>(i)];
       accept_cells.push_back(cell);
       accept_heights.push_back(current.height[static_cast<size_t>(cell)]);
+      robot.settle(cell);
     }
   }
+  settleFootprints(r.timestamp);
   model.accept(accept_cells, accept_heights, rasteriser);
   r.model_cells_updated += static_cast<int>(accept_cells.size());
+}
+
+void Monitor::Impl::settleFootprints(double t) {
+  // What the resting arm hid while learning, once the arm has left it: each cell the camera now
+  // sees at one height (within still_tolerance) for release_settle, outside the robot's own zone
+  // and outside any cluster, has shown what is there, and the model takes it (the table the
+  // model assumed, or a part the arm hid), as it takes a cluster there at once. This settles
+  // pieces too thin to form a cluster (the edge of the arm's shadow, moving a cell at a time);
+  // left alone, they grow into a cluster after the footprint has gone and halt the robot for a
+  // change nobody made. Cells of a cluster are that cluster's to judge; cells in the robot's own
+  // zone may be the arm itself. The footprint cell ends release_settle after it settled.
+  const ChangeClusters& clusters = changes.clusters;
+  const size_t cells = changes.changed.size();
+  in_cluster.resize(cells, 0);
+  uncovered_since.resize(cells, -1.0);
+  uncovered_height.resize(cells, 0.0f);
+  for (const int cell : clusters.cells) in_cluster[static_cast<size_t>(cell)] = 1;
+  const ConfirmConfig& still = setup.monitor.confirm;
+  for (const int cell : robot.footprintList()) {
+    const size_t i = static_cast<size_t>(cell);
+    if (!robot.waiting(cell)) continue;
+    double& since = uncovered_since[i];
+    const float h = current.height[i];
+    if (!current.known(cell) || in_cluster[i] || robot.inOwnZone(cell)) {
+      since = -1.0;
+    } else if (since < 0.0 || std::abs(h - uncovered_height[i]) > still.still_tolerance) {
+      since = t;
+      uncovered_height[i] = h;
+    } else if (t - since >= still.release_settle) {
+      accept_cells.push_back(cell);
+      accept_heights.push_back(h);
+      robot.settle(cell);
+      since = -1.0;
+    }
+  }
+  for (const int cell : clusters.cells) in_cluster[static_cast<size_t>(cell)] = 0;
 }
 
 std::optional<SpeedSeparationInput> Monitor::Impl::ssmPair(const FrameResult& r) const {

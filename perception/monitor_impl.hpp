@@ -22,6 +22,7 @@ struct Monitor::Impl {
   bool admit(const DepthFrame& frame, const RobotState& reading, FrameFacts& facts, FrameResult& r);
   void learn(const DepthFrame& frame, FrameResult& r);
   void absorbRobotsDoing(FrameResult& r);
+  void settleFootprints(double t);  // part of absorbRobotsDoing: the rest footprint
   void measureDistance(FrameResult& r);
 
   // Step 7 (monitor_decide.cpp).
@@ -66,6 +67,11 @@ struct Monitor::Impl {
   std::vector<Command> pending_commands;     ///< this frame's button commands, after the verdict
   std::vector<int> accept_cells;
   std::vector<float> accept_heights;
+  std::vector<std::uint8_t> in_cluster;  // per cell, scratch of settleFootprints: 0 between calls
+  // Per waiting footprint cell seen outside a cluster: since when [s] (-1 = not) and at what
+  // height [m] it has read the same, for settleFootprints.
+  std::vector<double> uncovered_since;
+  std::vector<float> uncovered_height;
   std::vector<Eigen::Vector3d> cluster_points;
 };
 

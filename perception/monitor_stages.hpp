@@ -51,6 +51,14 @@ class RobotStage {
   /// Makes `area` (the cells the resting arm hid while learning) a footprint whose never-seen
   /// cells explains() accepts.
   void addRestFootprint(const geometry::Mask& area, double t);
+  /// A cell the resting arm hid while learning stays a footprint, once the robot has left it,
+  /// until the camera has seen what is there: until settle(cell), then release_settle.
+  bool waiting(int cell) const { return waiting_[static_cast<size_t>(cell)] != 0; }
+  void settle(int cell) { waiting_[static_cast<size_t>(cell)] = 0; }
+  /// The footprint cell lay in the robot's own Z_r (without footprints) at the last update.
+  bool inOwnZone(int cell) const { return own_zone_[static_cast<size_t>(cell)] != 0; }
+  /// The live footprint cells.
+  const std::vector<int>& footprintList() const { return footprint_list_; }
 
   const geometry::Zones& zones() const { return zones_; }
   const geometry::Mask& footprintCells() const { return footprint_cells_; }
@@ -84,7 +92,9 @@ class RobotStage {
   enum class Place : std::uint8_t { kNone, kReleased, kPicked, kRest };
   std::vector<Place> place_;
   std::vector<float> place_top_;
-  geometry::Mask footprint_cells_;  ///< the cells of footprint_list_ as a mask
+  geometry::Mask footprint_cells_;      ///< the cells of footprint_list_ as a mask
+  std::vector<std::uint8_t> waiting_;   ///< see waiting()
+  std::vector<std::uint8_t> own_zone_;  ///< see inOwnZone(), for footprint cells
   std::optional<geometry::JointVector> last_q_;
   std::vector<Eigen::Vector3d> last_points_;  ///< the control points at the previous frame
   double last_t_ = 0.0;

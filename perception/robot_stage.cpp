@@ -28,6 +28,8 @@ RobotStage::RobotStage(const MonitorSetup& setup, const geometry::WorkspaceGrid&
       footprint_until_(static_cast<size_t>(grid.size()), 0.0),
       place_(static_cast<size_t>(grid.size()), Place::kNone),
       place_top_(static_cast<size_t>(grid.size()), NAN),
+      waiting_(static_cast<size_t>(grid.size()), 0),
+      own_zone_(static_cast<size_t>(grid.size()), 0),
       footprint_cells_(grid.width(), grid.height()) {}
 
 std::optional<Reason> RobotStage::poseAt(double t, std::string& detail) {
@@ -120,11 +122,14 @@ void RobotStage::updateFootprints(double t) {
   geometry::CellBox box{w, grid_.height(), 0, 0};
   size_t kept = 0;
   for (const int c : footprint_list_) {
-    double& until = footprint_until_[static_cast<size_t>(c)];
-    if (zones_.robot.at(c)) until = t + settle;
+    const size_t i = static_cast<size_t>(c);
+    double& until = footprint_until_[i];
+    own_zone_[i] = zones_.robot.at(c) ? 1 : 0;
+    // A cell the resting arm hid waits for the camera to see what is there.
+    if (own_zone_[i] || waiting_[i]) until = t + settle;
     if (until <= t) {
       until = 0.0;
-      place_[static_cast<size_t>(c)] = Place::kNone;
+      place_[i] = Place::kNone;
       continue;
     }
     footprint_list_[kept++] = c;
@@ -164,7 +169,9 @@ void RobotStage::addPlace(const geometry::OrientedBox& box, bool picked) {
 void RobotStage::addRestFootprint(const geometry::Mask& area, double t) {
   addFootprint(area, t);
   for (int c = 0; c < area.size(); ++c) {
-    if (area.at(c)) place_[static_cast<size_t>(c)] = Place::kRest;
+    if (!area.at(c)) continue;
+    place_[static_cast<size_t>(c)] = Place::kRest;
+    waiting_[static_cast<size_t>(c)] = 1;
   }
 }
 

@@ -221,5 +221,56 @@ TEST(Footprint, ABoxRevealedWhenTheRestingArmFirstMovesIsTakenWithoutAHalt) {
   EXPECT_GE(observed, static_cast<int>(revealed.size()) * 9 / 10);
 }
 
+// A cell the resting arm hid while learning stays in the footprint, once the arm has left it,
+// until the camera has seen it: a box under the forearm while learning, then in the arm's shadow
+// (here: its pixels read no depth) for far longer than release_settle while the arm works
+// nearby, is taken into the model without a halt when the camera first sees it. Were the
+// footprint to expire on time alone, the box would appear as a change in Z_d and halt.
+TEST(Footprint, TheRestFootprintWaitsUntilTheCameraHasSeenWhatTheArmHid) {
+  MonitorSetup setup = test::fastLearningSetup();
+  setup.monitor.confirm.release_settle = 0.3;
+  MonitorHarness probe(setup);
+  const geometry::Capsule& fore = probe.robot().bodyAt(kHome).links[4];
+  const Eigen::Vector3d mid = 0.5 * (fore.a + fore.b);
+  Scene base;
+  base.boxes.push_back(test::handBox(mid.x(), mid.y(), 0.12, 0.06));
+  MonitorHarness h(setup, base, /*learn=*/true);
+  for (int i = 0; i < 10; ++i) h.step({}, kHome);
+  ASSERT_FALSE(h.monitor().learning());
+  const auto& g = h.grid();
+  const geometry::Mask top =
+      test::cellsIn(g, mid.x() - 0.05, mid.x() + 0.05, mid.y() - 0.05, mid.y() + 0.05);
+  std::vector<int> revealed;
+  for (int c = 0; c < g.size(); ++c) {
+    if (top.at(c) && !h.monitor().background().observed()[static_cast<size_t>(c)])
+      revealed.push_back(c);
+  }
+  ASSERT_GE(revealed.size(), 20u) << "the forearm hides too little of the box";
+  const auto shadow = test::noDepth(test::pixelsOverTable(h, [&](double x, double y) {
+    return std::abs(x - mid.x()) < 0.12 && std::abs(y - mid.y()) < 0.12;
+  }));
+  h.startRunning(kHome);
+  // The arm swings to one side and works there (it keeps moving), 1.5 s in the shadow.
+  auto working = [&](int i) { return test::reachPose(kHome[0] - 1.2 - 0.01 * (i % 2)); };
+  for (int i = 0; i < 45; ++i) {
+    const FrameResult r = h.step({}, working(i), "", 0.0, shadow);
+    ASSERT_EQ(r.state, SafetyState::kRun) << "in the shadow, frame " << i;
+  }
+  for (int i = 45; i < 75; ++i) {
+    const FrameResult r = h.step({}, working(i));
+    ASSERT_EQ(r.state, SafetyState::kRun) << "seen, frame " << i;
+  }
+  // Every revealed cell is now in the model at the box's top, or still the robot's: never a
+  // change in Z_d.
+  int accounted = 0;
+  for (const int c : revealed) {
+    const size_t i = static_cast<size_t>(c);
+    const bool modelled = h.monitor().background().observed()[i] &&
+                          std::abs(h.monitor().background().heights()[i] - 0.06f) < 0.011f;
+    accounted += modelled || h.monitor().zones().robot.at(c);
+  }
+  EXPECT_EQ(accounted, static_cast<int>(revealed.size()));
+}
+
 }  // namespace
 }  // namespace cellguard::perception
