@@ -54,15 +54,15 @@ target_link_libraries(cellguard PRIVATE cellguard_live cellguard_run cellguard_r
 set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The live app's sources and robot links (docs/live.md, docs/integration.md); each folder is
-# optional so that a build without a library (libmodbus, roscpp, OpenNI2) still has the rest.
-foreach(dir live robot/ur robot/modbus ros1 sensors/openni2)
+# optional so that a build without a library (libmodbus, roscpp, Cyclone DDS, OpenNI2) still has the rest.
+foreach(dir live robot/ur robot/modbus ros1 ros2 sensors/openni2)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
 
 # The optional sources and links the monitor command can use (app/live/factory.cpp).
-foreach(part ur modbus ros1 openni2)
+foreach(part ur modbus ros1 ros2 openni2)
   string(TOUPPER ${part} PART)
   if(TARGET cellguard_${part})
     target_link_libraries(cellguard PRIVATE cellguard_${part})

@@ -37,6 +37,16 @@ struct Ros1Config {
                                           "wrist_2_joint",      "wrist_3_joint"};
 };
 
+/// `live.ros2`: names for the ros2 source and link (ROS 2 over DDS; the domain is ROS_DOMAIN_ID).
+struct Ros2Config {
+  std::string node_name = "cellguard";  ///< the link publishes /<node_name>/state etc.
+  std::string joint_topic = "/joint_states";
+  /// The robot's joints in the order of RobotState::q, matched by name in JointState.
+  std::vector<std::string> joint_names = {"shoulder_pan_joint", "shoulder_lift_joint",
+                                          "elbow_joint",        "wrist_1_joint",
+                                          "wrist_2_joint",      "wrist_3_joint"};
+};
+
 /// `live`: how `cellguard monitor` talks to cameras and controllers.
 struct LiveConfig {
   double reconnect_min = 0.5;  ///< [s] first wait before reconnecting a lost camera or link
@@ -44,6 +54,7 @@ struct LiveConfig {
   UrLinkConfig ur;
   ModbusLinkConfig modbus;
   Ros1Config ros1;
+  Ros2Config ros2;
 };
 
 }  // namespace cellguard::config

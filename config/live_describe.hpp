@@ -44,6 +44,13 @@ void describeLive(V& v, LiveConfig& l) {
     s.names("joint_names", l.ros1.joint_names, 6,
             "the robot's joints in order q1..q6, matched by name in JointState");
   });
+  v.section("ros2", [&](V& s) {
+    s.field("node_name", l.ros2.node_name, nonEmpty(),
+            "ROS 2 node name: the ros2 link publishes /<node_name>/state etc.");
+    s.field("joint_topic", l.ros2.joint_topic, nonEmpty(), "sensor_msgs/msg/JointState topic");
+    s.names("joint_names", l.ros2.joint_names, 6,
+            "the robot's joints in order q1..q6, matched by name in JointState");
+  });
 }
 
 }  // namespace cellguard::config

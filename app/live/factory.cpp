@@ -15,6 +15,10 @@
 #include "app/ros1/ros1_link.hpp"
 #include "app/ros1/ros1_source.hpp"
 #endif
+#ifdef CELLGUARD_HAVE_ROS2
+#include "app/ros2/ros2_link.hpp"
+#include "app/ros2/ros2_source.hpp"
+#endif
 #ifdef CELLGUARD_HAVE_OPENNI2
 #include "app/sensors/openni2/openni2_source.hpp"
 #endif
@@ -63,10 +67,13 @@ int port(const std::string& spec, const std::string& text) {
 }  // namespace
 
 std::string sourceForms() {
-  return "replay:DATASET[@max], sim:SCENARIO[@max], openni2[:URI], ros1:DEPTH_TOPIC";
+  return "replay:DATASET[@max], sim:SCENARIO[@max], openni2[:URI], ros1:DEPTH_TOPIC, "
+         "ros2:DEPTH_TOPIC";
 }
 
-std::string linkForms() { return "none, ur:HOST[:RTDE_PORT[:DASHBOARD_PORT]], modbus:PORT, ros1"; }
+std::string linkForms() {
+  return "none, ur:HOST[:RTDE_PORT[:DASHBOARD_PORT]], modbus:PORT, ros1, ros2";
+}
 
 std::unique_ptr<FrameSource> makeSource(const std::string& spec, const config::CellConfig& cell,
                                         const MonitorClock& clock, double run_duration) {
@@ -88,6 +95,13 @@ std::unique_ptr<FrameSource> makeSource(const std::string& spec, const config::C
     return ros1::makeRos1Source(rest, cell.cameras.at(0), cell.live, clock);
 #else
     missing(spec, "ROS 1", "ros-core-dev libroscpp-dev libsensor-msgs-dev");
+#endif
+  }
+  if (kind == "ros2" && !rest.empty()) {
+#ifdef CELLGUARD_HAVE_ROS2
+    return ros2::makeRos2Source(rest, cell.cameras.at(0), cell.live, clock);
+#else
+    missing(spec, "ROS 2", "cyclonedds-dev cyclonedds-tools");
 #endif
   }
   throw std::invalid_argument("--source '" + spec + "': expected one of " + sourceForms());
@@ -118,6 +132,13 @@ std::unique_ptr<RobotLink> makeLink(const std::string& spec, const config::CellC
     return ros1::makeRos1Link(cell.live, clock, cell.workspace.grid);
 #else
     missing(spec, "ROS 1", "ros-core-dev libroscpp-dev libsensor-msgs-dev");
+#endif
+  }
+  if (spec == "ros2") {
+#ifdef CELLGUARD_HAVE_ROS2
+    return ros2::makeRos2Link(cell.live, clock, cell.workspace.grid);
+#else
+    missing(spec, "ROS 2", "cyclonedds-dev cyclonedds-tools");
 #endif
   }
   throw std::invalid_argument("--robot '" + spec + "': expected one of " + linkForms());

@@ -15,15 +15,15 @@ std::string sourceForms();
 std::string linkForms();
 
 /// Makes the source `spec` names: replay:DATASET[@max], sim:SCENARIO[@max], openni2[:URI],
-/// ros1:DEPTH_TOPIC. Throws std::invalid_argument for an unknown form or one this build lacks
-/// (saying what to install), and the source's own errors (a missing dataset, a device that
-/// cannot be opened) as std::runtime_error or config::ConfigError.
-/// `run_duration` [s]: how long the run will be (0: unbounded); a shorter scenario repeats.
+/// ros1:DEPTH_TOPIC, ros2:DEPTH_TOPIC. Throws std::invalid_argument for an unknown form or one this
+/// build lacks (saying what to install), and the source's own errors (a missing dataset, a device
+/// that cannot be opened) as std::runtime_error or config::ConfigError. `run_duration` [s]: how
+/// long the run will be (0: unbounded); a shorter scenario repeats.
 std::unique_ptr<FrameSource> makeSource(const std::string& spec, const config::CellConfig& cell,
                                         const MonitorClock& clock, double run_duration = 0.0);
 
 /// Makes the robot link `spec` names: none (nullptr), ur:HOST[:RTDE_PORT[:DASHBOARD_PORT]],
-/// modbus:PORT, ros1. Throws as makeSource.
+/// modbus:PORT, ros1, ros2. Throws as makeSource.
 std::unique_ptr<RobotLink> makeLink(const std::string& spec, const config::CellConfig& cell,
                                     const MonitorClock& clock);
 
