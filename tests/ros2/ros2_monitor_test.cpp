@@ -55,7 +55,8 @@ std::vector<Received> received(const fs::path& log) {
 class Ros2Monitor : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "cellguard_ros2_monitor";
+    // One folder per test process: ctest -j runs the two tests at once.
+    dir_ = fs::temp_directory_path() / ("cellguard_ros2_monitor_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // The recording: 6.5 s of the scenario, about 5 s to simulate.
@@ -149,16 +150,15 @@ class Ros2Monitor : public ::testing::Test {
 fs::path Ros2Monitor::dir_;
 bool Ros2Monitor::simulated_ = false;
 
-TEST_F(Ros2Monitor, HaltsOnARecordedIntrusionAndThePeerSeesStateAndPermit) {
+TEST_F(Ros2Monitor, HaltsOnARecordedIntrusionInMmAndMetresAndThePeerSeesStateAndPermit) {
   ASSERT_TRUE(simulated_) << fileLines(dir_ / "sim.txt").back();
   ASSERT_EQ(runPair("mm", false), 0) << fileLines(out_ / "peer_out.txt").back();
   EXPECT_NE(fileLines(out_ / "peer_out.txt").back().find("published 195 frames"),
             std::string::npos);
   expectHaltOnTheIntrusion();
-}
-
-TEST_F(Ros2Monitor, DepthInMetresWorksTheSame) {
-  ASSERT_TRUE(simulated_) << fileLines(dir_ / "sim.txt").back();
+  // The same with depth in metres (32FC1), after the first run (one at a time: ctest -j runs
+  // other tests beside this one, and a loaded machine delays frames).
+  if (HasFatalFailure()) return;
   ASSERT_EQ(runPair("metres", true), 0) << fileLines(out_ / "peer_out.txt").back();
   expectHaltOnTheIntrusion();
 }
