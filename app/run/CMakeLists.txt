@@ -2,7 +2,23 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 
+# The report's web files (app/report/), embedded at build time so that report.html opens from disk.
+set(report_dir ${PROJECT_SOURCE_DIR}/app/report)
+set(report_assets
+  ${report_dir}/vendor/uplot/uPlot.iife.min.js
+  ${report_dir}/vendor/uplot/uPlot.min.css
+  ${report_dir}/web/charts.js
+  ${report_dir}/web/report.js
+  ${report_dir}/web/report.css)
+set(report_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.cpp)
+add_custom_command(OUTPUT ${report_assets_cpp}
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${report_assets_cpp}" "-DFILES=${report_assets}"
+          -P ${report_dir}/embed.cmake
+  DEPENDS ${report_assets} ${report_dir}/embed.cmake
+  COMMENT "Embedding the report's web files")
+
 add_library(cellguard_run
+  ${report_assets_cpp}
   cluster_log.cpp
   evaluation.cpp
   evaluation_table.cpp
@@ -11,7 +27,9 @@ add_library(cellguard_run
   frame_log.cpp
   overlay.cpp
   process_dataset.cpp
+  report_format.cpp
   report_html.cpp
+  report_verdict.cpp
   runner.cpp
   summary.cpp
 )
