@@ -1,7 +1,8 @@
 # Writes a C++ source that holds files as byte arrays, for reportAsset() (app/run/report_assets.hpp).
-#   cmake -DOUT=report_assets.cpp -DFILES="a.js;b.css" -P embed.cmake
+#   cmake -DOUT=report_assets.cpp -DFILES="a.js|b.css" -P embed.cmake
 # Each file is found by its file name ("uPlot.iife.min.js"); the arrays end with a NUL that the
 # returned view leaves out.
+string(REPLACE "|" ";" FILES "${FILES}")
 set(body "")
 set(table "")
 set(index 0)

@@ -11,11 +11,12 @@ set(report_assets
   ${report_dir}/web/report.js
   ${report_dir}/web/report.css)
 set(report_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.cpp)
+list(JOIN report_assets "|" report_assets_arg)  # a ';' would split the command's argument
 add_custom_command(OUTPUT ${report_assets_cpp}
-  COMMAND ${CMAKE_COMMAND} "-DOUT=${report_assets_cpp}" "-DFILES=${report_assets}"
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${report_assets_cpp}" "-DFILES=${report_assets_arg}"
           -P ${report_dir}/embed.cmake
   DEPENDS ${report_assets} ${report_dir}/embed.cmake
-  COMMENT "Embedding the report's web files")
+  COMMENT "Embedding the report's web files" VERBATIM)
 
 add_library(cellguard_run
   ${report_assets_cpp}
@@ -28,6 +29,7 @@ add_library(cellguard_run
   overlay.cpp
   process_dataset.cpp
   report_format.cpp
+  report_data.cpp
   report_html.cpp
   report_verdict.cpp
   runner.cpp

@@ -6,6 +6,9 @@
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+
+#include <unistd.h>
 
 namespace cellguard::run {
 
@@ -129,18 +132,68 @@ void writePng(const std::filesystem::path& path, const cv::Mat& image) {
   }
 }
 
+namespace {
+
+/// Writes a few frames of a tiny video in `format`; true when a non-empty file came out.
+bool canWrite(const VideoFormat& format) {
+  std::error_code ec;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path(ec) /
+      ("cellguard_video_probe_" + std::to_string(static_cast<long>(::getpid())));
+  if (ec || !std::filesystem::create_directories(dir, ec) || ec) return false;
+  const std::filesystem::path file = dir / ("probe" + format.extension);
+  bool ok = false;
+  try {
+    cv::VideoWriter w(file.string(), cv::CAP_FFMPEG, format.fourcc, 30.0, cv::Size(64, 48));
+    if (w.isOpened()) {
+      const cv::Mat frame(48, 64, CV_8UC3, cv::Scalar(40, 120, 200));
+      for (int k = 0; k < 3; ++k) w.write(frame);
+      w.release();
+      ok = std::filesystem::file_size(file, ec) > 0 && !ec;
+    }
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  std::filesystem::remove_all(dir, ec);
+  return ok;
+}
+
+std::optional<VideoFormat> probeFormats() {
+  const VideoFormat formats[] = {
+      // H.264 first: on the overlays it encodes about twice as fast as VP8 into a file a
+      // sixth of the size (Debian 12: OpenCV 4.6, FFmpeg 5.1 with libx264 and libvpx).
+      {"MP4 (H.264)", cv::VideoWriter::fourcc('a', 'v', 'c', '1'), ".mp4", "video/mp4"},
+      {"WebM (VP8)", cv::VideoWriter::fourcc('V', 'P', '8', '0'), ".webm", "video/webm"},
+  };
+  for (const VideoFormat& f : formats) {
+    if (canWrite(f)) return f;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<VideoFormat> browserVideoFormat() {
+  static const std::optional<VideoFormat> format = probeFormats();
+  return format;
+}
+
 struct OverlayVideo::Impl {
   cv::VideoWriter writer;
   cv::Size size;
+  long frames = 0;
 };
 
 OverlayVideo::OverlayVideo() : impl_(std::make_unique<Impl>()) {}
 OverlayVideo::~OverlayVideo() = default;
 
-bool OverlayVideo::open(const std::filesystem::path& path, cv::Size size, double fps) {
-  impl_->size = size;
+bool OverlayVideo::open(const std::filesystem::path& path, const VideoFormat& format,
+                        cv::Size size, double fps) {
+  // H.264 in 4:2:0 needs even sizes; the odd last row or column is cropped off in write().
+  impl_->size = cv::Size(size.width & ~1, size.height & ~1);
+  impl_->frames = 0;
   try {
-    impl_->writer.open(path.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size);
+    impl_->writer.open(path.string(), cv::CAP_FFMPEG, format.fourcc, fps, impl_->size);
   } catch (const cv::Exception&) {
     return false;
   }
@@ -149,14 +202,28 @@ bool OverlayVideo::open(const std::filesystem::path& path, cv::Size size, double
 
 bool OverlayVideo::isOpen() const { return impl_->writer.isOpened(); }
 
+void OverlayVideo::close() {
+  if (impl_->writer.isOpened()) impl_->writer.release();
+}
+
+long OverlayVideo::frames() const { return impl_->frames; }
+
 void OverlayVideo::write(const cv::Mat& image) {
   if (!isOpen()) return;
+  ++impl_->frames;
   if (image.size() == impl_->size) {
     impl_->writer.write(image);
     return;
   }
+  const cv::Size& s = impl_->size;
+  if (image.cols - s.width == 1 || image.rows - s.height == 1) {
+    if (image.cols >= s.width && image.rows >= s.height) {
+      impl_->writer.write(image(cv::Rect(0, 0, s.width, s.height)));
+      return;
+    }
+  }
   cv::Mat resized;
-  cv::resize(image, resized, impl_->size);
+  cv::resize(image, resized, s);
   impl_->writer.write(resized);
 }
 

@@ -1,177 +1,189 @@
 #include "app/run/report_html.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-namespace cellguard::run {
+#include "app/run/report_assets.hpp"
+#include "app/run/report_data.hpp"
+#include "app/run/report_format.hpp"
+#include "app/run/report_verdict.hpp"
 
-using perception::SafetyState;
+namespace cellguard::run {
 
 namespace {
 
-constexpr double kW = 900, kH = 150, kLeft = 50;
+using fmt::escapeHtml;
 
-const char* stateFill(SafetyState s) {
-  switch (s) {
-    case SafetyState::kRun:
-      return "#3a3";
-    case SafetyState::kWaitConfirm:
-      return "#f90";
-    case SafetyState::kFault:
-      return "#a3a";
-    case SafetyState::kStop:
-      return "#933";
+const char* verdictClass(VerdictLevel level) {
+  switch (level) {
+    case VerdictLevel::kSafe:
+      return "safe";
+    case VerdictLevel::kNotSafe:
+      return "unsafe";
     default:
-      return "#d33";
+      return "notruth";
   }
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
+void figuresTable(std::ostream& o, const std::vector<Figure>& figures) {
+  o << "<table class='figures'><thead><tr><th>figure</th><th>value</th><th>what it means</th>"
+       "</tr></thead><tbody>";
+  for (const Figure& f : figures) {
+    o << "<tr><td>" << escapeHtml(f.name) << "</td><td class='value'>" << escapeHtml(f.value)
+      << "</td><td class='meaning'>" << escapeHtml(f.meaning) << "</td></tr>";
   }
-  return out;
+  o << "</tbody></table>";
 }
 
-struct Axis {
-  double t0, t1, y0, y1;
-  double x(double t) const { return kLeft + (t - t0) / std::max(t1 - t0, 1e-9) * (kW - kLeft); }
-  double y(double v) const { return kH - 20 - (v - y0) / std::max(y1 - y0, 1e-9) * (kH - 30); }
-};
-
-void frameSvg(std::ostream& o, const Axis& a, const std::string& title, const std::string& unit) {
-  o << "<h3>" << title << "</h3><svg width='" << kW << "' height='" << kH
-    << "' style='background:#fafafa;border:1px solid #ccc'>";
-  o << "<text x='2' y='12' font-size='10'>" << a.y1 << " " << unit << "</text>"
-    << "<text x='2' y='" << kH - 20 << "' font-size='10'>" << a.y0 << "</text>"
-    << "<text x='" << kLeft << "' y='" << kH - 5 << "' font-size='10'>" << a.t0 << " s</text>"
-    << "<text x='" << kW - 40 << "' y='" << kH - 5 << "' font-size='10'>" << a.t1 << " s</text>";
+void charts(std::ostream& o, bool live) {
+  o << "<h2>Charts</h2><p class='note'>Hover to read the values; drag across a chart to zoom "
+       "into that time, double-click to zoom out. The charts share their cursor and zoom.</p>"
+       "<div id='chart-state' class='chart'></div><div id='chart-distance' class='chart'></div>"
+       "<div id='chart-timing' class='chart'></div>";
+  if (live) o << "<div id='chart-latency' class='chart'></div>";
 }
 
-void hline(std::ostream& o, const Axis& a, double v, const char* colour, const std::string& label) {
-  o << "<line x1='" << kLeft << "' x2='" << kW << "' y1='" << a.y(v) << "' y2='" << a.y(v)
-    << "' stroke='" << colour << "' stroke-dasharray='4 3'/><text x='" << kW - 150 << "' y='"
-    << a.y(v) - 2 << "' font-size='10' fill='" << colour << "'>" << label << "</text>";
+void video(std::ostream& o, const ReportContext& c) {
+  o << "<h2>Overlay video</h2>";
+  if (c.video.empty()) {
+    o << "<p class='note'>" << escapeHtml(c.video_note) << "</p>";
+    return;
+  }
+  o << "<p class='note'>The workspace from above, one video frame per camera frame: model grey "
+       "by height, Z_r blue, Z_d red, unseen cells purple, clusters orange (red in Z_d), confirm "
+       "regions cyan, buttons as circles; the banner gives state, frame, time and reasons. "
+       "A time in the event table seeks the video there.</p>"
+       "<video id='overlay-video' controls preload='auto' width='640'><source src='"
+    << escapeHtml(c.video) << "' type='" << escapeHtml(c.video_mime) << "'>Your browser cannot "
+    << "play this video; open <a href='" << escapeHtml(c.video) << "'>" << escapeHtml(c.video)
+    << "</a>.</video>";
 }
 
-/// A polyline of v(record) with breaks where v is not finite.
-template <typename F>
-void series(std::ostream& o, const Axis& a, const std::vector<FrameRecord>& r, F v,
-            const char* colour) {
-  std::string pts;
-  auto flush = [&]() {
-    if (!pts.empty())
-      o << "<polyline fill='none' stroke='" << colour << "' points='" << pts << "'/>";
-    pts.clear();
-  };
-  char buf[48];
-  for (const FrameRecord& f : r) {
-    const double y = v(f);
-    if (!std::isfinite(y)) {
-      flush();
-      continue;
-    }
-    std::snprintf(buf, sizeof(buf), "%.1f,%.1f ", a.x(f.timestamp), a.y(std::min(y, a.y1)));
-    pts += buf;
+void eventFilters(std::ostream& o, const std::vector<ReportEvent>& events) {
+  o << "<div id='event-filters'>";
+  const char* groups[] = {"all", "halt", "confirm", "press", "fault", "other"};
+  for (const char* g : groups) {
+    const auto n = std::string(g) == "all"
+                       ? static_cast<long>(events.size())
+                       : std::count_if(events.begin(), events.end(),
+                                       [&](const ReportEvent& e) { return e.kind == g; });
+    o << "<button data-filter='" << g << "'" << (std::string(g) == "all" ? " class='active'" : "")
+      << ">" << g << " (" << n << ")</button>";
   }
-  flush();
+  o << "</div>";
 }
 
-void statePlot(std::ostream& o, const Axis& a, const std::vector<FrameRecord>& r, double period) {
-  frameSvg(o, a,
-           "State over time (green RUN, red HALT, orange WAIT_CONFIRM, purple FAULT; "
-           "black ticks: frames that halted)",
-           "");
-  for (size_t k = 0; k < r.size();) {
-    size_t e = k;
-    while (e + 1 < r.size() && r[e + 1].state == r[k].state) ++e;
-    const double t1 = e + 1 < r.size() ? r[e + 1].timestamp : r[e].timestamp + period;
-    o << "<rect x='" << a.x(r[k].timestamp) << "' y='20' width='"
-      << std::max(0.5, a.x(t1) - a.x(r[k].timestamp)) << "' height='60' fill='"
-      << stateFill(r[k].state) << "'><title>" << perception::toString(r[k].state)
-      << "</title></rect>";
-    k = e + 1;
+void eventRow(std::ostream& o, const ReportEvent& e) {
+  const std::string time = fmt::fixed(e.time, 2) + " s";
+  o << "<tr data-kind='" << escapeHtml(e.kind) << "'><td class='num'>";
+  if (std::isfinite(e.video_s)) {
+    o << "<a href='#overlay-video' data-video='" << fmt::fixed(e.video_s, 3) << "' data-time='"
+      << fmt::fixed(e.time, 3) << "' title='show in the video'>" << time << "</a>";
+  } else {
+    o << time;
   }
-  for (const FrameRecord& f : r) {
-    if (f.evaluated && f.halt) {
-      o << "<line x1='" << a.x(f.timestamp) << "' x2='" << a.x(f.timestamp)
-        << "' y1='85' y2='100' stroke='black'/>";
-    }
-    if (f.skipped) {
-      o << "<line x1='" << a.x(f.timestamp) << "' x2='" << a.x(f.timestamp)
-        << "' y1='100' y2='115' stroke='#a3a'/>";
-    }
+  o << "</td><td class='num'>" << e.frame << "</td><td><span class='kind " << escapeHtml(e.kind)
+    << "'>" << escapeHtml(e.kind) << "</span></td><td>" << escapeHtml(e.label) << "</td><td>";
+  if (!e.png.empty()) {
+    o << "<a href='" << escapeHtml(e.png) << "'><img class='thumb' loading='lazy' alt='overlay of "
+      << "frame " << e.frame << "' src='" << escapeHtml(e.png) << "'></a>";
   }
-  o << "</svg>";
+  o << "</td></tr>";
 }
 
-void summaryTable(std::ostream& o, const RunSummary& s) {
-  const nlohmann::json j = toJson(s);
-  o << "<table border='1' cellpadding='3' style='border-collapse:collapse'>";
-  for (const auto& [key, value] : j.items()) {
-    o << "<tr><td>" << escape(key) << "</td><td><code>" << escape(value.dump())
-      << "</code></td></tr>";
+void eventTable(std::ostream& o, const std::vector<ReportEvent>& events) {
+  o << "<h2>Events</h2>";
+  if (events.empty()) {
+    o << "<p class='note'>No events.</p>";
+    return;
   }
-  o << "</table>";
+  o << "<p class='note'>Every halt, confirm request, confirm, button press, resume, stop, refusal "
+       "and fault (events.jsonl has them all). A time seeks the overlay video and zooms the "
+       "charts there; a thumbnail opens the overlay of that frame.</p>";
+  eventFilters(o, events);
+  o << "<table class='events' id='events'><thead><tr><th>time</th><th>frame</th><th>kind</th>"
+       "<th>what</th><th>overlay</th></tr></thead><tbody>";
+  for (const ReportEvent& e : events) eventRow(o, e);
+  o << "</tbody></table>";
+}
+
+/// JSON inside <script>: "</" would end the element early.
+std::string scriptSafe(std::string s) {
+  for (size_t k = s.find("</"); k != std::string::npos; k = s.find("</", k + 3))
+    s.replace(k, 2, "<\\/");
+  return s;
+}
+
+void head(std::ostream& o, const RunSummary& s) {
+  o << "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+       "<meta name='viewport' content='width=device-width, initial-scale=1'>"
+       "<title>cellguard: "
+    << escapeHtml(s.name) << "</title><style>" << reportAsset("uPlot.min.css") << "\n"
+    << reportAsset("report.css") << "</style></head><body>";
+}
+
+void scripts(std::ostream& o, const nlohmann::json& data) {
+  o << "<script>" << reportAsset("uPlot.iife.min.js") << "</script><script>"
+    << reportAsset("charts.js") << "</script><script>window.CELLGUARD_REPORT = "
+    << scriptSafe(data.dump()) << ";</script><script>" << reportAsset("report.js")
+    << "</script>";
 }
 
 }  // namespace
 
-void writeReport(const std::filesystem::path& path, const RunSummary& s,
-                 const std::vector<FrameRecord>& r, const std::vector<KeyFrame>& keys,
-                 const ReportContext& c) {
-  std::ostringstream o;
-  o << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>cellguard: " << escape(s.name)
-    << "</title></head><body style='font-family:sans-serif;max-width:960px'>";
-  o << "<h1>cellguard run: " << escape(s.name) << "</h1><p>cell <b>" << escape(c.cell)
-    << "</b>, source <code>" << escape(c.source) << "</code></p>";
-  summaryTable(o, s);
-  const double t0 = r.empty() ? 0 : r.front().timestamp;
-  const double t1 = r.empty() ? 1 : r.back().timestamp + 1e-3;
-  const double period = s.frames > 0 ? s.duration_s / s.frames : 0.033;
-  statePlot(o, {t0, t1, 0, 1}, r, period);
-  const double dmax = std::max(1.0, 1.5 * (c.robot_margin + c.danger_margin));
-  const Axis da{t0, t1, 0, dmax};
-  frameSvg(o, da, "Minimum distance between change clusters and the robot body", "m");
-  hline(o, da, c.robot_margin, "#36c", "ω (Z_r edge)");
-  hline(o, da, c.robot_margin + c.danger_margin, "#d33", "ω+Δω (Z_d edge)");
-  series(
-      o, da, r, [](const FrameRecord& f) { return f.min_distance; }, "black");
-  o << "</svg>";
-  double tmax = 3.5;
-  for (const FrameRecord& f : r) tmax = std::max(tmax, f.times.total / 1000.0);
-  const Axis ta{t0, t1, 0, std::min(tmax, 50.0)};
-  frameSvg(o, ta, "Time per frame (monitor's per-frame path)", "ms");
-  hline(o, ta, 1.0, "#3a3", "1 ms median target");
-  hline(o, ta, 3.0, "#d33", "3 ms p99 target");
-  series(
-      o, ta, r, [](const FrameRecord& f) { return f.evaluated ? f.times.total / 1000.0 : NAN; },
-      "#333");
-  o << "</svg><h2>Key frames</h2>";
-  if (!c.video.empty())
-    o << "<p>Overlay video: <a href='" << c.video << "'>" << c.video << "</a></p>";
-  o << "<table border='1' cellpadding='3' style='border-collapse:collapse'><tr><th>frame</th>"
-       "<th>time [s]</th><th>what</th><th>overlay</th></tr>";
-  for (const KeyFrame& k : keys) {
-    o << "<tr><td>" << k.frame << "</td><td>" << k.time << "</td><td>" << escape(k.label)
-      << "</td><td>";
-    if (!k.png.empty())
-      o << "<a href='" << k.png << "'><img src='" << k.png << "' width='220'></a>";
-    o << "</td></tr>";
+const char* reportGroup(EventKind kind) {
+  switch (kind) {
+    case EventKind::kHalt:
+      return "halt";
+    case EventKind::kConfirmRequest:
+    case EventKind::kConfirm:
+      return "confirm";
+    case EventKind::kButton:
+      return "press";
+    case EventKind::kFault:
+      return "fault";
+    default:
+      return "other";
   }
-  o << "</table><p>Files: events.jsonl, frames.csv, summary.json, "
-       "background.bt.</p></body></html>\n";
+}
+
+double frameTime(const std::vector<FrameRecord>& r, std::uint64_t frame, double period) {
+  if (r.empty()) return static_cast<double>(frame) * period;
+  auto it = std::lower_bound(r.begin(), r.end(), frame,
+                             [](const FrameRecord& f, std::uint64_t n) { return f.index < n; });
+  if (it == r.end()) --it;
+  const double frames = static_cast<double>(frame) - static_cast<double>(it->index);
+  return it->timestamp + frames * period;
+}
+
+void writeReport(const std::filesystem::path& path, const RunSummary& s,
+                 const std::vector<FrameRecord>& r, const std::vector<ReportEvent>& events,
+                 const ReportContext& c) {
+  const FrameTime time_of = [&](std::uint64_t f) { return frameTime(r, f, c.period); };
+  const Verdict verdict = verdictOf(s, time_of);
+  std::ostringstream o;
+  head(o, s);
+  o << "<h1>cellguard run: " << escapeHtml(s.name) << "</h1><p class='subtitle'>cell <b>"
+    << escapeHtml(c.cell) << "</b>, source <code>"
+    << escapeHtml(std::filesystem::path(c.source).lexically_normal().string()) << "</code></p>"
+    << "<section id='summary'><p class='verdict " << verdictClass(verdict.level)
+    << "' id='verdict'>"
+    << escapeHtml(verdict.text) << "</p><h2>Key figures</h2>";
+  figuresTable(o, keyFigures(s));
+  if (s.truth) {
+    o << "<h2>Against the truth</h2>";
+    figuresTable(o, truthFigures(s, c.period, time_of));
+  }
+  o << "</section>";
+  charts(o, s.latency_ms.has_value());
+  video(o, c);
+  eventTable(o, events);
+  o << "<p class='note'>Files beside this report: events.jsonl, frames.csv, clusters.csv, "
+       "summary.json, background.bt, keyframes/ (docs/processing.md).</p>";
+  scripts(o, reportData(r, events, c));
+  o << "</body></html>\n";
   std::ofstream out(path);
   out << o.str();
   if (!out) throw std::runtime_error(path.string() + ": cannot write");

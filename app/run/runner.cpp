@@ -11,7 +11,9 @@ using perception::SafetyState;
 
 namespace {
 
-constexpr size_t kMaxKeyFrames = 60;
+constexpr int kMaxKeyFrames = 60;
+constexpr size_t kMaxReportEvents = 1000;
+constexpr int kVideoScale = 2;  // video pixels per grid cell
 
 perception::MonitorSetup setupFor(const config::CellConfig& cell, bool robot_obeys) {
   perception::MonitorSetup s = config::monitorSetup(cell, 0);
@@ -41,6 +43,7 @@ Runner::Runner(const config::CellConfig& cell, std::optional<perception::Backgro
   summary_.name = options_.name;
   fs::remove_all(options_.out / "keyframes");
   fs::create_directories(options_.out / "keyframes");
+  openVideo();
   if (options_.frame_pngs) fs::create_directories(options_.out / "frames");
   // Bounded runs keep their records in one allocation: no growth and no reallocation churn.
   if (options_.max_records > 0) records_.reserve(2 * options_.max_records);
@@ -48,13 +51,44 @@ Runner::Runner(const config::CellConfig& cell, std::optional<perception::Backgro
 
 Runner::~Runner() = default;
 
+std::string Runner::videoFile() const {
+  return "overlay" + (video_format_ ? video_format_->extension : std::string(".webm"));
+}
+
 void Runner::addJoint(const perception::RobotState& reading) { monitor_->addRobotState(reading); }
 
-void Runner::keyFrame(const perception::FrameResult& r, const std::string& label) {
-  if (!options_.key_frames || keys_.size() >= kMaxKeyFrames) return;
-  const std::string png = "keyframes/" + dataset::DatasetWriter::stem(r.frame) + ".png";
-  writePng(options_.out / png, renderOverlay(*monitor_, setup_, r));
-  keys_.push_back({r.frame, r.timestamp, label, png});
+void Runner::openVideo() {
+  if (!options_.video) {
+    video_note_ = "No overlay video was written: video was turned off for this run.";
+    return;
+  }
+  video_format_ = browserVideoFormat();
+  if (video_format_) return;
+  options_.video = false;
+  options_.frame_pngs = true;
+  video_note_ =
+      "OpenCV's FFmpeg backend in this build can write neither WebM (VP8) nor MP4 (H.264), so "
+      "there is no video: every frame's overlay is in frames/NNNNNN.png instead.";
+  std::cerr << options_.name << ": " << video_note_ << "\n";
+}
+
+void Runner::reportEvent(std::uint64_t frame, double time, EventKind kind,
+                         const std::string& label, const perception::FrameResult* r) {
+  if (report_events_.size() >= kMaxReportEvents) return;
+  ReportEvent e{frame, time, reportGroup(kind), label, "", std::nan("")};
+  if (options_.video && video_.isOpen()) {
+    // An event of a frame comes before that frame is written; others after the last one.
+    const double index = static_cast<double>(video_.frames()) + (r ? 0.5 : -0.5);
+    e.video_s = std::max(0.0, index) / setup_.camera.rate_hz;
+  } else if (options_.video && r) {
+    e.video_s = 0.5 / setup_.camera.rate_hz;  // the first frame opens the video
+  }
+  if (r && options_.key_frames && key_frames_ < kMaxKeyFrames) {
+    ++key_frames_;
+    e.png = "keyframes/" + dataset::DatasetWriter::stem(r->frame) + ".png";
+    writePng(options_.out / e.png, renderOverlay(*monitor_, setup_, *r));
+  }
+  report_events_.push_back(std::move(e));
 }
 
 void Runner::logEvents(const std::vector<perception::Event>& events,
@@ -65,28 +99,33 @@ void Runner::logEvents(const std::vector<perception::Event>& events,
     summary_.confirm_requests += kind == EventKind::kConfirmRequest ? 1 : 0;
     summary_.button_presses += kind == EventKind::kButton ? 1 : 0;
     summary_.faults += kind == EventKind::kFault ? 1 : 0;
-    if (!r) continue;
-    const std::string what = std::string(toString(kind)) + ": " + perception::toString(e.reason) +
-                             (e.detail.empty() ? "" : " (" + e.detail + ")");
+    if (kind == EventKind::kTransition) continue;
+    std::string what = std::string(toString(kind)) + ": " + perception::toString(e.reason) +
+                       (e.detail.empty() ? "" : " (" + e.detail + ")");
     if (kind == EventKind::kHalt && first_halt_) {
       first_halt_ = false;
-      keyFrame(*r, "first " + what);
-    } else if (kind != EventKind::kHalt && kind != EventKind::kTransition) {
-      keyFrame(*r, what);
+      what = "first " + what;
     }
+    reportEvent(e.frame, e.time, kind, what, r);
   }
 }
 
 void Runner::overlays(const perception::FrameResult& r) {
-  if (!options_.frame_pngs && !options_.video) return;
-  const cv::Mat img = renderOverlay(*monitor_, setup_, r);
   if (options_.frame_pngs) {
-    writePng(options_.out / "frames" / (dataset::DatasetWriter::stem(r.frame) + ".png"), img);
+    writePng(options_.out / "frames" / (dataset::DatasetWriter::stem(r.frame) + ".png"),
+             renderOverlay(*monitor_, setup_, r));
   }
-  if (options_.video && !video_.isOpen() &&
-      !video_.open(options_.out / "overlay.avi", img.size(), setup_.camera.rate_hz)) {
+  if (!options_.video) return;
+  // Two pixels per cell: the encoder's time per frame and the file grow with the pixels, and
+  // the banner stays readable.
+  const cv::Mat img = renderOverlay(*monitor_, setup_, r, kVideoScale);
+  if (!video_.isOpen() &&
+      !video_.open(options_.out / videoFile(), *video_format_, img.size(),
+                   setup_.camera.rate_hz)) {
     options_.video = false;
-    std::cerr << options_.name << ": OpenCV cannot write overlay.avi here; no video\n";
+    video_note_ = "OpenCV could not open " + videoFile() + " for writing; no video.";
+    std::cerr << options_.name << ": " << video_note_ << "\n";
+    return;
   }
   video_.write(img);
 }
@@ -127,10 +166,13 @@ std::vector<perception::Event> Runner::command(const perception::Command& comman
 void Runner::fault(std::uint64_t frame, double time, const std::string& message) {
   events_.writeFault(frame, time, monitor_->state(), message);
   ++summary_.faults;
+  reportEvent(frame, time, EventKind::kFault, "fault: " + message, nullptr);
 }
 
 void Runner::skip(std::uint64_t frame, double time, const std::string& message) {
-  fault(frame, time, message);
+  events_.writeFault(frame, time, monitor_->state(), message);
+  ++summary_.faults;
+  reportEvent(frame, time, EventKind::kFault, "skipped: " + message, nullptr);
   FrameRecord r;
   r.index = frame;
   r.timestamp = time;
@@ -140,7 +182,6 @@ void Runner::skip(std::uint64_t frame, double time, const std::string& message) 
   r.min_distance = std::numeric_limits<double>::infinity();
   frames_.write(r);
   keep(r);
-  if (keys_.size() < kMaxKeyFrames) keys_.push_back({frame, time, "skipped: " + message, ""});
 }
 
 void Runner::progress(std::uint64_t frame, double time) {
@@ -166,9 +207,20 @@ RunSummary Runner::finish(const std::vector<TruthSample>& truth) {
   summary_.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   writeSummary(options_.out / "summary.json", summary_);
-  ReportContext context{cell_.name, options_.source, setup_.zones.robot_margin,
-                        setup_.zones.danger_margin, options_.video ? "overlay.avi" : ""};
-  writeReport(options_.out / "report.html", summary_, records_, keys_, context);
+  ReportContext context;
+  context.cell = cell_.name;
+  context.source = options_.source;
+  context.robot_margin = setup_.zones.robot_margin;
+  context.danger_margin = setup_.zones.danger_margin;
+  context.period = period;
+  if (options_.video && video_.isOpen()) {
+    context.video = videoFile();
+    context.video_mime = video_format_->mime;
+    video_.close();
+  } else {
+    context.video_note = video_note_.empty() ? "No frame was written to a video." : video_note_;
+  }
+  writeReport(options_.out / "report.html", summary_, records_, report_events_, context);
   return summary_;
 }
 

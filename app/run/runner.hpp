@@ -28,7 +28,9 @@ struct RunnerOptions {
   std::string name;           ///< run name for the report and progress lines
   std::string source;         ///< dataset or scenario, for the report
   bool frame_pngs = false;    ///< frames/NNNNNN.png: an overlay of every frame
-  bool video = true;          ///< overlay.avi (MJPG) when OpenCV can write it
+  /// overlay.webm (VP8) or overlay.mp4 (H.264), whichever OpenCV's FFmpeg backend can write
+  /// here (browserVideoFormat()); when neither, the overlays go to frames/NNNNNN.png instead.
+  bool video = true;
   bool progress = true;       ///< a progress line on stderr every few seconds
   /// keyframes/NNNNNN.png at the first HALT and at each other event, for the report. The live
   /// monitor turns them off: rendering one takes longer than a frame period.
@@ -89,7 +91,11 @@ class Runner {
 
  private:
   void logEvents(const std::vector<perception::Event>& events, const perception::FrameResult* r);
-  void keyFrame(const perception::FrameResult& r, const std::string& label);
+  /// Adds an event to the report's list, with an overlay of `r` when there is one.
+  void reportEvent(std::uint64_t frame, double time, EventKind kind, const std::string& label,
+                   const perception::FrameResult* r);
+  void openVideo();
+  std::string videoFile() const;
   void overlays(const perception::FrameResult& r);
   void progress(std::uint64_t frame, double time);
   void keep(const FrameRecord& record);
@@ -103,7 +109,10 @@ class Runner {
   ClusterLog clusters_;
   OverlayVideo video_;
   std::vector<FrameRecord> records_;
-  std::vector<KeyFrame> keys_;
+  std::vector<ReportEvent> report_events_;
+  int key_frames_ = 0;
+  std::optional<VideoFormat> video_format_;
+  std::string video_note_;
   RunSummary summary_;
   RunningSummary running_;
   bool first_halt_ = true;

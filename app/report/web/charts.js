@@ -139,6 +139,7 @@
       stroke: colour,
       width: 1.5,
       spanGaps: false,
+      points: {show: false},
       value: (u, v) => (v == null ? '-' : fixed(v, decimals) + ' ' + unit),
     };
   }
@@ -183,6 +184,7 @@
       label: 'state',
       stroke: '#222',
       width: 2,
+      points: {show: false},
       paths: root.uPlot.paths.stepped({align: 1}),
       value: (u, v) => (v == null ? '-' : names[v] || '-'),
     };
