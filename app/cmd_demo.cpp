@@ -4,6 +4,8 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/run/report_format.hpp"
+#include "app/run/report_verdict.hpp"
 #include "app/run/scenario_run.hpp"
 #include "config/cell_config.hpp"
 #include "config/scenario.hpp"
@@ -21,19 +23,19 @@ struct DemoArgs {
 void printDemo(const run::ScenarioResult& r, const std::filesystem::path& out) {
   const run::RunSummary& s = r.summary;
   std::cout << "demo: " << s.name << " (" << r.mode << "), " << s.frames << " frames, "
-            << s.duration_s << " s simulated in " << s.wall_s << " s\n"
+            << run::fmt::seconds(s.duration_s) << " simulated in " << run::fmt::seconds(s.wall_s)
+            << "\n"
             << "demo: " << s.halts << " halts, " << s.confirm_requests << " confirm requests, "
-            << s.button_presses << " button presses, idle " << s.idle_fraction * 100
-            << " %, timing median " << s.timing_ms.median << " ms, p99 " << s.timing_ms.p99
-            << " ms\n";
-  if (s.truth) {
-    std::cout << "demo: truth: " << s.truth->intrusions << " intrusions, "
-              << s.truth->missed_intrusions << " missed, " << s.truth->false_halts
-              << " false halts\n";
-  }
-  std::cout << "demo: open " << (out / "report.html").string() << " (plots, key frames); "
-            << "events in events.jsonl, per-frame figures in frames.csv, overlay video "
-            << "overlay.avi\n";
+            << s.button_presses << " button presses, idle " << run::fmt::percent(s.idle_fraction)
+            << ", time per frame median " << run::fmt::withUnit(s.timing_ms.median, "ms")
+            << ", p99 " << run::fmt::withUnit(s.timing_ms.p99, "ms") << "\n";
+  const double period = s.frames > 0 ? s.duration_s / s.frames : 0.0;
+  const run::Verdict v = run::verdictOf(
+      s, [period](std::uint64_t f) { return static_cast<double>(f) * period; });
+  std::cout << "demo: " << v.text << "\n";
+  std::cout << "demo: open " << (out / "report.html").string()
+            << " (verdict, figures, charts, events, overlay video); events in events.jsonl, "
+            << "per-frame figures in frames.csv\n";
 }
 
 }  // namespace
@@ -46,7 +48,7 @@ void addDemoCommand(CLI::App& app) {
       "Simulate the paper's engine assembly (datasets/scenarios/engine_assembly.yaml) in closed "
       "loop: the simulated UR5 moves only while the monitor says RUN, the scripted operator "
       "presses the projected buttons as the scenario says. Writes the same outputs as "
-      "'process' (report.html, events.jsonl, frames.csv, summary.json, overlay.avi) and "
+      "'process' (report.html, events.jsonl, frames.csv, summary.json, the overlay video) and "
       "prints where to look.");
   cmd->add_option("--out", a->options.runner.out, "output folder")->capture_default_str();
   cmd->add_option("--duration", a->options.duration, "seconds to simulate (default: all 110)")
@@ -55,7 +57,7 @@ void addDemoCommand(CLI::App& app) {
       ->capture_default_str();
   addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--frames", a->options.runner.frame_pngs, "also write frames/NNNNNN.png overlays");
-  cmd->add_flag("!--no-video", a->options.runner.video, "do not write overlay.avi");
+  cmd->add_flag("!--no-video", a->options.runner.video, "do not write the overlay video");
   cmd->callback([a]() {
     std::filesystem::path scenario = a->scenario;
     if (!std::filesystem::exists(scenario) && scenario.is_relative()) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/run/evaluation_index.hpp"
 #include "app/run/evaluation_table.hpp"
 #include "app/run/scenario_run.hpp"
 #include "config/cell_config.hpp"
@@ -56,7 +57,9 @@ void evaluateAll(const EvaluateArgs& a) {
   std::cout << table;
   std::ofstream(fs::path(a.out) / "evaluation.md") << table;
   std::ofstream(fs::path(a.out) / "evaluation.json") << run::evaluationJson(rows).dump(2) << "\n";
-  std::cerr << "evaluate: wrote " << a.out << "/evaluation.{md,json} and one folder per scenario\n";
+  run::writeEvaluationIndex(fs::path(a.out) / "index.html", rows);
+  std::cerr << "evaluate: wrote " << a.out << "/index.html (open it: every scenario's verdict and "
+            << "report), evaluation.{md,json} and one folder per scenario\n";
 }
 
 }  // namespace
@@ -68,13 +71,14 @@ void addEvaluateCommand(CLI::App& app) {
       "Run every scenario in a folder (default datasets/scenarios/) through the simulator and "
       "the monitor, each in its own mode (closed or open loop), and print one table of the "
       "safety figures against the truth: intrusions, missed, detection delay, false halts, "
-      "idle fraction, timing. Writes evaluation.md, evaluation.json and each scenario's run "
-      "outputs into --out.");
+      "idle fraction, timing. Writes index.html (the table, each scenario's verdict, links to "
+      "each run's report.html), evaluation.md, evaluation.json and each scenario's run outputs "
+      "into --out.");
   cmd->add_option("--scenarios", a->scenarios, "folder of scenario YAML files")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   addAllowUndersizedFlag(*cmd, a->allow_undersized);
-  cmd->add_flag("--video", a->video, "also write each scenario's overlay.avi (slower)");
+  cmd->add_flag("--video", a->video, "also write each scenario's overlay video (slower)");
   cmd->callback([a]() {
     try {
       fs::create_directories(a->out);

@@ -111,7 +111,7 @@ void addMonitorCommand(CLI::App& app) {
                   "override a cell config value, e.g. --set live.ur.permit_bit=65");
   addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--quiet", a->quiet, "no progress line every second");
-  cmd->add_flag("--video", a->video, "write overlay.avi of the decisions (costs loop time)");
+  cmd->add_flag("--video", a->video, "write the overlay video of the decisions (costs loop time)");
   cmd->callback([a]() {
     try {
       const int code = runMonitor(*a);

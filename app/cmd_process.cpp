@@ -53,7 +53,7 @@ void addProcessCommand(CLI::App& app) {
       "DATASET is a folder with dataset.yaml (frames.csv, joints.csv, depth/ or clouds/, "
       "truth.csv) or a plain folder of organized *.pcd clouds or 16-bit depth images "
       "(*.png/*.tif; only *_depth.* when present), which needs --config. Writes events.jsonl, "
-      "frames.csv, summary.json, report.html, background.bt, keyframes/ and overlay.avi into "
+      "frames.csv, summary.json, report.html, background.bt, keyframes/ and the overlay video (overlay.mp4 or overlay.webm) into "
       "--out (docs/processing.md). Bad input stops with the file and line or frame.");
   cmd->add_option("DATASET", a->dataset, "dataset folder")->required();
   cmd->add_option("--out", a->options.runner.out, "output folder (created)")->required();
@@ -67,7 +67,7 @@ void addProcessCommand(CLI::App& app) {
                 "record bad input as a fault event and skip the frame instead of stopping");
   cmd->add_flag("--frames", a->options.runner.frame_pngs,
                 "write an overlay PNG of every frame to frames/NNNNNN.png");
-  cmd->add_flag("!--no-video", a->options.runner.video, "do not write overlay.avi");
+  cmd->add_flag("!--no-video", a->options.runner.video, "do not write the overlay video");
   cmd->add_option("--background", a->options.background,
                   "background model (.bt, e.g. an earlier run's background.bt) instead of "
                   "learning it from the first frames")

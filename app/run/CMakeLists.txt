@@ -22,6 +22,7 @@ add_library(cellguard_run
   ${report_assets_cpp}
   cluster_log.cpp
   evaluation.cpp
+  evaluation_index.cpp
   evaluation_table.cpp
   histogram.cpp
   event_log.cpp

@@ -9,7 +9,7 @@ namespace cellguard::run::fmt {
 std::string fixed(double value, int decimals);
 
 /// `digits` significant digits (1..6), but never more than 4 decimals and never an exponent:
-/// 1.4812 -> "1.48", 0.012345 -> "0.0123", 42.433 -> "42.4", 1234.5 -> "1235".
+/// 1.4812 -> "1.48", 0.012345 -> "0.0123", 42.433 -> "42.4", 1234.6 -> "1235".
 std::string significant(double value, int digits = 3);
 
 /// A value with its unit, separated by a space: withUnit(1.48, "ms") -> "1.48 ms" (3 significant

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/run/overlay.hpp"
 #include "app/run/process_dataset.hpp"
 #include "app/run/scenario_run.hpp"
 #include "config/config_error.hpp"
@@ -158,9 +159,18 @@ TEST(ProcessTest, ClosedLoopDemoWritesReportAndKeyFrames) {
   EXPECT_EQ(r.summary.frames, 60);
   std::ifstream html(out / "report.html");
   const std::string text((std::istreambuf_iterator<char>(html)), {});
-  EXPECT_NE(text.find("<svg"), std::string::npos);
-  EXPECT_NE(text.find("Z_d edge"), std::string::npos);
+  EXPECT_NE(text.find("id='verdict'"), std::string::npos);
+  EXPECT_NE(text.find("id='chart-distance'"), std::string::npos);
+  EXPECT_NE(text.find("window.CELLGUARD_REPORT"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "frames" / "000059.png"));
+  // The overlay video in the format the probe found, embedded in the page.
+  const std::optional<VideoFormat> format = browserVideoFormat();
+  ASSERT_TRUE(format.has_value()) << "OpenCV here writes neither MP4 (H.264) nor WebM (VP8)";
+  const fs::path video = out / ("overlay" + format->extension);
+  ASSERT_TRUE(fs::exists(video));
+  EXPECT_GT(fs::file_size(video), 1000u);
+  EXPECT_NE(text.find("<video id='overlay-video'"), std::string::npos);
+  EXPECT_NE(text.find("src='overlay" + format->extension + "'"), std::string::npos);
 }
 
 }  // namespace
