@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# CTest's entry to the browser test (report_test.mjs): skips with exit 77 and a message when
+# node, Chromium or the pinned playwright-core (npm ci --prefix tests/browser) is missing.
+#   tests/browser/run.sh CELLGUARD_EXE OUT_DIR [report_test.mjs options]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+if ! command -v node >/dev/null; then
+  echo "SKIP: no node (Debian packages nodejs npm; scripts/setup installs them)"
+  exit 77
+fi
+if [[ -z ${CHROMIUM:-} ]] && ! command -v chromium >/dev/null && ! command -v chromium-browser >/dev/null; then
+  echo "SKIP: no Chromium (Debian package chromium; scripts/setup installs it)"
+  exit 77
+fi
+if [[ ! -f $here/node_modules/playwright-core/package.json ]]; then
+  echo "SKIP: no playwright-core in tests/browser/node_modules (run: npm ci --prefix tests/browser)"
+  exit 77
+fi
+exe=$1
+out=$2
+shift 2
+exec node "$here/report_test.mjs" --cellguard "$exe" --out "$out" "$@"
