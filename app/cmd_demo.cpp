@@ -30,8 +30,8 @@ void printDemo(const run::ScenarioResult& r, const std::filesystem::path& out) {
             << ", time per frame median " << run::fmt::withUnit(s.timing_ms.median, "ms")
             << ", p99 " << run::fmt::withUnit(s.timing_ms.p99, "ms") << "\n";
   const double period = s.frames > 0 ? s.duration_s / s.frames : 0.0;
-  const run::Verdict v = run::verdictOf(
-      s, [period](std::uint64_t f) { return static_cast<double>(f) * period; });
+  const run::Verdict v =
+      run::verdictOf(s, [period](std::uint64_t f) { return static_cast<double>(f) * period; });
   std::cout << "demo: " << v.text << "\n";
   std::cout << "demo: open " << (out / "report.html").string()
             << " (verdict, figures, charts, events, overlay video); events in events.jsonl, "

@@ -53,7 +53,8 @@ void addProcessCommand(CLI::App& app) {
       "DATASET is a folder with dataset.yaml (frames.csv, joints.csv, depth/ or clouds/, "
       "truth.csv) or a plain folder of organized *.pcd clouds or 16-bit depth images "
       "(*.png/*.tif; only *_depth.* when present), which needs --config. Writes events.jsonl, "
-      "frames.csv, summary.json, report.html, background.bt, keyframes/ and the overlay video (overlay.mp4 or overlay.webm) into "
+      "frames.csv, summary.json, report.html, background.bt, keyframes/ and the overlay video "
+      "(overlay.mp4 or overlay.webm) into "
       "--out (docs/processing.md). Bad input stops with the file and line or frame.");
   cmd->add_option("DATASET", a->dataset, "dataset folder")->required();
   cmd->add_option("--out", a->options.runner.out, "output folder (created)")->required();

@@ -28,8 +28,8 @@ std::string headline(const std::vector<EvaluationRow>& rows) {
     unsafe += (n++ > 0 ? ", " : "") + r.scenario;
   }
   if (n == 0) return "Safe: all " + std::to_string(rows.size()) + " scenarios.";
-  return "NOT SAFE: " + std::to_string(n) + " of " + std::to_string(rows.size()) +
-         " scenarios (" + unsafe + ").";
+  return "NOT SAFE: " + std::to_string(n) + " of " + std::to_string(rows.size()) + " scenarios (" +
+         unsafe + ").";
 }
 
 void row(std::ostream& o, const EvaluationRow& r) {

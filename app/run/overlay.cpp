@@ -1,5 +1,7 @@
 #include "app/run/overlay.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -7,8 +9,6 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
-
-#include <unistd.h>
 
 namespace cellguard::run {
 
@@ -187,8 +187,8 @@ struct OverlayVideo::Impl {
 OverlayVideo::OverlayVideo() : impl_(std::make_unique<Impl>()) {}
 OverlayVideo::~OverlayVideo() = default;
 
-bool OverlayVideo::open(const std::filesystem::path& path, const VideoFormat& format,
-                        cv::Size size, double fps) {
+bool OverlayVideo::open(const std::filesystem::path& path, const VideoFormat& format, cv::Size size,
+                        double fps) {
   // H.264 in 4:2:0 needs even sizes; the odd last row or column is cropped off in write().
   impl_->size = cv::Size(size.width & ~1, size.height & ~1);
   impl_->frames = 0;

@@ -2,9 +2,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-#include <opencv2/core.hpp>
 
 #include "perception/monitor.hpp"
 #include "perception/monitor_config.hpp"

@@ -9,9 +9,8 @@ using perception::SafetyState;
 
 namespace {
 
-constexpr SafetyState kStates[] = {SafetyState::kRun, SafetyState::kHalt,
-                                   SafetyState::kWaitConfirm, SafetyState::kStop,
-                                   SafetyState::kFault};
+constexpr SafetyState kStates[] = {SafetyState::kRun, SafetyState::kHalt, SafetyState::kWaitConfirm,
+                                   SafetyState::kStop, SafetyState::kFault};
 
 int stateIndex(SafetyState s) {
   for (int k = 0; k < 5; ++k) {
@@ -71,9 +70,8 @@ nlohmann::json reportData(const std::vector<FrameRecord>& r, const std::vector<R
   nlohmann::json events = nlohmann::json::array();
   for (const ReportEvent& e : ev)
     events.push_back({{"t", rounded(e.time)}, {"kind", e.kind}, {"label", e.label}});
-  const bool live = std::any_of(r.begin(), r.end(), [](const FrameRecord& f) {
-    return std::isfinite(f.latency_ms);
-  });
+  const bool live = std::any_of(r.begin(), r.end(),
+                                [](const FrameRecord& f) { return std::isfinite(f.latency_ms); });
   auto distance = [](const FrameRecord& f) { return f.min_distance; };
   auto timing = [](const FrameRecord& f) { return f.evaluated ? f.times.total / 1000.0 : NAN; };
   auto latency = [](const FrameRecord& f) { return f.latency_ms; };

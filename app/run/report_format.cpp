@@ -45,8 +45,8 @@ std::string seconds(double v) {
   if (!std::isfinite(v)) return fixed(v, 0);
   if (std::fabs(v) < 100.0) return withUnit(v, "s");
   const long long total = std::llround(v);
-  return fixed(v, 0) + " s (" + std::to_string(total / 60) + " min " +
-         std::to_string(total % 60) + " s)";
+  return fixed(v, 0) + " s (" + std::to_string(total / 60) + " min " + std::to_string(total % 60) +
+         " s)";
 }
 
 std::string percent(double fraction) {

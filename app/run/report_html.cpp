@@ -126,9 +126,9 @@ void head(std::ostream& o, const RunSummary& s) {
 
 void scripts(std::ostream& o, const nlohmann::json& data) {
   o << "<script>" << reportAsset("uPlot.iife.min.js") << "</script><script>"
-    << reportAsset("charts.js") << "</script><script>window.CELLGUARD_REPORT = "
-    << scriptSafe(data.dump()) << ";</script><script>" << reportAsset("report.js")
-    << "</script>";
+    << reportAsset("charts.js")
+    << "</script><script>window.CELLGUARD_REPORT = " << scriptSafe(data.dump())
+    << ";</script><script>" << reportAsset("report.js") << "</script>";
 }
 
 }  // namespace
@@ -169,8 +169,7 @@ void writeReport(const std::filesystem::path& path, const RunSummary& s,
     << escapeHtml(c.cell) << "</b>, source <code>"
     << escapeHtml(std::filesystem::path(c.source).lexically_normal().string()) << "</code></p>"
     << "<section id='summary'><p class='verdict " << verdictClass(verdict.level)
-    << "' id='verdict'>"
-    << escapeHtml(verdict.text) << "</p><h2>Key figures</h2>";
+    << "' id='verdict'>" << escapeHtml(verdict.text) << "</p><h2>Key figures</h2>";
   figuresTable(o, keyFigures(s));
   if (s.truth) {
     o << "<h2>Against the truth</h2>";

@@ -16,10 +16,10 @@ namespace cellguard::run {
 /// refusal, fault and skipped frame, with its overlay when one was rendered.
 struct ReportEvent {
   std::uint64_t frame = 0;
-  double time = 0.0;  ///< run time [s]
-  std::string kind;   ///< filter group: "halt", "confirm", "press", "fault" or "other"
-  std::string label;  ///< e.g. "halt: change in danger zone"
-  std::string png;    ///< overlay path relative to the report, empty when none
+  double time = 0.0;              ///< run time [s]
+  std::string kind;               ///< filter group: "halt", "confirm", "press", "fault" or "other"
+  std::string label;              ///< e.g. "halt: change in danger zone"
+  std::string png;                ///< overlay path relative to the report, empty when none
   double video_s = std::nan("");  ///< the frame's time in the overlay video [s]; NaN: not in it
 };
 

@@ -119,8 +119,7 @@ std::vector<Figure> truthFigures(const RunSummary& s, double period, const Frame
       {"Detection delay", delay,
        "truth frames from an intrusion's start to the first frame that halted"},
       {"False halts",
-       std::to_string(t.false_halts) + " (" + fmt::significant(t.false_halts_per_min) +
-           " per min)",
+       std::to_string(t.false_halts) + " (" + fmt::significant(t.false_halts_per_min) + " per min)",
        "intrusion halts with nobody touching the zones within 1 s: lost time, not danger"},
       {"Idle (truth run)", fmt::percent(t.idle_fraction),
        "share of the run in which the robot was not allowed to move"},
@@ -131,9 +130,8 @@ std::vector<Figure> truthFigures(const RunSummary& s, double period, const Frame
     f.push_back({"Contacts", c, "times the person touched the moving robot in 3-D; must be 0"});
     std::string d = "-";
     if (t.min_distance_after_halt) {
-      d = std::isfinite(*t.min_distance_after_halt)
-              ? fmt::withUnit(*t.min_distance_after_halt, "m")
-              : "nobody in the cell";
+      d = std::isfinite(*t.min_distance_after_halt) ? fmt::withUnit(*t.min_distance_after_halt, "m")
+                                                    : "nobody in the cell";
     }
     f.push_back({"Closest after a halt", d,
                  "smallest person-robot distance from a halt until the robot could move again"});

@@ -72,8 +72,8 @@ void Runner::openVideo() {
   std::cerr << options_.name << ": " << video_note_ << "\n";
 }
 
-void Runner::reportEvent(std::uint64_t frame, double time, EventKind kind,
-                         const std::string& label, const perception::FrameResult* r) {
+void Runner::reportEvent(std::uint64_t frame, double time, EventKind kind, const std::string& label,
+                         const perception::FrameResult* r) {
   if (report_events_.size() >= kMaxReportEvents) return;
   ReportEvent e{frame, time, reportGroup(kind), label, "", std::nan("")};
   if (options_.video && video_.isOpen()) {
@@ -120,8 +120,7 @@ void Runner::overlays(const perception::FrameResult& r) {
   // the banner stays readable.
   const cv::Mat img = renderOverlay(*monitor_, setup_, r, kVideoScale);
   if (!video_.isOpen() &&
-      !video_.open(options_.out / videoFile(), *video_format_, img.size(),
-                   setup_.camera.rate_hz)) {
+      !video_.open(options_.out / videoFile(), *video_format_, img.size(), setup_.camera.rate_hz)) {
     options_.video = false;
     video_note_ = "OpenCV could not open " + videoFile() + " for writing; no video.";
     std::cerr << options_.name << ": " << video_note_ << "\n";

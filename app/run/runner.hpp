@@ -31,7 +31,7 @@ struct RunnerOptions {
   /// overlay.webm (VP8) or overlay.mp4 (H.264), whichever OpenCV's FFmpeg backend can write
   /// here (browserVideoFormat()); when neither, the overlays go to frames/NNNNNN.png instead.
   bool video = true;
-  bool progress = true;       ///< a progress line on stderr every few seconds
+  bool progress = true;  ///< a progress line on stderr every few seconds
   /// keyframes/NNNNNN.png at the first HALT and at each other event, for the report. The live
   /// monitor turns them off: rendering one takes longer than a frame period.
   bool key_frames = true;

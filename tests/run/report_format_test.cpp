@@ -1,9 +1,10 @@
+#include "app/run/report_format.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <regex>
 
-#include "app/run/report_format.hpp"
 #include "app/run/report_verdict.hpp"
 
 namespace cellguard::run {
@@ -39,8 +40,8 @@ TEST(ReportFormatTest, NoValueEverPrintsMoreThanFourDecimals) {
   for (double e = -12; e <= 12; e += 0.37) {
     for (double sign : {1.0, -1.0}) {
       const double v = sign * std::pow(10.0, e) * 1.23456789;
-      for (const std::string& s : {fmt::significant(v, 6), fmt::withUnit(v, "ms"),
-                                   fmt::seconds(v), fmt::percent(v), fmt::fixed(v, 9)}) {
+      for (const std::string& s : {fmt::significant(v, 6), fmt::withUnit(v, "ms"), fmt::seconds(v),
+                                   fmt::percent(v), fmt::fixed(v, 9)}) {
         EXPECT_FALSE(std::regex_search(s, kLongDecimals)) << v << " -> " << s;
         EXPECT_EQ(s.find('e'), std::string::npos) << v << " -> " << s;
       }
@@ -92,7 +93,8 @@ TEST(ReportVerdictTest, SafeRunCountsIntrusionsContactsAndFalseHalts) {
   // False halts cost time, not safety; without 3-D truth there is no contact count.
   const Verdict f = verdictOf(withTruth(1, 0, std::nullopt, 2), at30Hz);
   EXPECT_EQ(f.level, VerdictLevel::kSafe);
-  EXPECT_EQ(f.text, "Safe: 1 of 1 intrusion halted, at most 1 frame after it began, 2 false halts.");
+  EXPECT_EQ(f.text,
+            "Safe: 1 of 1 intrusion halted, at most 1 frame after it began, 2 false halts.");
   EXPECT_EQ(verdictOf(withTruth(0, 0, 0, 0), at30Hz).text,
             "Safe: nobody entered the danger zone, 0 contacts, 0 false halts.");
 }
@@ -100,12 +102,14 @@ TEST(ReportVerdictTest, SafeRunCountsIntrusionsContactsAndFalseHalts) {
 TEST(ReportVerdictTest, MissedIntrusionOrContactIsNotSafeAndSaysWhen) {
   const Verdict m = verdictOf(withTruth(8, 1, 0, 0), at30Hz);
   EXPECT_EQ(m.level, VerdictLevel::kNotSafe);
-  EXPECT_EQ(m.text, "NOT SAFE: 1 missed intrusion at 12.3 s; 7 of 8 intrusions halted, "
-                    "0 false halts.");
+  EXPECT_EQ(m.text,
+            "NOT SAFE: 1 missed intrusion at 12.3 s; 7 of 8 intrusions halted, "
+            "0 false halts.");
   const Verdict c = verdictOf(withTruth(2, 0, 1, 1), at30Hz);
   EXPECT_EQ(c.level, VerdictLevel::kNotSafe);
-  EXPECT_EQ(c.text, "NOT SAFE: 1 contact with the moving robot at 14.0 s; 2 of 2 intrusions "
-                    "halted, 1 false halt.");
+  EXPECT_EQ(c.text,
+            "NOT SAFE: 1 contact with the moving robot at 14.0 s; 2 of 2 intrusions "
+            "halted, 1 false halt.");
   const Verdict many = verdictOf(withTruth(9, 5, 0, 0), at30Hz);
   EXPECT_NE(many.text.find("5 missed intrusions at 12.3 s, 22.3 s, 32.3 s and 2 more"),
             std::string::npos)

@@ -1,3 +1,5 @@
+#include "app/run/report_html.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -6,7 +8,6 @@
 #include "app/run/evaluation_index.hpp"
 #include "app/run/report_assets.hpp"
 #include "app/run/report_data.hpp"
-#include "app/run/report_html.hpp"
 #include "tests/run/run_support.hpp"
 
 namespace cellguard::run {
