@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/dataset/dataset_writer.hpp"
+#include "app/run/report_format.hpp"
 
 namespace cellguard::run {
 namespace fs = std::filesystem;
@@ -187,7 +188,7 @@ void Runner::progress(std::uint64_t frame, double time) {
   const auto now = std::chrono::steady_clock::now();
   if (!options_.progress || now - last_progress_ < std::chrono::seconds(3)) return;
   last_progress_ = now;
-  std::cerr << options_.name << ": frame " << frame << " (t = " << time << " s), "
+  std::cerr << options_.name << ": frame " << frame << " (t = " << fmt::fixed(time, 2) << " s), "
             << perception::toString(monitor_->state()) << ", " << summary_.halts << " halts, "
             << summary_.faults << " faults\n";
 }

@@ -158,7 +158,7 @@ async function main() {
   check(size < 3e6, `report.html is small: ${(size / 1e6).toFixed(2)} MB`);
   const browser = await chromium.launch({executablePath: exe, args: ['--no-sandbox']});
   try {
-    const page = await browser.newPage({viewport: {width: 1200, height: 1500}});
+    const page = await browser.newPage({viewport: {width: 1200, height: 1800}});
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
