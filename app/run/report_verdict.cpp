@@ -16,9 +16,14 @@ std::string safeText(const TruthMetrics& t) {
   if (t.intrusions == 0) {
     s += "nobody entered the danger zone";
   } else {
+    const bool one = t.intrusions == 1;
     s += std::to_string(t.intrusions) + " of " + std::to_string(t.intrusions) +
-         (t.intrusions == 1 ? " intrusion halted" : " intrusions halted");
-    if (t.delay_max) s += ", at most " + frames(*t.delay_max) + " after it began";
+         (one ? " intrusion halted" : " intrusions halted");
+    if (t.delay_max && *t.delay_max == 0.0) {
+      s += one ? " in its first frame" : ", each in its first frame";
+    } else if (t.delay_max) {
+      s += std::string(one ? ", " : ", each at most ") + frames(*t.delay_max) + " after it began";
+    }
   }
   if (t.contacts) s += ", " + fmt::count(*t.contacts, "contact", "contacts");
   return s + ", " + fmt::count(t.false_halts, "false halt", "false halts") + ".";

@@ -18,7 +18,7 @@ enum class VerdictLevel {
 
 struct Verdict {
   VerdictLevel level = VerdictLevel::kNoTruth;
-  std::string text;  ///< one plain sentence, e.g. "Safe: 8 of 8 intrusions halted, ..."
+  std::string text;  ///< one plain sentence, e.g. "Safe: 8 of 8 intrusions halted, each ..."
 };
 
 /// Maps a frame number to the run's time [s] (for "missed intrusion at 12.3 s").

@@ -88,13 +88,16 @@ TEST(ReportVerdictTest, SafeRunCountsIntrusionsContactsAndFalseHalts) {
   const Verdict v = verdictOf(withTruth(8, 0, 0, 0), at30Hz);
   EXPECT_EQ(v.level, VerdictLevel::kSafe);
   EXPECT_EQ(v.text,
-            "Safe: 8 of 8 intrusions halted, at most 1 frame after it began, 0 contacts, "
+            "Safe: 8 of 8 intrusions halted, each at most 1 frame after it began, 0 contacts, "
             "0 false halts.");
   // False halts cost time, not safety; without 3-D truth there is no contact count.
   const Verdict f = verdictOf(withTruth(1, 0, std::nullopt, 2), at30Hz);
   EXPECT_EQ(f.level, VerdictLevel::kSafe);
-  EXPECT_EQ(f.text,
-            "Safe: 1 of 1 intrusion halted, at most 1 frame after it began, 2 false halts.");
+  EXPECT_EQ(f.text, "Safe: 1 of 1 intrusion halted, 1 frame after it began, 2 false halts.");
+  RunSummary first = withTruth(3, 0, 0, 0);
+  first.truth->delay_max = 0.0;
+  EXPECT_EQ(verdictOf(first, at30Hz).text,
+            "Safe: 3 of 3 intrusions halted, each in its first frame, 0 contacts, 0 false halts.");
   EXPECT_EQ(verdictOf(withTruth(0, 0, 0, 0), at30Hz).text,
             "Safe: nobody entered the danger zone, 0 contacts, 0 false halts.");
 }

@@ -66,7 +66,13 @@
       ctx.moveTo(left, y);
       ctx.lineTo(left + width, y);
       ctx.stroke();
-      ctx.fillText(l.label, left + width - 4 * r, y - 4 * r);
+      // On a light box, so that the label stays legible over the data.
+      const w = ctx.measureText(l.label).width;
+      ctx.setLineDash([]);
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.85)';
+      ctx.fillRect(left + width - w - 8 * r, y - 16 * r, w + 6 * r, 13 * r);
+      ctx.fillStyle = l.colour;
+      ctx.fillText(l.label, left + width - 4 * r, y - 5 * r);
     }
     ctx.restore();
   }
