@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/run/evaluation_index.hpp"
 #include "app/run/evaluation_table.hpp"
+#include "app/run/report_format.hpp"
 #include "app/run/scenario_run.hpp"
 #include "config/cell_config.hpp"
 #include "config/scenario.hpp"
@@ -51,7 +52,8 @@ void evaluateAll(const EvaluateArgs& a) {
     std::cerr << "evaluate: " << file.stem().string() << " ...\n";
     const run::ScenarioResult r = run::runScenario(file, o);
     rows.push_back({file.stem().string(), r.mode, r.summary});
-    std::cerr << "evaluate: " << file.stem().string() << " done in " << r.summary.wall_s << " s\n";
+    std::cerr << "evaluate: " << file.stem().string() << " done in "
+              << run::fmt::seconds(r.summary.wall_s) << "\n";
   }
   const std::string table = run::markdownTable(rows);
   std::cout << table;

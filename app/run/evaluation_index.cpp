@@ -27,7 +27,10 @@ std::string headline(const std::vector<EvaluationRow>& rows) {
     if (verdictOfRow(r.summary).level != VerdictLevel::kNotSafe) continue;
     unsafe += (n++ > 0 ? ", " : "") + r.scenario;
   }
-  if (n == 0) return "Safe: all " + std::to_string(rows.size()) + " scenarios.";
+  if (n == 0) {
+    return rows.size() == 1 ? "Safe: the one scenario."
+                            : "Safe: all " + std::to_string(rows.size()) + " scenarios.";
+  }
   return "NOT SAFE: " + std::to_string(n) + " of " + std::to_string(rows.size()) + " scenarios (" +
          unsafe + ").";
 }

@@ -2,7 +2,8 @@
 // reader sees (issue 21, "Done when"): a verdict first, no JSON text, no number printed with more
 // than 4 decimals, an overlay <video> the browser reports as playable and that loads, every
 // chart with labelled axes (units on each), and event filters and seeking that work. Saves a
-// screenshot of the top of the page.
+// screenshot of the top of the page. Then runs `cellguard evaluate` on two scenarios cut to 5 s
+// and checks that its index.html links every scenario's report.
 //
 //   node report_test.mjs --cellguard build/cellguard --out DIR [--duration 12]
 //                        [--screenshot docs/images/report.png]
@@ -146,6 +147,51 @@ async function eventChecks(page, f) {
         'an event time seeks the video' + (seek ? ` (${seek.want} s -> ${seek.got} s)` : ''));
 }
 
+// `cellguard evaluate` over two shipped scenarios cut to a few seconds, in a copy of the
+// repository's layout (a scenario names its cell by a relative path).
+function runEvaluate(a) {
+  const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
+  const tree = path.join(a.out, 'eval_tree');
+  const scenarios = path.join(tree, 'datasets', 'scenarios');
+  fs.mkdirSync(scenarios, {recursive: true});
+  fs.cpSync(path.join(root, 'config', 'cells'), path.join(tree, 'config', 'cells'),
+            {recursive: true});
+  for (const name of ['intrusions', 'buttons']) {
+    const yaml = fs.readFileSync(path.join(root, 'datasets', 'scenarios', name + '.yaml'), 'utf8');
+    fs.writeFileSync(path.join(scenarios, name + '.yaml'),
+                     yaml.replace(/^duration: *[\d.]+/m, 'duration: 5'));
+  }
+  const out = path.join(a.out, 'evaluation');
+  const r = spawnSync(a.cellguard, ['evaluate', '--scenarios', scenarios, '--out', out],
+                      {encoding: 'utf8', timeout: 150000});
+  if (r.status !== 0) {
+    console.error(r.stdout, r.stderr, r.error || '');
+    throw new Error(`cellguard evaluate exited with ${r.status}`);
+  }
+  return path.join(out, 'index.html');
+}
+
+async function indexChecks(browser, index) {
+  const page = await browser.newPage();
+  await page.goto(pathToFileURL(index).href, {waitUntil: 'load'});
+  const f = await page.evaluate(() => ({
+    verdict: document.getElementById('verdict').innerText,
+    links: [...document.querySelectorAll('#scenarios a')].map((x) => x.getAttribute('href')),
+    rows: document.querySelectorAll('#scenarios tbody tr').length,
+    text: document.body.innerText,
+  }));
+  check(/^(Safe|NOT SAFE)/.test(f.verdict), `index.html: verdict "${f.verdict}"`);
+  check(f.rows === 2 && f.links.length === 2, `index.html: a row per scenario (${f.rows})`);
+  const reports = f.links.map((l) => path.join(path.dirname(index), l));
+  check(reports.every((r) => r.endsWith('report.html') && fs.existsSync(r)),
+        'index.html links every scenario\'s report: ' + f.links.join(', '));
+  check(!/\d+[.,]\d{5,}/.test(f.text), 'index.html: no number with more than 4 decimals');
+  await page.click('#scenarios a');
+  check(/report\.html$/.test(page.url()) && (await page.locator('#verdict').count()) === 1,
+        'a scenario link opens its report');
+  await page.close();
+}
+
 async function main() {
   const a = args();
   const exe = findChromium();
@@ -175,6 +221,7 @@ async function main() {
     console.log('screenshot: ' + (a.screenshot || shot));
     await eventChecks(page, f);
     check(errors.length === 0, 'no script errors and no network requests ' + errors.join('; '));
+    await indexChecks(browser, runEvaluate(a));
   } finally {
     await browser.close();
   }
