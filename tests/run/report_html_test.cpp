@@ -137,6 +137,22 @@ TEST(ReportHtmlTest, DataIsDecimatedKeepingTheClosestDistanceAndLongestTime) {
   EXPECT_DOUBLE_EQ(small["timing"]["ms"][40].get<double>(), 1.2346);
 }
 
+TEST(ReportHtmlTest, LiveRunsGetTheLatencyChart) {
+  std::vector<FrameRecord> r = records(50);
+  for (FrameRecord& f : r) f.latency_ms = 0.75;
+  ReportContext c;
+  const nlohmann::json d = reportData(r, {}, c, 3000);
+  ASSERT_TRUE(d["latency"].is_object());
+  EXPECT_EQ(d["latency"]["ms"].size(), 50u);
+  RunSummary s;
+  s.latency_ms = Stats{0.75, 0.9, 1.0};
+  const fs::path dir = test::freshDir("report_live");
+  writeReport(dir / "report.html", s, r, {}, c);
+  const std::string html = readAll(dir / "report.html");
+  EXPECT_NE(html.find("id='chart-latency'"), std::string::npos);
+  EXPECT_NE(html.find("p50 0.750 ms, p99 0.900 ms, max 1.00 ms"), std::string::npos);
+}
+
 TEST(ReportHtmlTest, FrameTimeUsesRecordsAndExtrapolatesGaps) {
   std::vector<FrameRecord> r = records(10);
   r.erase(r.begin() + 4);  // frame 4 dropped
