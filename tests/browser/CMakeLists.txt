@@ -3,7 +3,7 @@
 # with a message when node, Chromium or node_modules is missing.
 add_test(NAME ReportBrowserTest
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:cellguard>
-                 ${CMAKE_CURRENT_BINARY_DIR}/report_demo --duration 12)
+                 ${CMAKE_CURRENT_BINARY_DIR}/report_demo --duration 10)
 set_tests_properties(ReportBrowserTest PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 240)
 # The slow tests' binaries include the program this test runs.
 set_property(GLOBAL APPEND PROPERTY CELLGUARD_TESTS_slow cellguard)

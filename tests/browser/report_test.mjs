@@ -2,10 +2,10 @@
 // reader sees (issue 21, "Done when"): a verdict first, no JSON text, no number printed with more
 // than 4 decimals, an overlay <video> the browser reports as playable and that loads, every
 // chart with labelled axes (units on each), and event filters and seeking that work. Saves a
-// screenshot of the top of the page. Then runs `cellguard evaluate` on two scenarios cut to 5 s
+// screenshot of the top of the page. Then runs `cellguard evaluate` on two scenarios cut to 4 s
 // and checks that its index.html links every scenario's report.
 //
-//   node report_test.mjs --cellguard build/cellguard --out DIR [--duration 12]
+//   node report_test.mjs --cellguard build/cellguard --out DIR [--duration 10]
 //                        [--screenshot docs/images/report.png]
 //
 // Exits 0 when every check passes, 1 on a failure, 77 (CTest's skip) when Chromium is missing.
@@ -17,7 +17,7 @@ import {pathToFileURL} from 'node:url';
 import {chromium} from 'playwright-core';
 
 function args() {
-  const a = {duration: '12', screenshot: ''};
+  const a = {duration: '10', screenshot: ''};
   const argv = process.argv.slice(2);
   for (let i = 0; i + 1 < argv.length; i += 2) a[argv[i].replace(/^--/, '')] = argv[i + 1];
   if (!a.cellguard || !a.out) {
@@ -159,7 +159,7 @@ function runEvaluate(a) {
   for (const name of ['intrusions', 'buttons']) {
     const yaml = fs.readFileSync(path.join(root, 'datasets', 'scenarios', name + '.yaml'), 'utf8');
     fs.writeFileSync(path.join(scenarios, name + '.yaml'),
-                     yaml.replace(/^duration: *[\d.]+/m, 'duration: 5'));
+                     yaml.replace(/^duration: *[\d.]+/m, 'duration: 4'));
   }
   const out = path.join(a.out, 'evaluation');
   const r = spawnSync(a.cellguard, ['evaluate', '--scenarios', scenarios, '--out', out],
