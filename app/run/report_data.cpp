@@ -61,6 +61,16 @@ nlohmann::json states(const std::vector<FrameRecord>& r) {
   return {{"t", t}, {"s", s}};
 }
 
+nlohmann::json videoMap(const ReportContext& c) {
+  if (c.video.empty() || c.video_anchors.empty()) return nullptr;
+  nlohmann::json t = nlohmann::json::array(), v = nlohmann::json::array();
+  for (const auto& [run, video] : c.video_anchors) {
+    t.push_back(rounded(run));
+    v.push_back(rounded(video));
+  }
+  return {{"t", t}, {"v", v}, {"frame_s", rounded(c.period)}};
+}
+
 }  // namespace
 
 nlohmann::json reportData(const std::vector<FrameRecord>& r, const std::vector<ReportEvent>& ev,
@@ -84,6 +94,7 @@ nlohmann::json reportData(const std::vector<FrameRecord>& r, const std::vector<R
       {"timing", series(r, max_points, "ms", timing, false)},
       {"latency", live ? series(r, max_points, "ms", latency, false) : nlohmann::json(nullptr)},
       {"zones", {{"omega", c.robot_margin}, {"delta", c.danger_margin}}},
+      {"video_map", videoMap(c)},
       {"events", events},
   };
 }

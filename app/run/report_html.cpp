@@ -37,9 +37,11 @@ void figuresTable(std::ostream& o, const std::vector<Figure>& figures) {
   o << "</tbody></table>";
 }
 
-void charts(std::ostream& o, bool live) {
+void charts(std::ostream& o, bool live, bool video) {
   o << "<h2>Charts</h2><p class='note'>Hover to read the values; drag across a chart to zoom "
-       "into that time, double-click to zoom out. The charts share their cursor and zoom.</p>"
+       "into that time, double-click to zoom out"
+    << (video ? "; click to see that moment in the overlay video" : "")
+    << ". The charts share their cursor and zoom.</p>"
        "<div id='chart-state' class='chart'></div><div id='chart-distance' class='chart'></div>"
        "<div id='chart-timing' class='chart'></div>";
   if (live) o << "<div id='chart-latency' class='chart'></div>";
@@ -176,7 +178,7 @@ void writeReport(const std::filesystem::path& path, const RunSummary& s,
     figuresTable(o, truthFigures(s, c.period, time_of));
   }
   o << "</section>";
-  charts(o, s.latency_ms.has_value());
+  charts(o, s.latency_ms.has_value(), !c.video.empty());
   video(o, c);
   eventTable(o, events);
   o << "<p class='note'>Files beside this report: events.jsonl, frames.csv, clusters.csv, "

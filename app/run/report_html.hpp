@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/run/event_log.hpp"
@@ -37,6 +38,10 @@ struct ReportContext {
   std::string video;            ///< overlay video path relative to the report, or empty
   std::string video_mime;       ///< its type for <video>, e.g. "video/webm"
   std::string video_note;       ///< why there is no video (shown instead), when `video` is empty
+  /// Where run time meets video time: (run time [s], video time [s]) of the video's first frame
+  /// and of each frame after a gap; in between, video time advances with run time. Clicking a
+  /// chart seeks the video with it.
+  std::vector<std::pair<double, double>> video_anchors;
 };
 
 /// Writes a self-contained report.html (docs/processing.md, "The report"): a one-sentence

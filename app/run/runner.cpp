@@ -15,6 +15,7 @@ namespace {
 constexpr int kMaxKeyFrames = 60;
 constexpr size_t kMaxReportEvents = 1000;
 constexpr int kVideoScale = 2;  // video pixels per grid cell
+constexpr size_t kMaxVideoAnchors = 10000;
 
 perception::MonitorSetup setupFor(const config::CellConfig& cell, bool robot_obeys) {
   perception::MonitorSetup s = config::monitorSetup(cell, 0);
@@ -127,6 +128,12 @@ void Runner::overlays(const perception::FrameResult& r) {
     std::cerr << options_.name << ": " << video_note_ << "\n";
     return;
   }
+  const double period = 1.0 / setup_.camera.rate_hz;
+  const bool gap = video_.frames() == 0 || r.timestamp - last_video_time_ > 1.5 * period;
+  if (gap && video_anchors_.size() < kMaxVideoAnchors) {
+    video_anchors_.emplace_back(r.timestamp, static_cast<double>(video_.frames()) * period);
+  }
+  last_video_time_ = r.timestamp;
   video_.write(img);
 }
 
@@ -216,6 +223,7 @@ RunSummary Runner::finish(const std::vector<TruthSample>& truth) {
   if (options_.video && video_.isOpen()) {
     context.video = videoFile();
     context.video_mime = video_format_->mime;
+    context.video_anchors = video_anchors_;
     video_.close();
   } else {
     context.video_note = video_note_.empty() ? "No frame was written to a video." : video_note_;

@@ -113,6 +113,8 @@ class Runner {
   int key_frames_ = 0;
   std::optional<VideoFormat> video_format_;
   std::string video_note_;
+  std::vector<std::pair<double, double>> video_anchors_;  // see ReportContext
+  double last_video_time_ = 0.0;
   RunSummary summary_;
   RunningSummary running_;
   bool first_halt_ = true;

@@ -145,6 +145,19 @@ async function eventChecks(page, f) {
   });
   check(seek !== null && Math.abs(seek.got - seek.want) < 0.05,
         'an event time seeks the video' + (seek ? ` (${seek.want} s -> ${seek.got} s)` : ''));
+  // A click in the middle of the distance chart (zoomed out again) seeks the video there.
+  await page.evaluate(() => window.cellguardCharts.zoomTo(window.CELLGUARD_REPORT.t0,
+                                                          window.CELLGUARD_REPORT.t1));
+  const over = page.locator('#chart-distance .u-over');
+  const box = await over.boundingBox();
+  await over.click({position: {x: box.width / 2, y: box.height / 2}});
+  const click = await page.evaluate(() => {
+    const u = window.cellguardCharts.instances[1];
+    return {t: u.posToVal(u.over.clientWidth / 2, 'x'),
+            video: document.getElementById('overlay-video').currentTime};
+  });
+  check(Math.abs(click.video - click.t) < 0.5,
+        `a click on a chart seeks the video (${click.t.toFixed(2)} s -> ${click.video.toFixed(2)} s)`);
 }
 
 // `cellguard evaluate` over two shipped scenarios cut to a few seconds, in a copy of the

@@ -130,7 +130,13 @@ TEST(ReportHtmlTest, DataIsDecimatedKeepingTheClosestDistanceAndLongestTime) {
   EXPECT_EQ(d["state"]["s"], nlohmann::json({1, 0}));
   EXPECT_EQ(d["state"]["t"], nlohmann::json({0.0, 1.0}));
   EXPECT_EQ(d["state_names"][0], "RUN");
-  EXPECT_TRUE(d["latency"].is_null());  // offline
+  EXPECT_TRUE(d["latency"].is_null());    // offline
+  EXPECT_TRUE(d["video_map"].is_null());  // no video
+  c.video = "overlay.mp4";
+  c.video_anchors = {{0.5, 0.0}, {12.25, 11.5}};
+  const nlohmann::json m = reportData(records(10), {}, c, 3000)["video_map"];
+  EXPECT_EQ(m["t"], nlohmann::json({0.5, 12.25}));
+  EXPECT_EQ(m["v"], nlohmann::json({0.0, 11.5}));
   // Short runs keep every frame; 4 decimals at most.
   const nlohmann::json small = reportData(records(100), {}, c, 3000);
   EXPECT_EQ(small["timing"]["ms"].size(), 100u);

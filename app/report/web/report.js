@@ -1,6 +1,7 @@
 // The behaviour of report.html: draws the charts from the data the page carries
 // (window.CELLGUARD_REPORT, written by app/run/report_html.cpp) with charts.js, filters the
-// event table by kind and seeks the overlay video to an event's time.
+// event table by kind and seeks the overlay video to an event's time or to the time clicked in
+// a chart.
 (function () {
   'use strict';
   const data = window.CELLGUARD_REPORT;
@@ -54,7 +55,34 @@
       }));
   }
 
+  // The video time of a run time (data.video_map: anchors after which both advance together).
+  function videoTime(t) {
+    const m = data.video_map;
+    if (!m || !m.t.length) return NaN;
+    let k = 0;
+    while (k + 1 < m.t.length && m.t[k + 1] <= t) ++k;
+    return Math.max(0, m.v[k] + (t - m.t[k]) + m.frame_s / 2);
+  }
+
+  // A click on a chart (not the end of a drag that zooms) seeks the video to that time.
+  function chartSeeking() {
+    const video = document.getElementById('overlay-video');
+    if (!video || !data.video_map) return;
+    for (const u of charts.instances) {
+      let down = null;
+      u.over.addEventListener('mousedown', (e) => (down = e.clientX));
+      u.over.addEventListener('click', (e) => {
+        if (down !== null && Math.abs(e.clientX - down) > 3) return;
+        const t = u.posToVal(e.offsetX, 'x');
+        const v = videoTime(t);
+        if (Number.isFinite(v)) video.currentTime = Math.min(v, video.duration || v);
+      });
+      u.over.title = 'click: show this moment in the overlay video';
+    }
+  }
+
   drawCharts();
+  chartSeeking();
   filters();
   seeking();
 })();
