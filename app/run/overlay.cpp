@@ -140,7 +140,10 @@ bool canWrite(const VideoFormat& format) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path(ec) /
       ("cellguard_video_probe_" + std::to_string(static_cast<long>(::getpid())));
-  if (ec || !std::filesystem::create_directories(dir, ec) || ec) return false;
+  if (ec) return false;
+  std::filesystem::remove_all(dir, ec);  // left by an earlier process with the same id
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return false;
   const std::filesystem::path file = dir / ("probe" + format.extension);
   bool ok = false;
   try {
