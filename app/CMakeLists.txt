@@ -16,6 +16,7 @@ add_library(cellguard_sim
   sim/person.cpp
   sim/person_script.cpp
   sim/truth.cpp
+  sim/truth_csv.cpp
   sim/scripted_trajectory.cpp
   sim/simulator.cpp
   sim/standin_controller.cpp

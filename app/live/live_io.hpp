@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,12 @@ class FrameSource {
   /// or simulated capture times (replay, sim): latency then counts from the moment next()
   /// returned the frame.
   virtual bool timestampIsArrival() const { return true; }
+
+  /// `--record DIR`: a source with more to record than the frames and joints the loop writes
+  /// (the simulator's truth.csv) writes it into the existing folder `dir` from now on. Called
+  /// once, before the first next(); throws std::runtime_error naming the file it cannot create.
+  /// A later write failure never throws: that file just ends there.
+  virtual void record(const std::filesystem::path& dir) { (void)dir; }
 
   virtual LinkHealth health() const = 0;
 };

@@ -49,6 +49,7 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
   const bool obeys = joint_link_ != nullptr || source.robotObeys();
   if (!options_.record.empty()) {
     recorder_ = std::make_unique<Recorder>(options_.record, cell, "monitor", obeys);
+    source.record(options_.record);
   }
   run::RunnerOptions r;
   r.out = options_.out;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "app/live/paced_wait.hpp"
+#include "app/sim/truth_csv.hpp"
 #include "config/scenario.hpp"
 
 namespace cellguard::live {
@@ -27,7 +28,26 @@ SimSource::SimSource(const std::filesystem::path& scenario, const config::CellCo
   sim_ = std::make_unique<sim::Simulator>(s);
 }
 
-SimSource::~SimSource() = default;
+SimSource::~SimSource() {
+  if (truth_) std::fclose(truth_);
+}
+
+void SimSource::record(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "truth.csv";
+  truth_ = std::fopen(file.c_str(), "w");
+  if (!truth_ || std::fputs(sim::truthCsvHeader(), truth_) < 0)
+    throw std::runtime_error(file.string() + ": cannot write");
+}
+
+void SimSource::writeTruth(const sim::SimFrame& f, double timestamp) {
+  if (!truth_) return;
+  // Flushed per frame as the recording is; a failed write ends the file rather than the run.
+  if (!sim::writeTruthRow(truth_, f.truth, f.truth.frame + frame_base_, timestamp) ||
+      std::fflush(truth_) != 0) {
+    std::fclose(truth_);
+    truth_ = nullptr;
+  }
+}
 
 bool SimSource::nextCycle() {
   const double played = static_cast<double>(cycle_ + 1) * scenario_.duration;
@@ -59,6 +79,7 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
       joints.push_back(std::move(r));
     }
     if (!f.delivered) {
+      writeTruth(f, f.truth.timestamp + offset_ + cycle_start);
       if (paced_) return SourceStatus::kTimeout;
       continue;
     }
@@ -66,6 +87,7 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
     // Following a controller, the arm is drawn at its latest reading: the frame shows the cell
     // at that reading's time, so that the monitor places the robot exactly where it is drawn.
     frame.timestamp = follow_time_ ? *follow_time_ : frame.timestamp + offset_ + cycle_start;
+    writeTruth(f, frame.timestamp);
     frame.index += frame_base_;
     last_message_ = frame.timestamp;
     rate_.add(clock_.now());

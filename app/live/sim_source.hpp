@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,7 +22,9 @@ namespace cellguard::live {
 /// the time of the reading it was drawn at. Frames the scenario's faults
 /// drop are not delivered (the monitor's watchdog sees the gap). Given a run longer than the
 /// scenario, the scenario plays again from its start (its initial scene, person and robot
-/// script) until the run ends: long-run tests of the live app.
+/// script) until the run ends: long-run tests of the live app. Recording, it also writes the
+/// simulator's truth.csv (docs/simulator.md) with the frames numbered and timed as the
+/// recording's frames.csv (monitor clock), one row per simulated frame.
 class SimSource : public FrameSource {
  public:
   /// Throws config::ConfigError for a bad scenario, std::runtime_error when its camera is not
@@ -39,11 +42,13 @@ class SimSource : public FrameSource {
   bool unpaced() const override { return !paced_; }
   bool timestampIsArrival() const override { return false; }
   LinkHealth health() const override;
+  void record(const std::filesystem::path& dir) override;
 
   const sim::Simulator& simulator() const { return *sim_; }
 
  private:
   bool nextCycle();
+  void writeTruth(const sim::SimFrame& f, double timestamp);
 
   config::ScenarioConfig scenario_;
   double run_duration_;
@@ -61,6 +66,7 @@ class SimSource : public FrameSource {
   std::string name_;
   double last_message_ = -1.0;
   mutable MessageRate rate_;
+  std::FILE* truth_ = nullptr;  // truth.csv while recording
 };
 
 }  // namespace cellguard::live

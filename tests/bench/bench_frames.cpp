@@ -21,17 +21,18 @@ namespace {
 struct SetSpec {
   const char* name;
   const char* description;
-  const char* scenario;  ///< in datasets/scenarios/
+  const char* scenario;  ///< relative to the source tree
   double t0;             ///< scenario time of the first frame [s]
   int count;             ///< frames
   bool board;            ///< add a large board over the table (much of the view changes)
 };
 
-// Intrusion 6 of intrusions.yaml: both hands at 2 m/s into the path of the sweeping arm, held
-// 0.5 s, retracted; the frames run from before the entry to after the exit.
+// Intrusion 6 of intrusions.yaml (the benchmark's frozen copy): both hands at 2 m/s into the path
+// of the sweeping arm, held 0.5 s, retracted; the frames run from before the entry to after the
+// exit.
 const SetSpec kReach{"reach",
                      "intrusions.yaml 23.6-25.6 s: both hands into the moving arm's path",
-                     "intrusions.yaml",
+                     "tests/bench/intrusions_reach.yaml",
                      23.6,
                      60,
                      false};
@@ -39,13 +40,13 @@ const SetSpec kReach{"reach",
 // it, the motor frame lies elsewhere, which no static background knows).
 const SetSpec kEmpty{"empty",
                      "empty_cell.yaml 3.0-5.0 s: the arm moving, nobody in the cell",
-                     "empty_cell.yaml",
+                     "datasets/scenarios/empty_cell.yaml",
                      3.0,
                      60,
                      false};
 const SetSpec kChanged{"changed",
                        "empty_cell.yaml 3.0-3.3 s + a 1.6 x 1.0 m board 0.9 m over the table",
-                       "empty_cell.yaml",
+                       "datasets/scenarios/empty_cell.yaml",
                        3.0,
                        10,
                        true};
@@ -114,8 +115,8 @@ BenchFrame makeFrame(const sim::SimFrame& f, perception::DepthFrame depth) {
 /// Renders the spec's frames once per scale; the scenes come from the simulator (world and
 /// truth only), the depth images from one renderer per scale.
 std::vector<FrameSet> renderSet(const SetSpec& spec, const std::vector<double>& scales) {
-  const config::ScenarioConfig scenario = config::loadScenario(
-      std::string(CELLGUARD_SOURCE_DIR) + "/datasets/scenarios/" + spec.scenario);
+  const config::ScenarioConfig scenario =
+      config::loadScenario(std::string(CELLGUARD_SOURCE_DIR) + "/" + spec.scenario);
   const perception::MonitorSetup setup = config::monitorSetup(scenario.cell);
   std::vector<FrameSet> out;
   std::vector<std::unique_ptr<FrameRenderer>> renderers;

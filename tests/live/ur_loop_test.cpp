@@ -1,17 +1,22 @@
 // The whole loop through the UR protocol: `cellguard monitor` on the simulator, talking RTDE to
 // fake_ur (a controller stand-in on 127.0.0.1 that plays a trajectory only while the permit is
 // high and the heartbeat alive). The simulator draws the arm at the joints fake_ur reports.
-// approaches.yaml: eight approaches to the moving arm, each followed by a retreat and ENABLE+GO,
-// so the fake robot is moving when each one starts. Checked from fake_ur's log: the robot
-// moved, and after every HALT the monitor logged while it moved, fake_ur's trajectory stopped
-// within one frame period plus the decision latency (plus the simulator's render time, which
-// stands where a camera's exposure and transfer would).
+// Both scenarios have the operator press ENABLE+GO after learning and after every intrusion, so
+// the fake robot is running when each one starts. Checked from fake_ur's log: the fake robot's
+// trajectory stopped within one frame period plus the decision latency (plus the simulator's
+// render time, which stands where a camera's exposure and transfer would).
+// - approaches.yaml: after every HALT the monitor logged while the fake robot moved;
+// - intrusions.yaml (the done-when): for every intrusion in the run's truth (the
+//   simulator's truth.csv in the recording), from the intrusion's first frame.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "app/dataset/dataset_reader.hpp"
 #include "tests/live/live_support.hpp"
 #include "tests/support/data.hpp"
 
@@ -19,6 +24,10 @@ namespace cellguard::test {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr double kPeriod = 1.0 / 30.0;  // [s] the engine cell's camera
+constexpr double kRender = 0.04;        // [s] the simulator's render time, at most
+constexpr double kUrCycle = 1.0 / 125;  // [s] fake_ur (CB3) reads the permit once a cycle
 
 /// Starts fake_ur on free loopback ports; returns (rtde port, dashboard port), or {0, 0}.
 std::pair<int, int> startFakeUr(const fs::path& dir, const fs::path& trajectory) {
@@ -47,66 +56,179 @@ struct StateChange {
   std::string reason;
 };
 
-TEST(UrLoop, EveryHaltStopsTheFakeControllersTrajectoryWithinAFramePeriod) {
-  const fs::path dir = freshDir("ur_loop");
-  const fs::path scenario = sourcePath("datasets/scenarios/approaches.yaml");
-  // fake_ur plays the scenario's robot script (as it would run without stops).
+/// One `cellguard monitor` run against fake_ur, read back.
+struct LoopRun {
+  fs::path dir;
+  double offset = 0.0;                      ///< wall (unix) time - monitor time [s]
+  std::vector<StateChange> changes;         ///< fake_ur's moving/stopped, in log order
+  std::map<std::uint64_t, double> latency;  ///< [ms] per frame index, the live decisions'
+  std::vector<nlohmann::json> events;       ///< decisions/events.jsonl
+
+  /// fake_ur's latest change at or before wall time t, or nullptr.
+  const StateChange* before(double wall) const {
+    const StateChange* last = nullptr;
+    for (const auto& c : changes)
+      if (c.wall <= wall) last = &c;
+    return last;
+  }
+  /// fake_ur's first stop after wall time t, or nullptr.
+  const StateChange* stopAfter(double wall) const {
+    for (const auto& c : changes)
+      if (c.wall > wall && !c.moving) return &c;
+    return nullptr;
+  }
+  int moves() const {
+    int n = 0;
+    for (const auto& c : changes) n += c.moving ? 1 : 0;
+    return n;
+  }
+};
+
+/// Runs the monitor on `sim:SCENARIO` with `--robot ur:` to fake_ur playing the scenario's
+/// robot script, for `duration` s, recording; fails the test (ADD_FAILURE) when it cannot.
+/// `extra`: more command-line options.
+LoopRun runLoop(const std::string& name, const std::string& scenario_file, double duration,
+                const std::string& extra = "") {
+  LoopRun run;
+  run.dir = freshDir(name);
+  const fs::path& dir = run.dir;
+  const fs::path scenario = sourcePath(scenario_file);
   const auto [rtde, dash] = startFakeUr(dir, scenario);
-  ASSERT_GT(rtde, 0) << "fake_ur did not start: " << lines(dir / "ports.txt").front();
+  if (rtde <= 0) {
+    ADD_FAILURE() << "fake_ur did not start: " << lines(dir / "ports.txt").front();
+    return run;
+  }
   const std::string monitor =
       std::string(CELLGUARD_EXE) + " monitor " +
       sourcePath("config/cells/engine_assembly.yaml").string() +
       " --source sim:" + scenario.string() + " --robot ur:127.0.0.1:" + std::to_string(rtde) + ":" +
-      std::to_string(dash) + " --duration 40 --quiet --status " + (dir / "status.json").string() +
-      " --record " + (dir / "rec").string() + " 2>" + (dir / "monitor.txt").string();
+      std::to_string(dash) + " --duration " + std::to_string(duration) + extra +
+      " --quiet --status " + (dir / "status.json").string() + " --record " +
+      (dir / "rec").string() + " 2>" + (dir / "monitor.txt").string();
   const int status = runCommand(monitor);
   runCommand("kill $(cat " + (dir / "fake_ur.pid").string() + ")");
-  ASSERT_EQ(status, 0) << lines(dir / "monitor.txt").back();
-
+  if (status != 0) {
+    ADD_FAILURE() << lines(dir / "monitor.txt").back();
+    return run;
+  }
   const auto last = nlohmann::json::parse(std::ifstream(dir / "status.json"));
-  const double offset = last["unix_time_s"].get<double>() - last["time_s"].get<double>();
-  std::vector<StateChange> changes;
+  run.offset = last["unix_time_s"].get<double>() - last["time_s"].get<double>();
   for (const std::string& line : lines(dir / "fake_ur.jsonl")) {
     const auto e = nlohmann::json::parse(line);
     if (e["kind"] == "state" && (e["event"] == "moving" || e["event"] == "stopped"))
-      changes.push_back({e["wall"].get<double>(), e["event"] == "moving", e.value("reason", "")});
+      run.changes.push_back(
+          {e["wall"].get<double>(), e["event"] == "moving", e.value("reason", "")});
   }
-  // Latency of each frame, by index, from the live decisions.
-  std::map<std::uint64_t, double> latency;
   for (const std::string& row : lines(dir / "rec" / "decisions" / "frames.csv")) {
     const auto comma = row.rfind(',');
     if (row.rfind("index", 0) == 0 || comma == std::string::npos) continue;
-    latency[std::stoull(row)] = std::atof(row.c_str() + comma + 1);
+    run.latency[std::stoull(row)] = std::atof(row.c_str() + comma + 1);
   }
-  const double period = 1.0 / 30.0, render = 0.04;
-  int checked = 0, moved = 0;
-  for (const auto& c : changes) moved += c.moving ? 1 : 0;
-  for (const std::string& line : lines(dir / "rec" / "decisions" / "events.jsonl")) {
-    const auto e = nlohmann::json::parse(line);
+  for (const std::string& line : lines(dir / "rec" / "decisions" / "events.jsonl"))
+    run.events.push_back(nlohmann::json::parse(line));
+  return run;
+}
+
+TEST(UrLoop, EveryHaltStopsTheFakeControllersTrajectoryWithinAFramePeriod) {
+  const LoopRun run = runLoop("ur_loop", "datasets/scenarios/approaches.yaml", 40.0);
+  ASSERT_FALSE(HasFailure());
+  int checked = 0;
+  for (const auto& e : run.events) {
     if (e["kind"] != "halt") continue;
-    const double t = e["time"].get<double>() + offset;  // the frame's capture, wall clock
-    // Was fake_ur moving then? (its latest change before t)
-    const StateChange* before = nullptr;
-    for (const auto& c : changes)
-      if (c.wall <= t) before = &c;
-    if (!before || !before->moving) continue;
-    const StateChange* stop = nullptr;
-    for (const auto& c : changes)
-      if (!stop && c.wall > t && !c.moving) stop = &c;
+    const double t = e["time"].get<double>() + run.offset;  // the frame's capture, wall clock
+    const StateChange* before = run.before(t);
+    if (!before || !before->moving) continue;  // fake_ur was not moving then
+    const StateChange* stop = run.stopAfter(t);
     ASSERT_NE(stop, nullptr) << "fake_ur kept moving after the HALT at " << e["time"];
     // A watchdog HALT comes from a tick, not a frame: the simulator renders on the loop's
     // thread (a camera would not), so a late frame delays the tick by up to its render time.
     const bool watchdog = e["reason"].get<std::string>().rfind("watchdog", 0) == 0;
-    const double ms = watchdog ? 0.0 : latency[e["frame"].get<std::uint64_t>()];
-    EXPECT_LE(stop->wall - t, period + ms / 1000.0 + (watchdog ? 2 * render : render))
+    const double ms = watchdog ? 0.0 : run.latency.at(e["frame"].get<std::uint64_t>());
+    EXPECT_LE(stop->wall - t, kPeriod + ms / 1000.0 + (watchdog ? 2 * kRender : kRender))
         << "HALT at t = " << e["time"] << " (" << e["reason"] << "), latency " << ms << " ms";
     EXPECT_NE(stop->reason, "watchdog") << "the heartbeat stalled";
     std::cout << "HALT at " << e["time"] << ": fake_ur stopped " << (stop->wall - t) * 1000
               << " ms after the frame's capture (" << stop->reason << ")\n";
     ++checked;
   }
-  EXPECT_GE(moved, 3) << "the fake robot hardly moved: ENABLE+GO never reached it";
+  EXPECT_GE(run.moves(), 3) << "the fake robot hardly moved: ENABLE+GO never reached it";
   EXPECT_GE(checked, 3) << "too few HALTs while the fake robot moved";
+}
+
+/// First and last frame of each run of person_in_danger in the truth.
+std::vector<std::pair<dataset::TruthRow, dataset::TruthRow>> intrusions(
+    const std::vector<dataset::TruthRow>& truth) {
+  std::vector<std::pair<dataset::TruthRow, dataset::TruthRow>> out;
+  bool open = false;
+  for (const auto& t : truth) {
+    if (t.person_in_danger && open) out.back().second = t;
+    if (t.person_in_danger && !open) out.push_back({t, t});
+    open = t.person_in_danger;
+  }
+  return out;
+}
+
+/// The HALT in force at the end of an intrusion: the latest halt or resume the monitor logged
+/// up to frame `last`, when it is a halt; nullptr otherwise.
+const nlohmann::json* haltInForce(const std::vector<nlohmann::json>& events, std::uint64_t last) {
+  const nlohmann::json* latest = nullptr;
+  for (const auto& e : events) {
+    if ((e["kind"] == "halt" || e["kind"] == "resume") && e["frame"].get<std::uint64_t>() <= last)
+      latest = &e;
+  }
+  return latest && (*latest)["kind"] == "halt" ? latest : nullptr;
+}
+
+// The done-when: `cellguard monitor config/cells/engine_assembly.yaml --source
+// sim:datasets/scenarios/intrusions.yaml --robot ur:127.0.0.1:P:Q` halts the fake robot on
+// every intrusion: by one frame period plus the latency of the frame that halted it plus the
+// render time (plus the one controller cycle in which fake_ur picks the permit up) after the
+// intrusion's first frame, fake_ur's trajectory has stopped. The
+// simulator renders on the loop's thread, so on a loaded 2-core machine a frame can come later
+// than the frame watchdog's 2 periods allow (a HALT that needs ENABLE+GO, tested on its own in
+// LiveLoop); this run gives it 5 periods. Should one still trip just before an intrusion, the
+// fake robot is already stopped when the intrusion begins, which the check allows, but most
+// intrusions must find it running.
+TEST(UrLoop, EveryIntrusionStopsTheFakeControllersTrajectoryWithinAFramePeriod) {
+  const LoopRun run = runLoop("ur_loop_intrusions", "datasets/scenarios/intrusions.yaml", 45.0,
+                              " --set monitor.fail_safe.watchdog_periods=5");
+  ASSERT_FALSE(HasFailure());
+  const auto found = intrusions(dataset::readTruth(run.dir / "rec" / "truth.csv"));
+  EXPECT_EQ(found.size(), 7u) << "the scenario has 7 intrusions";
+  int running = 0;
+  for (const auto& [first, last] : found) {
+    const nlohmann::json* halt = haltInForce(run.events, last.frame);
+    ASSERT_NE(halt, nullptr) << "the monitor was not halted for the intrusion at t = "
+                             << first.timestamp << " (frames " << first.frame << "-" << last.frame
+                             << ")";
+    const double t = first.timestamp + run.offset;  // the intrusion's first frame, wall clock
+    const double ms = run.latency.at((*halt)["frame"].get<std::uint64_t>());
+    // The intrusion's own HALT (the monitor may see a hand a frame or two before the truth counts
+    // 25 cells of it in the zone), at a time fake_ur was running; from the earlier of the two
+    // frames' captures.
+    const double t_halt = (*halt)["time"].get<double>() + run.offset;
+    const bool own = (*halt)["frame"].get<std::uint64_t>() + 3 >= first.frame;
+    const StateChange* at_halt = run.before(t_halt);
+    if (!own || !at_halt || !at_halt->moving) {
+      const StateChange* at_start = run.before(t);
+      EXPECT_TRUE(at_start && !at_start->moving) << "fake_ur moving at " << first.timestamp;
+      std::cout << "intrusion at " << first.timestamp << ": fake_ur already stopped by the HALT at "
+                << (*halt)["time"] << " (" << (*halt)["reason"] << ")\n";
+      continue;
+    }
+    const double from = std::min(t, t_halt);
+    const StateChange* stop = run.stopAfter(from);
+    ASSERT_NE(stop, nullptr) << "fake_ur kept moving after the intrusion at " << first.timestamp;
+    EXPECT_LE(stop->wall - from, kPeriod + ms / 1000.0 + kRender + kUrCycle)
+        << "intrusion at t = " << first.timestamp << " (frame " << first.frame
+        << "), HALT in frame " << (*halt)["frame"] << ", latency " << ms << " ms";
+    EXPECT_NE(stop->reason, "watchdog") << "the heartbeat stalled";
+    std::cout << "intrusion at " << first.timestamp << " (frame " << first.frame
+              << "): HALT in frame " << (*halt)["frame"] << ", fake_ur stopped "
+              << (stop->wall - from) * 1000 << " ms after the capture (" << stop->reason << ")\n";
+    ++running;
+  }
+  EXPECT_GE(running, 5) << "too few intrusions found the fake robot running: ENABLE+GO lost?";
 }
 
 }  // namespace

@@ -24,12 +24,13 @@ ProcessOptions quiet(const fs::path& out) {
   return o;
 }
 
-// intrusions.yaml: the first reach (2.0 m/s) starts at t = 3 s with the robot standing still.
+// intrusions.yaml: the first reach (2.0 m/s, after the start-up ENABLE+GO) enters the danger
+// zone at t = 4.87 s with the robot standing still.
 TEST(ProcessTest, SimulatedIntrusionIsHaltedWithinOneFrame) {
-  const fs::path data = test::simulateDataset("intrusions", 5.0, test::freshDir("intr_data"));
+  const fs::path data = test::simulateDataset("intrusions", 6.0, test::freshDir("intr_data"));
   const fs::path out = test::freshDir("intr_out");
   const RunSummary s = processDataset(data, quiet(out));
-  EXPECT_EQ(s.frames, 150);
+  EXPECT_EQ(s.frames, 180);
   ASSERT_TRUE(s.truth.has_value());
   EXPECT_GE(s.truth->intrusions, 1);
   EXPECT_EQ(s.truth->missed_intrusions, 0);
@@ -40,13 +41,13 @@ TEST(ProcessTest, SimulatedIntrusionIsHaltedWithinOneFrame) {
                           "button_presses", "faults", "timing_ms"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
-  EXPECT_EQ(j["frames"], 150);
-  EXPECT_NEAR(j["duration_s"].get<double>(), 5.0, 1e-6);
+  EXPECT_EQ(j["frames"], 180);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 6.0, 1e-6);
   EXPECT_GT(j["timing_ms"]["median"].get<double>(), 0.0);
   EXPECT_TRUE(j["truth"].contains("detection_delay_frames"));
   EXPECT_TRUE(j["truth"].contains("false_halts_per_min"));
   EXPECT_TRUE(j["truth"].contains("idle_fraction"));
-  EXPECT_EQ(test::readLines(out / "frames.csv").size(), 151u);
+  EXPECT_EQ(test::readLines(out / "frames.csv").size(), 181u);
   EXPECT_TRUE(fs::exists(out / "background.bt"));
   EXPECT_TRUE(fs::exists(out / "report.html"));
 }
@@ -77,7 +78,7 @@ TEST(ProcessTest, EmptyCellHasNoFalseHalts) {
 
 TEST(ProcessTest, CloudsGiveTheSameDecisionsAsDepthImages) {
   const fs::path data =
-      test::simulateDataset("intrusions", 4.0, test::freshDir("cloud_data"), /*clouds=*/true);
+      test::simulateDataset("intrusions", 5.5, test::freshDir("cloud_data"), /*clouds=*/true);
   ProcessOptions a = quiet(test::freshDir("cloud_out_png"));
   ProcessOptions b = quiet(test::freshDir("cloud_out_pcd"));
   b.list.clouds = true;
