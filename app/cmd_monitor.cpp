@@ -44,10 +44,7 @@ int runMonitor(const MonitorArgs& a) {
   config::requireSizedZone(cell, a.allow_undersized);
   live::MonitorClock clock;
   std::unique_ptr<live::FrameSource> source = live::makeSource(a.source, cell, clock, a.duration);
-  std::vector<std::unique_ptr<live::RobotLink>> links;
-  for (const std::string& spec : a.robots) {
-    if (auto link = live::makeLink(spec, cell, clock)) links.push_back(std::move(link));
-  }
+  std::vector<std::unique_ptr<live::RobotLink>> links = live::makeLinks(a.robots, cell, clock);
   live::LiveOptions o;
   o.record = a.record;
   o.out = a.record.empty() ? std::filesystem::path(a.out)

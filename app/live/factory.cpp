@@ -1,5 +1,6 @@
 #include "app/live/factory.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "app/live/replay_source.hpp"
@@ -121,6 +122,32 @@ std::unique_ptr<RobotLink> makeLink(const std::string& spec, const config::CellC
 #endif
   }
   throw std::invalid_argument("--robot '" + spec + "': expected one of " + linkForms());
+}
+
+std::vector<std::unique_ptr<RobotLink>> makeLinks(const std::vector<std::string>& specs,
+                                                  const config::CellConfig& cell,
+                                                  const MonitorClock& clock) {
+  if (specs.size() > 1 && std::find(specs.begin(), specs.end(), "none") != specs.end()) {
+    std::string all;
+    for (const std::string& s : specs) all += (all.empty() ? "" : ", ") + s;
+    throw std::invalid_argument(
+        "--robot none means no robot link; it cannot be given together "
+        "with other links (got " +
+        all + ")");
+  }
+  std::vector<std::unique_ptr<RobotLink>> links;
+  std::string joints_from;  // the spec of the link that provides the joints
+  for (const std::string& spec : specs) {
+    std::unique_ptr<RobotLink> link = makeLink(spec, cell, clock);
+    if (!link) continue;
+    if (link->providesJoints() && !joints_from.empty()) {
+      throw std::invalid_argument("--robot '" + joints_from + "' and --robot '" + spec +
+                                  "' both provide the robot's joints; give only one of them");
+    }
+    if (link->providesJoints()) joints_from = spec;
+    links.push_back(std::move(link));
+  }
+  return links;
 }
 
 }  // namespace cellguard::live

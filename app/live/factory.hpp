@@ -27,4 +27,12 @@ std::unique_ptr<FrameSource> makeSource(const std::string& spec, const config::C
 std::unique_ptr<RobotLink> makeLink(const std::string& spec, const config::CellConfig& cell,
                                     const MonitorClock& clock);
 
+/// Makes every `--robot` link of `specs` (makeLink each; `none` gives no link). Throws
+/// std::invalid_argument when `none` is given together with other links, or when two links
+/// both provide the robot's joints (naming both: the monitor would not know whose pose to
+/// trust), and as makeLink.
+std::vector<std::unique_ptr<RobotLink>> makeLinks(const std::vector<std::string>& specs,
+                                                  const config::CellConfig& cell,
+                                                  const MonitorClock& clock);
+
 }  // namespace cellguard::live

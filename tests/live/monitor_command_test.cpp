@@ -56,6 +56,25 @@ TEST(MonitorCommand, UnknownSourceAndLinkFailWithTheForms) {
   EXPECT_NE(lines(log).back().find("/nonexistent"), std::string::npos) << lines(log).back();
 }
 
+// `none` is no link, so it cannot stand beside one; two links that both report the robot's
+// joints are refused by name (nothing is connected: ports 1 and 2 on loopback are closed).
+TEST(MonitorCommand, BadRobotListsFailNamingTheLinks) {
+  const auto dir = freshDir("badrobots");
+  const std::string log = (dir / "log.txt").string();
+  const std::string run = kExe + " monitor " + cell() + " --source sim:" +
+                          sourcePath("datasets/scenarios/empty_cell.yaml").string() +
+                          " --duration 1 --quiet --out " + (dir / "out").string();
+  EXPECT_EQ(runCommand(run + " --robot none --robot modbus:1502 2>" + log), 1);
+  EXPECT_NE(lines(log).back().find("--robot none"), std::string::npos) << lines(log).back();
+  EXPECT_NE(lines(log).back().find("modbus:1502"), std::string::npos) << lines(log).back();
+  EXPECT_EQ(runCommand(run + " --robot ur:127.0.0.1:1 --robot ur:127.0.0.1:2 2>" + log), 1);
+  const std::string both = lines(log).back();
+  EXPECT_NE(both.find("'ur:127.0.0.1:1'"), std::string::npos) << both;
+  EXPECT_NE(both.find("'ur:127.0.0.1:2'"), std::string::npos) << both;
+  EXPECT_NE(both.find("both provide the robot's joints"), std::string::npos) << both;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));  // it never ran
+}
+
 }  // namespace
 }  // namespace cellguard::test
 
