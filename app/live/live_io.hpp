@@ -98,8 +98,11 @@ class FrameSource {
 /// The decision the loop hands every robot link after each frame and each watchdog tick.
 struct Decision {
   std::uint64_t seq = 0;    ///< +1 per decision: the heartbeat a controller watches
-  std::uint64_t frame = 0;  ///< the latest frame seen
+  std::uint64_t frame = 0;  ///< the latest frame seen (0 before the first)
   double time = 0.0;        ///< [s, monitor clock] of the frame or tick
+  /// [s, monitor clock] the timestamp of frame `frame`, the latest frame seen; negative before
+  /// the first frame (a watchdog tick at start-up): its age is then unknown.
+  double frame_time = -1.0;
   perception::SafetyState state = perception::SafetyState::kHalt;
   bool may_move = false;        ///< the run permit: true only in RUN
   double speed_fraction = 0.0;  ///< [0, 1] allowed share of programmed speed (0 unless RUN)

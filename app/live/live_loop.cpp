@@ -237,6 +237,7 @@ Decision LiveLoop::decision(double time, double speed_fraction) {
   d.seq = ++seq_;
   d.frame = last_frame_ < 0 ? 0 : static_cast<std::uint64_t>(last_frame_);
   d.time = time;
+  d.frame_time = have_frame_ ? last_frame_time_ : -1.0;
   d.state = state();
   d.may_move = mayMove();
   d.speed_fraction = d.may_move ? speed_fraction : 0.0;
@@ -248,6 +249,10 @@ Decision LiveLoop::decision(double time, double speed_fraction) {
 }
 
 double LiveLoop::deliver(const perception::FrameResult& r, SteadyTime arrived) {
+  // The decision is about this frame (deliver runs inside Runner::process).
+  last_frame_ = static_cast<std::int64_t>(r.frame);
+  last_frame_time_ = r.timestamp;
+  have_frame_ = true;
   last_reasons_ = r.halt_reasons;
   last_min_distance_ = std::isfinite(r.min_distance) ? r.min_distance : -1.0;
   last_speed_fraction_ = r.speed_fraction;

@@ -83,6 +83,17 @@ TEST(LiveLoop, RecordingReproducesEveryDecisionThroughCameraAndJointFaults) {
     }
     const Decision& d = run.decisions[k];
     if (d.time > 3.05 && d.time < 3.45) ++during_gap;
+    // Each decision names the frame it is about and that frame's time: a frame's own decision
+    // its time, a tick the latest frame before it (older by the gap while frames are dropped).
+    if (k > 0 && d.frame_time >= 0) {
+      EXPECT_GE(d.frame, run.decisions[k - 1].frame);
+      EXPECT_GE(d.frame_time, run.decisions[k - 1].frame_time);
+      EXPECT_LE(d.frame_time, d.time);
+    }
+    if (d.time > 3.3 && d.time < 3.45) {
+      EXPECT_GE(d.frame_time, 0.0);
+      EXPECT_GT(d.time - d.frame_time, 0.2) << "a tick in the gap names a frame from before it";
+    }
     if (d.may_move) {
       EXPECT_EQ(d.state, SafetyState::kRun);
     }

@@ -34,6 +34,7 @@ class ModbusLinkTest : public ::testing::Test {
     d.seq = seq;
     d.frame = seq;
     d.time = clock_.now();
+    d.frame_time = d.time;
     d.state = perception::SafetyState::kRun;
     d.may_move = true;
     d.speed_fraction = 1.0;
@@ -77,8 +78,10 @@ TEST_F(ModbusLinkTest, ClientReadsTheWholeMap) {
   open();
   ModbusClient client(port_);
   ASSERT_TRUE(client.connected());
+  // Monitor-clock times are never negative: let the clock pass 40 ms first.
+  while (clock_.now() < 0.05) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   live::Decision d = run(70001);
-  d.time = clock_.now() - 0.040;  // the frame arrived 40 ms ago
+  d.time = d.frame_time = clock_.now() - 0.040;  // the frame arrived 40 ms ago
   d.speed_fraction = 0.25;
   d.min_distance = 0.8765;
   d.reasons = live::reasonBit(perception::Reason::kSeparationLost) | 1u;
@@ -112,6 +115,41 @@ TEST_F(ModbusLinkTest, ClientReadsTheWholeMap) {
   EXPECT_EQ(regs[0], 1);
   EXPECT_EQ(regs[3], 70002 & 0xffff);
   EXPECT_EQ(regs[5], 0);
+}
+
+// A watchdog tick before the first frame has no frame to age: 0xffff, not the tick's own age.
+// Ticks after a frame report that frame's age, growing until the next frame.
+TEST_F(ModbusLinkTest, FrameAgeIsUnknownUntilTheFirstFrame) {
+  open();
+  ModbusClient client(port_);
+  ASSERT_TRUE(client.connected());
+  auto age = [&] {
+    std::uint16_t reg = 0;
+    return modbus_read_input_registers(client.ctx(), 6, 1, &reg) == 1 ? int{reg} : -1;
+  };
+  live::Decision tick;
+  tick.seq = 1;
+  tick.time = clock_.now();  // frame 0, frame_time -1: no frame yet
+  link_->send(tick);
+  EXPECT_EQ(age(), 0xffff);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  ++tick.seq;
+  tick.time = clock_.now();
+  link_->send(tick);
+  EXPECT_EQ(age(), 0xffff) << "a start-up tick's age is not a frame's";
+  live::Decision frame = run(3);
+  frame.frame = 0;  // the first frame is frame 0, as the start-up ticks said
+  frame.frame_time = clock_.now() - 0.010;  // > 0: 30 ms have passed
+  link_->send(frame);
+  const int first = age();
+  EXPECT_GE(first, 10);
+  EXPECT_LT(first, 200);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  live::Decision later = frame;  // a watchdog tick after it: same frame, older
+  later.seq = 4;
+  later.time = clock_.now();
+  link_->send(later);
+  EXPECT_GE(age(), first + 45);
 }
 
 TEST_F(ModbusLinkTest, StopRequestGivesOneStopPerRisingEdge) {

@@ -20,14 +20,9 @@ class ModbusLink final : public live::RobotLink {
 
   live::SteadyTime send(const live::Decision& decision) override {
     if (closed_) return {};
-    // Decision carries the time of its frame or watchdog tick; the first decision that names a
-    // new frame is that frame's own, so its time is the frame's arrival time.
-    if (!have_frame_ || decision.frame != frame_) {
-      have_frame_ = true;
-      frame_ = decision.frame;
-      frame_time_ = decision.time;
-    }
-    tables_ = modbus_map::encodeDecision(decision, clock_.now() - frame_time_);
+    // Before the first frame (a start-up watchdog tick) the age is unknown: 0xffff.
+    const double age = decision.frame_time < 0.0 ? -1.0 : clock_.now() - decision.frame_time;
+    tables_ = modbus_map::encodeDecision(decision, age);
     server_.publish(tables_);
     return Clock::now();
   }
@@ -82,9 +77,6 @@ class ModbusLink final : public live::RobotLink {
   std::string name_;
   ModbusServer server_;
   modbus_map::OutputTables tables_ = modbus_map::initialTables();
-  bool have_frame_ = false;
-  std::uint64_t frame_ = 0;
-  double frame_time_ = 0.0;
   std::uint64_t stop_edges_ = 0;
   bool closed_ = false;
 };
