@@ -1,7 +1,8 @@
 # The Universal Robots link over RTDE and its dashboard client (docs/integration.md).
 find_package(Threads REQUIRED)
 add_library(cellguard_ur
-  rtde_protocol.cpp
+  rtde_wire.cpp
+  rtde_packages.cpp
   tcp_socket.cpp
   rtde_client.cpp
   dashboard_client.cpp
