@@ -12,13 +12,9 @@
 namespace cellguard::dataset {
 namespace fs = std::filesystem;
 
-namespace {
-
-void check(bool ok, const fs::path& path) {
+void checkWritten(bool ok, const fs::path& path) {
   if (!ok) throw std::runtime_error(path.string() + ": cannot write");
 }
-
-}  // namespace
 
 std::string DatasetWriter::stem(std::uint64_t index) {
   char buf[32];
@@ -39,7 +35,7 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const config::CellConfig& cell
   if (options_.clouds) fs::create_directories(dir_ / "clouds");
   std::ofstream cell_file(dir_ / "cell.yaml");
   cell_file << config::toYaml(cell);
-  check(static_cast<bool>(cell_file), dir_ / "cell.yaml");
+  checkWritten(static_cast<bool>(cell_file), dir_ / "cell.yaml");
   frames_ = open("frames.csv", "index,timestamp\n");
   joints_ = open("joints.csv", "timestamp,q1,q2,q3,q4,q5,q6,gripper,carried_object\n");
   const Eigen::Matrix3f R = camera_config_.T_robot_camera.linear().transpose().cast<float>();
@@ -54,7 +50,7 @@ DatasetWriter::~DatasetWriter() {
 
 std::FILE* DatasetWriter::open(const std::string& name, const char* header) {
   std::FILE* f = std::fopen((dir_ / name).c_str(), "w");
-  check(f != nullptr, dir_ / name);
+  checkWritten(f != nullptr, dir_ / name);
   std::fputs(header, f);
   return f;
 }
@@ -62,20 +58,20 @@ std::FILE* DatasetWriter::open(const std::string& name, const char* header) {
 void DatasetWriter::writeFrame(const perception::DepthFrame& d) {
   const fs::path png = dir_ / "depth" / (stem(d.index) + ".png");
   const cv::Mat img(d.height, d.width, CV_16UC1, const_cast<std::uint16_t*>(d.depth_mm.data()));
-  check(cv::imwrite(png.string(), img, {cv::IMWRITE_PNG_COMPRESSION, options_.png_compression}),
-        png);
+  checkWritten(
+      cv::imwrite(png.string(), img, {cv::IMWRITE_PNG_COMPRESSION, options_.png_compression}), png);
   if (options_.clouds) writeCloud(d);
-  check(std::fprintf(frames_, "%llu,%.6f\n", static_cast<unsigned long long>(d.index),
-                     d.timestamp) > 0,
-        dir_ / "frames.csv");
+  checkWritten(std::fprintf(frames_, "%llu,%.6f\n", static_cast<unsigned long long>(d.index),
+                            d.timestamp) > 0,
+               dir_ / "frames.csv");
   ++frames_written_;
 }
 
 void DatasetWriter::writeJoint(const perception::RobotState& r) {
   std::fprintf(joints_, "%.6f", r.timestamp);
   for (double q : r.q) std::fprintf(joints_, ",%.6f", q);
-  check(std::fprintf(joints_, ",%.1f,%s\n", r.gripper, r.carried_object.c_str()) > 0,
-        dir_ / "joints.csv");
+  checkWritten(std::fprintf(joints_, ",%.1f,%s\n", r.gripper, r.carried_object.c_str()) > 0,
+               dir_ / "joints.csv");
 }
 
 void DatasetWriter::flush() {
@@ -97,7 +93,7 @@ void DatasetWriter::writeCloud(const perception::DepthFrame& frame) const {
   }
   out.write(reinterpret_cast<const char*>(xyz.data()),
             static_cast<std::streamsize>(xyz.size() * sizeof(float)));
-  check(static_cast<bool>(out), path);
+  checkWritten(static_cast<bool>(out), path);
 }
 
 void DatasetWriter::finish(config::DatasetInfo info) {
@@ -113,7 +109,7 @@ void DatasetWriter::finish(config::DatasetInfo info) {
   if (info.version.empty()) info.version = kVersion;
   std::ofstream out(dir_ / "dataset.yaml");
   out << config::toYaml(info);
-  check(static_cast<bool>(out), dir_ / "dataset.yaml");
+  checkWritten(static_cast<bool>(out), dir_ / "dataset.yaml");
 }
 
 }  // namespace cellguard::dataset

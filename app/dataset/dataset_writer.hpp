@@ -14,6 +14,9 @@
 
 namespace cellguard::dataset {
 
+/// The dataset writers' failure: throws std::runtime_error "PATH: cannot write" unless `ok`.
+void checkWritten(bool ok, const std::filesystem::path& path);
+
 /// What to write besides the depth images and CSV files.
 struct DatasetWriterOptions {
   bool clouds = false;      ///< clouds/NNNNNN.pcd (organized, camera frame, metres, NaN invalid)

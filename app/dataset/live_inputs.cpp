@@ -7,6 +7,7 @@
 
 #include "app/dataset/csv.hpp"
 #include "app/dataset/dataset_reader.hpp"
+#include "app/dataset/dataset_writer.hpp"
 
 namespace cellguard::dataset {
 
@@ -45,7 +46,7 @@ bool parseAfter(const std::string& text, std::int64_t& after) {
 
 LiveInputWriter::LiveInputWriter(const std::filesystem::path& path) : path_(path) {
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error(path.string() + ": cannot write");
+  checkWritten(file_ != nullptr, path);
   std::fprintf(file_, "%s\n", kHeader);
   std::fflush(file_);
 }

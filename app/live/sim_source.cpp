@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "app/dataset/dataset_writer.hpp"
 #include "app/live/paced_wait.hpp"
 #include "app/sim/truth_csv.hpp"
 #include "config/scenario.hpp"
@@ -35,8 +36,7 @@ SimSource::~SimSource() {
 void SimSource::record(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / "truth.csv";
   truth_ = std::fopen(file.c_str(), "w");
-  if (!truth_ || std::fputs(sim::truthCsvHeader(), truth_) < 0)
-    throw std::runtime_error(file.string() + ": cannot write");
+  dataset::checkWritten(truth_ && std::fputs(sim::truthCsvHeader(), truth_) >= 0, file);
 }
 
 void SimSource::writeTruth(const sim::SimFrame& f, double timestamp) {

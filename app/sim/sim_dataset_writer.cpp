@@ -9,13 +9,7 @@
 namespace cellguard::sim {
 namespace fs = std::filesystem;
 
-namespace {
-
-void check(bool ok, const fs::path& path) {
-  if (!ok) throw std::runtime_error(path.string() + ": cannot write");
-}
-
-}  // namespace
+using dataset::checkWritten;
 
 SimDatasetWriter::SimDatasetWriter(const fs::path& dir, const config::CellConfig& cell,
                                    const geometry::PinholeCamera& camera,
@@ -23,7 +17,7 @@ SimDatasetWriter::SimDatasetWriter(const fs::path& dir, const config::CellConfig
     : writer_(dir, cell, camera, options), png_compression_(options.png_compression) {
   fs::create_directories(dir / "truth");
   truth_ = std::fopen((dir / "truth.csv").c_str(), "w");
-  check(truth_ != nullptr, dir / "truth.csv");
+  checkWritten(truth_ != nullptr, dir / "truth.csv");
   std::fputs(truthCsvHeader(), truth_);
 }
 
@@ -34,14 +28,15 @@ SimDatasetWriter::~SimDatasetWriter() {
 void SimDatasetWriter::writeMask(const geometry::Mask& mask, const fs::path& path) const {
   cv::Mat img(mask.height(), mask.width(), CV_8UC1);
   for (int i = 0; i < mask.size(); ++i) img.data[i] = mask.at(i) ? 255 : 0;
-  check(cv::imwrite(path.string(), img, {cv::IMWRITE_PNG_COMPRESSION, png_compression_}), path);
+  checkWritten(cv::imwrite(path.string(), img, {cv::IMWRITE_PNG_COMPRESSION, png_compression_}),
+               path);
 }
 
 void SimDatasetWriter::write(const SimFrame& frame) {
   if (frame.delivered) writer_.writeFrame(frame.depth);
   for (const auto& r : frame.joint_readings) writer_.writeJoint(r);
   const FrameTruth& t = frame.truth;
-  check(writeTruthRow(truth_, t, t.frame, t.timestamp), writer_.dir() / "truth.csv");
+  checkWritten(writeTruthRow(truth_, t, t.frame, t.timestamp), writer_.dir() / "truth.csv");
   const fs::path truth_dir = writer_.dir() / "truth";
   const std::string stem = dataset::DatasetWriter::stem(t.frame);
   writeMask(t.person_mask, truth_dir / (stem + "_person.png"));
