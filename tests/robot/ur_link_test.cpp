@@ -5,7 +5,10 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
+#include <string>
 #include <thread>
+#include <tuple>
 
 #include "tests/robot/fake_ur_process.hpp"
 
@@ -77,14 +80,40 @@ bool drive(live::RobotLink& link, std::uint64_t& seq, bool may_move, double time
 
 const auto kClear = [](const live::LinkInput& in) { return in.hold.empty(); };
 
-TEST(UrLink, StreamsJointsAndClearsItsHoldOnceConnected) {
+/// Drives the link until its hold names `text` (or is not empty, for ""); the last hold in
+/// `hold`. False after `timeout` [s].
+bool driveUntilHold(live::RobotLink& link, std::uint64_t& seq, const std::string& text,
+                    double timeout, std::string& hold) {
+  return drive(link, seq, true, timeout, [&](const live::LinkInput& in) {
+    hold = in.hold;
+    return !hold.empty() && hold.find(text) != std::string::npos;
+  });
+}
+
+/// fake_ur in a temporary folder and a UR link to it on loopback.
+struct UrPair {
+  explicit UrPair(const config::LiveConfig& config = fastConfig(),
+                  std::vector<std::string> fake_ur_args = {})
+      : ur(dir.path(), std::move(fake_ur_args)),
+        link(makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, config, clock)) {}
+  /// Sends decisions with the permit `may_move` until the link's hold clears (3 s at most).
+  bool connect(bool may_move = true) { return drive(*link, seq, may_move, 3.0, kClear); }
+
   TempDir dir;
-  FakeUr ur(dir.path());
+  FakeUr ur;
   live::MonitorClock clock;
-  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
-  EXPECT_TRUE(link->providesJoints());
+  std::unique_ptr<live::RobotLink> link;
   std::uint64_t seq = 0;
-  ASSERT_TRUE(drive(*link, seq, true, 3.0, kClear)) << link->poll().hold;
+};
+
+TEST(UrLink, StreamsJointsAndClearsItsHoldOnceConnected) {
+  UrPair p;
+  auto& link = p.link;
+  auto& ur = p.ur;
+  auto& clock = p.clock;
+  auto& seq = p.seq;
+  EXPECT_TRUE(link->providesJoints());
+  ASSERT_TRUE(p.connect()) << link->poll().hold;
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto before = clock.now();
   const auto in = link->poll();
@@ -112,12 +141,10 @@ TEST(UrLink, StreamsJointsAndClearsItsHoldOnceConnected) {
 }
 
 TEST(UrLink, HaltSendsTheStateCodeAndTheSliderFloor) {
-  TempDir dir;
-  FakeUr ur(dir.path());
-  live::MonitorClock clock;
-  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
-  std::uint64_t seq = 0;
-  ASSERT_TRUE(drive(*link, seq, false, 3.0, kClear));
+  UrPair p;
+  auto& link = p.link;
+  auto& ur = p.ur;
+  ASSERT_TRUE(p.connect(false));
   live::Decision d = decision(0x1'0000'BEEFull, false);  // seq beyond 32 bits: truncated
   d.state = perception::SafetyState::kWaitConfirm;
   link->send(d);
@@ -166,49 +193,34 @@ TEST(UrLink, KilledControllerHoldsWithinTheLinkTimeoutAndRestartReconnects) {
 }
 
 TEST(UrLink, SilentControllerHoldsWithNoDataReason) {
-  TempDir dir;
-  FakeUr ur(dir.path());
-  live::MonitorClock clock;
-  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
-  std::uint64_t seq = 0;
-  ASSERT_TRUE(drive(*link, seq, true, 3.0, kClear));
-  ::kill(ur.pid(), SIGSTOP);  // the socket stays open, the data stops
+  UrPair p;
+  ASSERT_TRUE(p.connect());
+  ::kill(p.ur.pid(), SIGSTOP);  // the socket stays open, the data stops
   std::string hold;
-  const bool held = drive(*link, seq, true, 1.0, [&](const auto& in) {
-    hold = in.hold;
-    return !hold.empty();
-  });
-  ::kill(ur.pid(), SIGCONT);
+  const bool held = driveUntilHold(*p.link, p.seq, "", 1.0, hold);
+  ::kill(p.ur.pid(), SIGCONT);
   ASSERT_TRUE(held);
   EXPECT_EQ(hold, "ur: no RTDE data for 0.1 s");
 }
 
 TEST(UrLink, ProtectiveStopHolds) {
-  TempDir dir;
-  FakeUr ur(dir.path(), {"--protective-stop-at", "0.3"});
-  live::MonitorClock clock;
-  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
-  std::uint64_t seq = 0;
+  UrPair p(fastConfig(), {"--protective-stop-at", "0.3"});
   std::string hold;
-  ASSERT_TRUE(drive(*link, seq, true, 5.0, [&](const auto& in) {
-    hold = in.hold;
-    return hold.find("safety_mode") != std::string::npos;
-  })) << hold;
+  ASSERT_TRUE(driveUntilHold(*p.link, p.seq, "safety_mode", 5.0, hold)) << hold;
   EXPECT_EQ(hold, "ur: safety_mode PROTECTIVE_STOP");
   EXPECT_FALSE(
-      ur.waitFor([](const Json& j) { return j.value("event", "") == "protective_stop"; }, 1)
+      p.ur.waitFor([](const Json& j) { return j.value("event", "") == "protective_stop"; }, 1)
           .is_null());
 }
 
 TEST(UrLink, PauseOnHaltSendsPauseOnTheDashboard) {
-  TempDir dir;
-  FakeUr ur(dir.path());
   auto config = fastConfig();
   config.ur.dashboard = "pause_on_halt";
-  live::MonitorClock clock;
-  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, config, clock);
-  std::uint64_t seq = 0;
-  ASSERT_TRUE(drive(*link, seq, true, 3.0, kClear));
+  UrPair p(config);
+  auto& link = p.link;
+  auto& ur = p.ur;
+  auto& seq = p.seq;
+  ASSERT_TRUE(p.connect());
   EXPECT_TRUE(ur.waitFor([](const Json& j) { return j["kind"] == "dashboard"; }, 0).is_null());
   const auto start = Clock::now();
   link->send(decision(++seq, false));
@@ -225,16 +237,12 @@ TEST(UrLink, PauseOnHaltSendsPauseOnTheDashboard) {
 }
 
 TEST(UrLink, StopOnHaltSendsStopOnTheDashboard) {
-  TempDir dir;
-  FakeUr ur(dir.path());
   auto config = fastConfig();
   config.ur.dashboard = "stop_on_halt";
-  live::MonitorClock clock;
-  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, config, clock);
-  std::uint64_t seq = 0;
-  ASSERT_TRUE(drive(*link, seq, true, 3.0, kClear));
-  link->send(decision(++seq, false));
-  const Json j = ur.waitFor([](const Json& l) { return l.value("command", "") == "stop"; }, 2);
+  UrPair p(config);
+  ASSERT_TRUE(p.connect());
+  p.link->send(decision(++p.seq, false));
+  const Json j = p.ur.waitFor([](const Json& l) { return l.value("command", "") == "stop"; }, 2);
   ASSERT_FALSE(j.is_null());
   EXPECT_EQ(j["reply"], "Stopped");
   EXPECT_EQ(j["program"], "STOPPED");
@@ -248,12 +256,11 @@ TEST(UrLink, UnknownDashboardOptionIsRejected) {
 }
 
 TEST(UrLink, CloseSendsPermitLowOnce) {
-  TempDir dir;
-  FakeUr ur(dir.path());
-  live::MonitorClock clock;
-  auto link = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
-  std::uint64_t seq = 0;
-  ASSERT_TRUE(drive(*link, seq, true, 3.0, kClear));
+  UrPair p;
+  auto& link = p.link;
+  auto& ur = p.ur;
+  auto& seq = p.seq;
+  ASSERT_TRUE(p.connect());
   link->close();
   EXPECT_EQ(link->send(decision(++seq, true)), live::SteadyTime{});
   ASSERT_FALSE(ur.waitFor([](const Json& j) { return j["kind"] == "disconnect"; }, 2).is_null());
@@ -266,18 +273,12 @@ TEST(UrLink, CloseSendsPermitLowOnce) {
 }
 
 TEST(UrLink, InUseInputsShowInTheHold) {
-  TempDir dir;
-  FakeUr ur(dir.path());
-  live::MonitorClock clock;
-  auto first = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
-  std::uint64_t seq = 0;
-  ASSERT_TRUE(drive(*first, seq, true, 3.0, kClear));
-  auto second = makeUrLink({"127.0.0.1", ur.rtdePort(), ur.dashboardPort()}, fastConfig(), clock);
+  UrPair p;
+  ASSERT_TRUE(p.connect());
+  auto second =
+      makeUrLink({"127.0.0.1", p.ur.rtdePort(), p.ur.dashboardPort()}, fastConfig(), p.clock);
   std::string hold;
-  ASSERT_TRUE(drive(*second, seq, true, 3.0, [&](const auto& in) {
-    hold = in.hold;
-    return hold.find("IN_USE") != std::string::npos;
-  })) << hold;
+  ASSERT_TRUE(driveUntilHold(*second, p.seq, "IN_USE", 3.0, hold)) << hold;
   EXPECT_NE(hold.find("input_int_register_24: IN_USE"), std::string::npos) << hold;
 }
 

@@ -16,20 +16,12 @@
 #include <mutex>
 
 #include "perception/monitor.hpp"
-#include "tests/ros1/roscore_process.hpp"
+#include "tests/ros1/ros1_test_support.hpp"
 
 namespace cellguard::ros1 {
 namespace {
 
-template <class Predicate>
-bool waitFor(Predicate done, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline) return done();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
-}
+using test::waitFor;
 
 /// Everything the link published, as one subscriber saw it.
 struct Seen {
@@ -40,10 +32,11 @@ struct Seen {
   std::vector<nav_msgs::OccupancyGrid> zones;
 };
 
-class Ros1LinkTest : public ::testing::Test {
+class Ros1LinkTest : public test::RosCoreTest {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(test::RosCore::instance().start()) << "roscore did not start";
+    test::RosCoreTest::SetUp();
+    if (HasFatalFailure()) return;
     grid_.width = 40;
     grid_.height = 30;
     grid_.cell_size = 0.05;

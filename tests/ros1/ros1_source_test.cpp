@@ -10,7 +10,7 @@
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
 
-#include "tests/ros1/roscore_process.hpp"
+#include "tests/ros1/ros1_test_support.hpp"
 #include "tests/support/data.hpp"
 
 namespace cellguard::ros1 {
@@ -18,15 +18,7 @@ namespace {
 
 const char* const kTopic = "/test_cam/depth/image_rect_raw";
 
-template <class Predicate>
-bool waitFor(Predicate done, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline) return done();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
-}
+using test::waitFor;
 
 /// A depth image in mm: the TUM RGB-D frame when the shared data is there (its PNG stores
 /// 5000 units per metre), else a synthetic ramp with holes.
@@ -72,10 +64,11 @@ sensor_msgs::Image toImage(const perception::DepthFrame& depth, bool metres, std
   return image;
 }
 
-class Ros1SourceTest : public ::testing::Test {
+class Ros1SourceTest : public test::RosCoreTest {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(test::RosCore::instance().start()) << "roscore did not start";
+    test::RosCoreTest::SetUp();
+    if (HasFatalFailure()) return;
     depth_ = referenceDepth();
     camera_.intrinsics.width = depth_.width;
     camera_.intrinsics.height = depth_.height;
