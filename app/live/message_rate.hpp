@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <deque>
 
+#include "app/live/live_io.hpp"
+
 namespace cellguard::live {
 
 /// Messages per second over about the last second, for LinkHealth::rate_hz. Plain value type:
@@ -29,6 +31,26 @@ class MessageRate {
     }
   }
   std::deque<double> times_;
+};
+
+/// A device source's health() state: the LinkHealth its device thread or callbacks keep (name,
+/// connected, detail, reconnects) and the rate of its messages. Plain value type: the owner
+/// serialises access.
+struct RatedHealth {
+  LinkHealth health;
+  MessageRate rate;
+
+  /// One message (a frame) arrived at `now` [s, monitor clock].
+  void message(double now) {
+    health.last_message = now;
+    rate.add(now);
+  }
+  /// What health() reports at `now` [s]: the kept fields and the rate over the last second.
+  LinkHealth at(double now) {
+    LinkHealth h = health;
+    h.rate_hz = rate.rate(now);
+    return h;
+  }
 };
 
 }  // namespace cellguard::live

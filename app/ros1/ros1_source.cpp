@@ -22,7 +22,7 @@ class Ros1Source final : public live::FrameSource {
         ros1_(live.ros1),
         clock_(clock),
         node_(Ros1Node::acquire(live.ros1.node_name)) {
-    health_.name = "ros1:" + topic;
+    status_.health.name = "ros1:" + topic;
     subscribe();
     hook_ = node_->addReconnectHook([this] { subscribe(); });
   }
@@ -51,8 +51,8 @@ class Ros1Source final : public live::FrameSource {
 
   live::LinkHealth health() const override {
     std::lock_guard<std::mutex> lock(mutex_);
-    live::LinkHealth copy = health_;
     const double now = clock_.now();
+    live::LinkHealth copy = status_.at(now);
     const bool fresh = copy.last_message >= 0.0 && now - copy.last_message < 1.0;
     copy.connected = node_->masterUp() && fresh;
     for (const std::string* p : {&frame_problem_, &info_problem_, &joint_problem_}) {
@@ -64,7 +64,6 @@ class Ros1Source final : public live::FrameSource {
                                               : "no frame on " + topic_ + " for over 1 s";
     }
     if (!node_->masterUp()) copy.detail = "ROS master not reachable; " + copy.detail;
-    copy.rate_hz = rate_.rate(now);
     copy.reconnects = node_->reconnects();
     return copy;
   }
@@ -92,8 +91,7 @@ class Ros1Source final : public live::FrameSource {
       frame.index = index_++;
       frame.timestamp = now;
       frame.camera = 0;
-      health_.last_message = now;
-      rate_.add(now);
+      status_.message(now);
       frames_.push_back(std::move(frame));
       while (frames_.size() > 4) frames_.pop_front();
     }
@@ -133,8 +131,7 @@ class Ros1Source final : public live::FrameSource {
   std::condition_variable arrived_;
   std::deque<perception::DepthFrame> frames_;
   std::vector<perception::RobotState> readings_;
-  live::LinkHealth health_;
-  mutable live::MessageRate rate_;
+  mutable live::RatedHealth status_;
   std::string frame_problem_, info_problem_, joint_problem_;  // the latest message's
   std::uint64_t index_ = 0;
   bool warned_ = false;

@@ -6,6 +6,11 @@ namespace cellguard::robot {
 
 namespace {
 
+/// A steady-clock time as seconds, for live::MessageRate.
+double seconds(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
+
 using rtde::PackageType;
 using rtde::ValueType;
 using Clock = std::chrono::steady_clock;
@@ -206,10 +211,7 @@ void RtdeClient::handle(const rtde::Package& p) {
   std::lock_guard<std::mutex> lock(mutex_);
   queue_.push_back(s);
   if (queue_.size() > kMaxQueue) queue_.pop_front();
-  recent_.push_back(s.arrival);
-  while (!recent_.empty() && s.arrival - recent_.front() > std::chrono::seconds(1)) {
-    recent_.pop_front();
-  }
+  rate_.add(seconds(s.arrival));
   latest_ = s;
   ++received_;
 }
@@ -257,10 +259,7 @@ std::string RtdeClient::error() const {
 
 double RtdeClient::rateHz() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  const auto since = Clock::now() - std::chrono::seconds(1);
-  std::size_t n = 0;
-  for (auto it = recent_.rbegin(); it != recent_.rend() && *it > since; ++it) ++n;
-  return static_cast<double>(n);
+  return rate_.rate(seconds(Clock::now()));
 }
 
 void RtdeClient::close() {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/live/live_io.hpp"
+#include "app/live/message_rate.hpp"
 #include "app/robot/ur/rtde_protocol.hpp"
 #include "app/robot/ur/tcp_socket.hpp"
 
@@ -126,7 +127,7 @@ class RtdeClient {
   std::mutex write_mutex_;  ///< serialises write() and close() on the socket
   mutable std::mutex mutex_;
   std::deque<RtdeSample> queue_;
-  std::deque<live::SteadyTime> recent_;  ///< arrivals of about the last second
+  mutable live::MessageRate rate_;  ///< data packages over about the last second
   std::optional<RtdeSample> latest_;
   std::string error_;
 };

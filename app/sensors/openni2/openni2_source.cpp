@@ -18,13 +18,13 @@ class OpenNi2Source final : public live::FrameSource {
   OpenNi2Source(const std::string& uri, const geometry::CameraConfig& camera,
                 const config::LiveConfig& live, const live::MonitorClock& clock)
       : uri_(uri), camera_(camera), live_(live), clock_(clock) {
-    health_.name = uri.empty() ? "openni2" : "openni2:" + uri;
+    status_.health.name = uri.empty() ? "openni2" : "openni2:" + uri;
     // The first open happens here so that a wrong URI or mode is an error at start-up; the
     // thread then owns the device.
     auto device = std::make_unique<OpenNi2Device>(uri_, camera_.intrinsics.width,
                                                   camera_.intrinsics.height, camera_.rate_hz);
-    health_.connected = true;
-    health_.detail = device->mode();
+    status_.health.connected = true;
+    status_.health.detail = device->mode();
     thread_ = std::thread([this, d = std::move(device)]() mutable { run(std::move(d)); });
   }
 
@@ -45,7 +45,8 @@ class OpenNi2Source final : public live::FrameSource {
                                             std::chrono::duration<double>(deadline));
     changed_.wait_until(lock, until, [&] { return !queue_.empty(); });
     if (queue_.empty()) {
-      return health_.connected ? live::SourceStatus::kTimeout : live::SourceStatus::kDisconnected;
+      return status_.health.connected ? live::SourceStatus::kTimeout
+                                      : live::SourceStatus::kDisconnected;
     }
     frame = std::move(queue_.front());
     queue_.pop_front();
@@ -54,9 +55,7 @@ class OpenNi2Source final : public live::FrameSource {
 
   live::LinkHealth health() const override {
     std::lock_guard<std::mutex> lock(mutex_);
-    live::LinkHealth copy = health_;
-    copy.rate_hz = rate_.rate(clock_.now());
-    return copy;
+    return status_.at(clock_.now());
   }
 
  private:
@@ -77,8 +76,7 @@ class OpenNi2Source final : public live::FrameSource {
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<perception::DepthFrame> queue_;
-  live::LinkHealth health_;
-  mutable live::MessageRate rate_;
+  mutable live::RatedHealth status_;
   std::uint64_t index_ = 0;
   bool stopping_ = false;
   std::thread thread_;
@@ -98,9 +96,9 @@ void OpenNi2Source::run(std::unique_ptr<OpenNi2Device> device) {
       device = std::make_unique<OpenNi2Device>(uri_, camera_.intrinsics.width,
                                                camera_.intrinsics.height, camera_.rate_hz);
       std::lock_guard<std::mutex> lock(mutex_);
-      health_.connected = true;
-      health_.detail = device->mode();
-      ++health_.reconnects;
+      status_.health.connected = true;
+      status_.health.detail = device->mode();
+      ++status_.health.reconnects;
       backoff = live_.reconnect_min;
     } catch (const std::exception& e) {
       lost(e.what());
@@ -135,8 +133,7 @@ void OpenNi2Source::push(perception::DepthFrame&& frame) {
     std::lock_guard<std::mutex> lock(mutex_);
     frame.index = index_++;
     frame.camera = 0;
-    health_.last_message = frame.timestamp;
-    rate_.add(frame.timestamp);
+    status_.message(frame.timestamp);
     queue_.push_back(std::move(frame));
     while (queue_.size() > 4) queue_.pop_front();
   }
@@ -146,8 +143,8 @@ void OpenNi2Source::push(perception::DepthFrame&& frame) {
 void OpenNi2Source::lost(const std::string& why) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    health_.connected = false;
-    health_.detail = why;
+    status_.health.connected = false;
+    status_.health.detail = why;
   }
   changed_.notify_all();
 }
