@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tests/support/wait_for.hpp"
+
 namespace cellguard::test {
 
 /// A TCP port on 127.0.0.1 that was free a moment ago (bound to port 0, then released).
@@ -27,17 +29,6 @@ inline int freeLoopbackPort() {
   }
   ::close(fd);
   return ntohs(addr.sin_port);
-}
-
-/// Polls `done` every 5 ms until it is true or `seconds` passed; returns its last value.
-template <class Predicate>
-bool waitFor(Predicate done, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline) return done();
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
 }
 
 /// A real libmodbus TCP client connected to 127.0.0.1:port, 1 s response timeout.
