@@ -213,12 +213,16 @@ void LiveLoop::onFrame(perception::DepthFrame& frame, SteadyTime arrived) {
 void LiveLoop::feedJoints(double up_to) {
   while (!pending_joints_.empty() && pending_joints_.front().timestamp <= up_to) {
     const perception::RobotState& j = pending_joints_.front();
-    if (have_frame_ && j.timestamp <= last_frame_time_) {
-      ++late_joints_;  // arrived after a newer frame was processed: the monitor never sees it
+    // Arrived after a newer frame was processed, or in the same microsecond as the reading
+    // before it (a controller's burst at connection): the monitor never sees it, so that the
+    // readings it sees, and joints.csv, stay in strictly increasing time.
+    if ((have_frame_ && j.timestamp <= last_frame_time_) || j.timestamp <= last_joint_time_) {
+      ++late_joints_;
     } else {
       if (recorder_) recorder_->joint(j);
       runner_->addJoint(j);
       latest_joint_ = j;
+      last_joint_time_ = j.timestamp;
     }
     pending_joints_.pop_front();
   }

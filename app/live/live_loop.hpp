@@ -34,9 +34,10 @@ struct LiveOptions {
 /// What a live run did.
 struct LiveResult {
   run::RunSummary summary;
-  run::Stats latency_ms;          ///< frame arrival to the permit leaving
-  std::uint64_t late_joints = 0;  ///< readings that arrived after a newer frame (dropped)
-  std::string stop_reason;        ///< "source ended", "duration", "signal"
+  run::Stats latency_ms;  ///< frame arrival to the permit leaving
+  /// Readings dropped: they arrived after a newer frame, or not after the one before them.
+  std::uint64_t late_joints = 0;
+  std::string stop_reason;  ///< "source ended", "duration", "signal"
 };
 
 /// The live monitor: one thread that takes frames from a source and joint readings from the
@@ -97,6 +98,7 @@ class LiveLoop {
   std::deque<perception::RobotState> pending_joints_;
   std::vector<perception::RobotState> scratch_joints_;
   perception::RobotState latest_joint_;  // invalid until the first reading: the monitor halts
+  double last_joint_time_ = -1e300;      // [s] of the latest reading the monitor was given
   std::int64_t last_frame_ = -1;
   double last_frame_time_ = 0.0;
   double first_frame_time_ = 0.0;

@@ -12,8 +12,10 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "app/dataset/dataset_reader.hpp"
@@ -62,7 +64,9 @@ struct LoopRun {
   double offset = 0.0;                      ///< wall (unix) time - monitor time [s]
   std::vector<StateChange> changes;         ///< fake_ur's moving/stopped, in log order
   std::map<std::uint64_t, double> latency;  ///< [ms] per frame index, the live decisions'
-  std::vector<nlohmann::json> events;       ///< decisions/events.jsonl
+  /// Per frame index: its time [s, monitor clock] and the state after it (frames.csv).
+  std::map<std::uint64_t, std::pair<double, std::string>> frames;
+  std::vector<nlohmann::json> events;  ///< decisions/events.jsonl
 
   /// fake_ur's latest change at or before wall time t, or nullptr.
   const StateChange* before(double wall) const {
@@ -122,7 +126,13 @@ LoopRun runLoop(const std::string& name, const std::string& scenario_file, doubl
   for (const std::string& row : lines(dir / "rec" / "decisions" / "frames.csv")) {
     const auto comma = row.rfind(',');
     if (row.rfind("index", 0) == 0 || comma == std::string::npos) continue;
-    run.latency[std::stoull(row)] = std::atof(row.c_str() + comma + 1);
+    const std::uint64_t index = std::stoull(row);
+    run.latency[index] = std::atof(row.c_str() + comma + 1);
+    // index,timestamp,skipped,evaluated,state,...
+    std::vector<std::string> cols;
+    std::stringstream in(row);
+    for (std::string col; cols.size() < 5 && std::getline(in, col, ',');) cols.push_back(col);
+    if (cols.size() == 5) run.frames[index] = {std::atof(cols[1].c_str()), cols[4]};
   }
   for (const std::string& line : lines(dir / "rec" / "decisions" / "events.jsonl"))
     run.events.push_back(nlohmann::json::parse(line));
@@ -168,15 +178,25 @@ std::vector<std::pair<dataset::TruthRow, dataset::TruthRow>> intrusions(
   return out;
 }
 
-/// The HALT in force at the end of an intrusion: the latest halt or resume the monitor logged
-/// up to frame `last`, when it is a halt; nullptr otherwise.
-const nlohmann::json* haltInForce(const std::vector<nlohmann::json>& events, std::uint64_t last) {
-  const nlohmann::json* latest = nullptr;
-  for (const auto& e : events) {
-    if ((e["kind"] == "halt" || e["kind"] == "resume") && e["frame"].get<std::uint64_t>() <= last)
-      latest = &e;
+/// How the monitor met an intrusion (frames first .. last): the first frame from first - 3 on
+/// (the monitor may see a hand a frame or two before the truth counts 25 cells of it in the
+/// zone) after which the state was not RUN, and whether the state was RUN before it (false:
+/// it had left RUN earlier). `frame` is 0 when the monitor stayed in RUN throughout.
+struct Stopping {
+  std::uint64_t frame = 0;
+  double time = 0.0;  ///< [s, monitor clock] of that frame
+  std::string state;
+  bool from_run = false;
+};
+Stopping stoppingFrame(const LoopRun& run, std::uint64_t first, std::uint64_t last) {
+  auto it = run.frames.lower_bound(first < 3 ? 0 : first - 3);
+  bool run_before = it == run.frames.begin() || std::prev(it)->second.second == "RUN";
+  for (; it != run.frames.end() && it->first <= last; ++it) {
+    if (it->second.second != "RUN")
+      return {it->first, it->second.first, it->second.second, run_before};
+    run_before = true;
   }
-  return latest && (*latest)["kind"] == "halt" ? latest : nullptr;
+  return {};
 }
 
 // The issue's done-when: `cellguard monitor config/cells/engine_assembly.yaml --source
@@ -193,38 +213,40 @@ TEST(UrLoop, EveryIntrusionStopsTheFakeControllersTrajectoryWithinAFramePeriod) 
   const LoopRun run = runLoop("ur_loop_intrusions", "datasets/scenarios/intrusions.yaml", 45.0,
                               " --set monitor.fail_safe.watchdog_periods=5");
   ASSERT_FALSE(HasFailure());
+  // The recording is a dataset `process` reads: the joints in strictly increasing time, although
+  // fake_ur sends a burst of them when the link connects.
+  std::vector<dataset::InputIssue> issues;
+  dataset::readJoints(run.dir / "rec" / "joints.csv", issues);
+  EXPECT_TRUE(issues.empty()) << issues.front().message;
   const auto found = intrusions(dataset::readTruth(run.dir / "rec" / "truth.csv"));
   EXPECT_EQ(found.size(), 7u) << "the scenario has 7 intrusions";
   int running = 0;
   for (const auto& [first, last] : found) {
-    const nlohmann::json* halt = haltInForce(run.events, last.frame);
-    ASSERT_NE(halt, nullptr) << "the monitor was not halted for the intrusion at t = "
-                             << first.timestamp << " (frames " << first.frame << "-" << last.frame
-                             << ")";
-    const double t = first.timestamp + run.offset;  // the intrusion's first frame, wall clock
-    const double ms = run.latency.at((*halt)["frame"].get<std::uint64_t>());
-    // The intrusion's own HALT (the monitor may see a hand a frame or two before the truth counts
-    // 25 cells of it in the zone), at a time fake_ur was running; from the earlier of the two
-    // frames' captures.
-    const double t_halt = (*halt)["time"].get<double>() + run.offset;
-    const bool own = (*halt)["frame"].get<std::uint64_t>() + 3 >= first.frame;
-    const StateChange* at_halt = run.before(t_halt);
-    if (!own || !at_halt || !at_halt->moving) {
+    const Stopping stopped = stoppingFrame(run, first.frame, last.frame);
+    ASSERT_NE(stopped.frame, 0u) << "the monitor stayed in RUN through the intrusion at t = "
+                                 << first.timestamp << " (frames " << first.frame << "-"
+                                 << last.frame << ")";
+    const double t = first.timestamp + run.offset;    // the intrusion's first frame, wall clock
+    const double t_stop = stopped.time + run.offset;  // the stopping frame's capture
+    const double ms = run.latency.at(stopped.frame);
+    const StateChange* at_stop = run.before(t_stop);
+    if (!stopped.from_run || !at_stop || !at_stop->moving) {
+      // Stopped before the intrusion: a HALT, or a STOP from a link's hold (machine load).
       const StateChange* at_start = run.before(t);
       EXPECT_TRUE(at_start && !at_start->moving) << "fake_ur moving at " << first.timestamp;
-      std::cout << "intrusion at " << first.timestamp << ": fake_ur already stopped by the HALT at "
-                << (*halt)["time"] << " (" << (*halt)["reason"] << ")\n";
+      std::cout << "intrusion at " << first.timestamp << ": fake_ur already stopped ("
+                << stopped.state << ")\n";
       continue;
     }
-    const double from = std::min(t, t_halt);
+    const double from = std::min(t, t_stop);
     const StateChange* stop = run.stopAfter(from);
     ASSERT_NE(stop, nullptr) << "fake_ur kept moving after the intrusion at " << first.timestamp;
     EXPECT_LE(stop->wall - from, kPeriod + ms / 1000.0 + kRender + kUrCycle)
-        << "intrusion at t = " << first.timestamp << " (frame " << first.frame
-        << "), HALT in frame " << (*halt)["frame"] << ", latency " << ms << " ms";
+        << "intrusion at t = " << first.timestamp << " (frame " << first.frame << "), "
+        << stopped.state << " from frame " << stopped.frame << ", latency " << ms << " ms";
     EXPECT_NE(stop->reason, "watchdog") << "the heartbeat stalled";
     std::cout << "intrusion at " << first.timestamp << " (frame " << first.frame
-              << "): HALT in frame " << (*halt)["frame"] << ", fake_ur stopped "
+              << "): " << stopped.state << " from frame " << stopped.frame << ", fake_ur stopped "
               << (stop->wall - from) * 1000 << " ms after the capture (" << stop->reason << ")\n";
     ++running;
   }
