@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # One test binary per library keeps link time and the binary count modest.
 #
-#   cellguard_add_test(name LABEL fast|slow [EXCEPT pattern...] [ASAN_OPTIONS options]
-#                      SOURCES ... LIBS ...)
+#   cellguard_add_test(name LABEL fast|slow [SERIAL] [EXCEPT pattern...]
+#                      [ASAN_OPTIONS options] SOURCES ... LIBS ...)
 #
 # Every test the binary holds gets the CTest label LABEL (docs/testing.md): `fast` for unit tests
 # that run in well under a second each, `slow` for scenario runs, simulations of seconds, and
@@ -13,8 +13,10 @@ include(GoogleTest)
 # The targets cellguard_tests_fast and cellguard_tests_slow build the binaries that hold tests of
 # that label (scripts/test --sanitize -L fast builds only the first). ASAN_OPTIONS are added to
 # scripts/test's for this binary's tests in the sanitizer build (say why where you use it).
+# SERIAL makes CTest run each of the binary's tests alone (RUN_SERIAL), for tests that must
+# keep real time on the 2 shared cores.
 function(cellguard_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL;ASAN_OPTIONS" "SOURCES;LIBS;EXCEPT" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "LABEL;ASAN_OPTIONS" "SOURCES;LIBS;EXCEPT" ${ARGN})
   if(ARG_LABEL STREQUAL "fast")
     set(other slow)
   elseif(ARG_LABEL STREQUAL "slow")
@@ -29,6 +31,10 @@ function(cellguard_add_test name)
   set(env "")
   if(CELLGUARD_SANITIZE AND ARG_ASAN_OPTIONS)
     set(env ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::${ARG_ASAN_OPTIONS})
+  endif()
+  # SERIAL: the binary's tests run alone (ctest -j runs nothing beside them): real-time loops.
+  if(ARG_SERIAL)
+    list(APPEND env RUN_SERIAL TRUE)
   endif()
   if(ARG_EXCEPT)
     list(JOIN ARG_EXCEPT ":" except_filter)

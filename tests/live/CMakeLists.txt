@@ -1,10 +1,15 @@
 file(GLOB LIVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 set(LIVE_TEST_LIBS cellguard_live cellguard_run)
-# The end-to-end UR test needs fake_ur (tests/tools), built with the UR link.
+list(REMOVE_ITEM LIVE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ur_loop_test.cpp)
+# The end-to-end UR tests need fake_ur (tests/tools), built with the UR link. Each runs the
+# monitor and fake_ur in real time for 40-45 s: run alone (SERIAL), since two of them side by
+# side on 2 cores fall behind real time and the scenario no longer fits its --duration.
 if(TARGET cellguard_fake_ur_path)
-  list(APPEND LIVE_TEST_LIBS cellguard_fake_ur_path)
-else()
-  list(REMOVE_ITEM LIVE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ur_loop_test.cpp)
+  cellguard_add_test(cellguard_ur_loop_tests LABEL slow SERIAL SOURCES ur_loop_test.cpp
+                     live_support.cpp LIBS ${LIVE_TEST_LIBS} cellguard_fake_ur_path)
+  add_dependencies(cellguard_ur_loop_tests cellguard)
+  target_compile_definitions(cellguard_ur_loop_tests PRIVATE
+                             CELLGUARD_EXE="$<TARGET_FILE:cellguard>")
 endif()
 # Slow: the live loop runs and the tests that start the executable; the inputs CSV tests are fast.
 cellguard_add_test(cellguard_live_tests LABEL slow EXCEPT LiveInputs.* SOURCES ${LIVE_TEST_SOURCES} live_support.cpp

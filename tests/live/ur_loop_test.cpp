@@ -39,7 +39,8 @@ std::pair<int, int> startFakeUr(const fs::path& dir, const fs::path& trajectory)
                           (dir / "fake_ur.jsonl").string() + " > " + (dir / "ports.txt").string() +
                           " 2>&1 & echo $! > " + (dir / "fake_ur.pid").string();
   if (runCommand("sh -c '" + cmd + "'") != 0) return {0, 0};
-  for (int i = 0; i < 100; ++i) {
+  // It plans the scenario's robot script before it listens: seconds on a loaded machine.
+  for (int i = 0; i < 300; ++i) {
     std::ifstream in(dir / "ports.txt");
     std::string line;
     int rtde = 0, dash = 0;
@@ -89,7 +90,8 @@ struct LoopRun {
 };
 
 /// Runs the monitor on `sim:SCENARIO` with `--robot ur:` to fake_ur playing the scenario's
-/// robot script, for `duration` s, recording; fails the test (ADD_FAILURE) when it cannot.
+/// robot script, for `duration` s (0: the whole scenario once, however long a loaded machine
+/// takes to render it), recording; fails the test (ADD_FAILURE) when it cannot.
 /// `extra`: more command-line options.
 LoopRun runLoop(const std::string& name, const std::string& scenario_file, double duration,
                 const std::string& extra = "") {
@@ -98,21 +100,26 @@ LoopRun runLoop(const std::string& name, const std::string& scenario_file, doubl
   const fs::path& dir = run.dir;
   const fs::path scenario = sourcePath(scenario_file);
   const auto [rtde, dash] = startFakeUr(dir, scenario);
+  const std::string kill_fake_ur = "kill $(cat " + (dir / "fake_ur.pid").string() + ") 2>/dev/null";
   if (rtde <= 0) {
-    ADD_FAILURE() << "fake_ur did not start: " << lines(dir / "ports.txt").front();
+    runCommand(kill_fake_ur);
+    const auto said = lines(dir / "ports.txt");
+    ADD_FAILURE() << "fake_ur did not start in 30 s: " << (said.empty() ? "(nothing)" : said[0]);
     return run;
   }
   const std::string monitor =
       std::string(CELLGUARD_EXE) + " monitor " +
       sourcePath("config/cells/engine_assembly.yaml").string() +
       " --source sim:" + scenario.string() + " --robot ur:127.0.0.1:" + std::to_string(rtde) + ":" +
-      std::to_string(dash) + " --duration " + std::to_string(duration) + extra +
+      std::to_string(dash) +
+      (duration > 0 ? " --duration " + std::to_string(duration) : std::string()) + extra +
       " --quiet --status " + (dir / "status.json").string() + " --record " +
       (dir / "rec").string() + " 2>" + (dir / "monitor.txt").string();
   const int status = runCommand(monitor);
-  runCommand("kill $(cat " + (dir / "fake_ur.pid").string() + ")");
+  runCommand(kill_fake_ur);
   if (status != 0) {
-    ADD_FAILURE() << lines(dir / "monitor.txt").back();
+    const auto said = lines(dir / "monitor.txt");
+    ADD_FAILURE() << "monitor failed: " << (said.empty() ? "(nothing)" : said.back());
     return run;
   }
   const auto last = nlohmann::json::parse(std::ifstream(dir / "status.json"));
@@ -210,7 +217,7 @@ Stopping stoppingFrame(const LoopRun& run, std::uint64_t first, std::uint64_t la
 // fake robot is already stopped when the intrusion begins, which the check allows, but most
 // intrusions must find it running.
 TEST(UrLoop, EveryIntrusionStopsTheFakeControllersTrajectoryWithinAFramePeriod) {
-  const LoopRun run = runLoop("ur_loop_intrusions", "datasets/scenarios/intrusions.yaml", 45.0,
+  const LoopRun run = runLoop("ur_loop_intrusions", "datasets/scenarios/intrusions.yaml", 0.0,
                               " --set monitor.fail_safe.watchdog_periods=5");
   ASSERT_FALSE(HasFailure());
   // The recording is a dataset `process` reads: the joints in strictly increasing time, although
