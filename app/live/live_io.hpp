@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -85,14 +86,23 @@ class FrameSource {
   /// returned the frame.
   virtual bool timestampIsArrival() const { return true; }
 
+  /// `--record DIR`: a source with more to record than the frames and joints the loop writes
+  /// (the simulator's truth.csv) writes it into the existing folder `dir` from now on. Called
+  /// once, before the first next(); throws std::runtime_error naming the file it cannot create.
+  /// A later write failure never throws: that file just ends there.
+  virtual void record(const std::filesystem::path& dir) { (void)dir; }
+
   virtual LinkHealth health() const = 0;
 };
 
 /// The decision the loop hands every robot link after each frame and each watchdog tick.
 struct Decision {
   std::uint64_t seq = 0;    ///< +1 per decision: the heartbeat a controller watches
-  std::uint64_t frame = 0;  ///< the latest frame seen
+  std::uint64_t frame = 0;  ///< the latest frame seen (0 before the first)
   double time = 0.0;        ///< [s, monitor clock] of the frame or tick
+  /// [s, monitor clock] the timestamp of frame `frame`, the latest frame seen; negative before
+  /// the first frame (a watchdog tick at start-up): its age is then unknown.
+  double frame_time = -1.0;
   perception::SafetyState state = perception::SafetyState::kHalt;
   bool may_move = false;        ///< the run permit: true only in RUN
   double speed_fraction = 0.0;  ///< [0, 1] allowed share of programmed speed (0 unless RUN)

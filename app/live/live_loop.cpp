@@ -49,6 +49,7 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
   const bool obeys = joint_link_ != nullptr || source.robotObeys();
   if (!options_.record.empty()) {
     recorder_ = std::make_unique<Recorder>(options_.record, cell, "monitor", obeys);
+    source.record(options_.record);
   }
   run::RunnerOptions r;
   r.out = options_.out;
@@ -212,12 +213,16 @@ void LiveLoop::onFrame(perception::DepthFrame& frame, SteadyTime arrived) {
 void LiveLoop::feedJoints(double up_to) {
   while (!pending_joints_.empty() && pending_joints_.front().timestamp <= up_to) {
     const perception::RobotState& j = pending_joints_.front();
-    if (have_frame_ && j.timestamp <= last_frame_time_) {
-      ++late_joints_;  // arrived after a newer frame was processed: the monitor never sees it
+    // Arrived after a newer frame was processed, or in the same microsecond as the reading
+    // before it (a controller's burst at connection): the monitor never sees it, so that the
+    // readings it sees, and joints.csv, stay in strictly increasing time.
+    if ((have_frame_ && j.timestamp <= last_frame_time_) || j.timestamp <= last_joint_time_) {
+      ++late_joints_;
     } else {
       if (recorder_) recorder_->joint(j);
       runner_->addJoint(j);
       latest_joint_ = j;
+      last_joint_time_ = j.timestamp;
     }
     pending_joints_.pop_front();
   }
@@ -236,6 +241,7 @@ Decision LiveLoop::decision(double time, double speed_fraction) {
   d.seq = ++seq_;
   d.frame = last_frame_ < 0 ? 0 : static_cast<std::uint64_t>(last_frame_);
   d.time = time;
+  d.frame_time = have_frame_ ? last_frame_time_ : -1.0;
   d.state = state();
   d.may_move = mayMove();
   d.speed_fraction = d.may_move ? speed_fraction : 0.0;
@@ -247,6 +253,10 @@ Decision LiveLoop::decision(double time, double speed_fraction) {
 }
 
 double LiveLoop::deliver(const perception::FrameResult& r, SteadyTime arrived) {
+  // The decision is about this frame (deliver runs inside Runner::process).
+  last_frame_ = static_cast<std::int64_t>(r.frame);
+  last_frame_time_ = r.timestamp;
+  have_frame_ = true;
   last_reasons_ = r.halt_reasons;
   last_min_distance_ = std::isfinite(r.min_distance) ? r.min_distance : -1.0;
   last_speed_fraction_ = r.speed_fraction;
