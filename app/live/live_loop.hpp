@@ -26,7 +26,7 @@ struct LiveOptions {
   std::optional<double> duration;  ///< [s] of monitor time; none: until stopped
   std::optional<std::filesystem::path> background;  ///< a `.bt` model instead of learning
   bool progress = true;                             ///< one line a second on stderr
-  bool video = false;  ///< overlay.avi of the decisions (costs loop time)
+  bool video = false;  ///< the overlay video of the decisions (costs loop time)
   /// Set by a signal handler: the loop stops cleanly at its next turn (within a frame period).
   const std::atomic<bool>* stop = nullptr;
 };
