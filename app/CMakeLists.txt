@@ -56,7 +56,7 @@ set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 
 # The live app's sources and robot links (docs/live.md, docs/integration.md); each folder is
 # optional so that a build without a library (libmodbus, roscpp, Cyclone DDS, OpenNI2) still has the rest.
-foreach(dir live robot/ur robot/modbus ros1 ros2 sensors/openni2)
+foreach(dir live robot/ur robot/modbus ros_common ros1 ros2 sensors/openni2)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -28,9 +28,9 @@ RobotStage::RobotStage(const MonitorSetup& setup, const geometry::WorkspaceGrid&
       footprint_until_(static_cast<size_t>(grid.size()), 0.0),
       place_(static_cast<size_t>(grid.size()), Place::kNone),
       place_top_(static_cast<size_t>(grid.size()), NAN),
+      footprint_cells_(grid.width(), grid.height()),
       waiting_(static_cast<size_t>(grid.size()), 0),
-      own_zone_(static_cast<size_t>(grid.size()), 0),
-      footprint_cells_(grid.width(), grid.height()) {}
+      own_zone_(static_cast<size_t>(grid.size()), 0) {}
 
 std::optional<Reason> RobotStage::poseAt(double t, std::string& detail) {
   pose_ = joints_.at(t);

@@ -18,7 +18,7 @@ add_library(cellguard_ros1 ros1_convert.cpp ros1_node.cpp ros1_source.cpp ros1_l
 target_include_directories(cellguard_ros1 PUBLIC ${PROJECT_SOURCE_DIR})
 # ros1_convert.hpp exposes the message types, so the ROS headers are public.
 target_link_libraries(cellguard_ros1 PUBLIC cellguard_perception PkgConfig::ROSCPP
-                      PRIVATE Threads::Threads cellguard_warnings)
+                      PRIVATE cellguard_ros_common Threads::Threads cellguard_warnings)
 # The executable adds CELLGUARD_HAVE_ROS1 when this is ON (or: if(TARGET cellguard_ros1)).
 set(CELLGUARD_HAVE_ROS1 ON CACHE INTERNAL "cellguard_ros1 is built")
 message(STATUS "roscpp ${ROSCPP_roscpp_VERSION}: ROS 1 source and link built")

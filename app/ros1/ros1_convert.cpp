@@ -1,119 +1,34 @@
 #include "app/ros1/ros1_convert.hpp"
 
-#include <cmath>
-#include <cstring>
+#include "app/ros_common/ros_convert.hpp"
 
 namespace cellguard::ros1 {
-namespace {
-
-bool hostIsBigEndian() {
-  const std::uint16_t one = 1;
-  std::uint8_t first = 0;
-  std::memcpy(&first, &one, 1);
-  return first == 0;
-}
-
-template <class T>
-T readValue(const std::uint8_t* bytes, bool swap) {
-  std::uint8_t copy[sizeof(T)];
-  for (std::size_t i = 0; i < sizeof(T); ++i) copy[i] = bytes[swap ? sizeof(T) - 1 - i : i];
-  T value;
-  std::memcpy(&value, copy, sizeof(T));
-  return value;
-}
-
-std::uint16_t metresToMm(float metres) {
-  if (!std::isfinite(metres) || metres <= 0.0f) return 0;
-  const double mm = std::round(static_cast<double>(metres) * 1000.0);
-  return mm > 65535.0 ? 0 : static_cast<std::uint16_t>(mm);
-}
-
-}  // namespace
 
 std::string convertDepth(const sensor_msgs::Image& image, int width, int height,
                          perception::DepthFrame& frame) {
-  const bool mm = image.encoding == "16UC1";
-  if (!mm && image.encoding != "32FC1") {
-    return "encoding '" + image.encoding + "' refused (REP 118: 16UC1 [mm] or 32FC1 [m])";
-  }
-  if (static_cast<int>(image.width) != width || static_cast<int>(image.height) != height) {
-    return "image " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-           " refused: the camera is " + std::to_string(width) + "x" + std::to_string(height);
-  }
-  const std::size_t pixel = mm ? 2 : 4;
-  const std::size_t step = image.step;
-  if (step < image.width * pixel || image.data.size() < step * image.height) {
-    return "image refused: step " + std::to_string(step) + " and " +
-           std::to_string(image.data.size()) + " bytes do not hold its pixels";
-  }
-  const bool swap = (image.is_bigendian != 0) != hostIsBigEndian();
-  frame.width = width;
-  frame.height = height;
-  frame.depth_mm.resize(static_cast<std::size_t>(width) * height);
-  for (int y = 0; y < height; ++y) {
-    const std::uint8_t* row = image.data.data() + static_cast<std::size_t>(y) * step;
-    std::uint16_t* out = frame.depth_mm.data() + static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x) {
-      out[x] = mm ? readValue<std::uint16_t>(row + x * pixel, swap)
-                  : metresToMm(readValue<float>(row + x * pixel, swap));
-    }
-  }
-  return {};
+  rosmsg::ImageView view;
+  view.encoding = image.encoding;
+  view.width = image.width;
+  view.height = image.height;
+  view.step = image.step;
+  view.big_endian = image.is_bigendian != 0;
+  view.data = image.data.data();
+  view.size = image.data.size();
+  return rosmsg::convertDepth(view, width, height, frame);
 }
 
 std::string checkCameraInfo(const sensor_msgs::CameraInfo& info, const geometry::Intrinsics& cell) {
-  std::string problems;
-  const auto add = [&](const std::string& what) {
-    problems += (problems.empty() ? "" : "; ") + what;
-  };
-  if (static_cast<int>(info.width) != cell.width || static_cast<int>(info.height) != cell.height) {
-    add("size " + std::to_string(info.width) + "x" + std::to_string(info.height) + " vs " +
-        std::to_string(cell.width) + "x" + std::to_string(cell.height));
-  }
-  const double fx = info.K[0], fy = info.K[4], cx = info.K[2], cy = info.K[5];
-  const auto near = [](double a, double b, double tolerance) {
-    return std::abs(a - b) <= tolerance;
-  };
-  if (!near(fx, cell.fx, 0.005 * cell.fx) || !near(fy, cell.fy, 0.005 * cell.fy)) {
-    add("focal " + std::to_string(fx) + "/" + std::to_string(fy) + " vs " +
-        std::to_string(cell.fx) + "/" + std::to_string(cell.fy));
-  }
-  if (!near(cx, cell.cx, 2.0) || !near(cy, cell.cy, 2.0)) {
-    add("centre " + std::to_string(cx) + "/" + std::to_string(cy) + " vs " +
-        std::to_string(cell.cx) + "/" + std::to_string(cell.cy));
-  }
-  return problems.empty() ? "" : "camera_info differs from the cell's camera: " + problems;
+  return rosmsg::checkCameraInfo(
+      {info.width, info.height, info.K[0], info.K[4], info.K[2], info.K[5]}, cell);
 }
 
 std::string mapJoints(const sensor_msgs::JointState& message, const std::vector<std::string>& names,
                       perception::RobotState& state) {
-  if (message.position.size() != message.name.size()) {
-    return "joint_states: " + std::to_string(message.name.size()) + " names but " +
-           std::to_string(message.position.size()) + " positions";
-  }
-  std::string missing;
-  const std::size_t count = std::min(names.size(), state.q.size());
-  for (std::size_t j = 0; j < count; ++j) {
-    std::size_t k = 0;
-    while (k < message.name.size() && message.name[k] != names[j]) ++k;
-    if (k == message.name.size()) {
-      missing += (missing.empty() ? "" : ", ") + names[j];
-    } else {
-      state.q[j] = message.position[k];
-    }
-  }
-  if (names.size() != state.q.size()) {
-    return "joint_names must list " + std::to_string(state.q.size()) + " joints";
-  }
-  if (!missing.empty()) return "joint_states lacks " + missing;
-  state.valid = true;
-  return {};
+  return rosmsg::mapJoints(message.name, message.position, names, state);
 }
 
 std::string cameraInfoTopic(const std::string& image_topic) {
-  const std::size_t slash = image_topic.find_last_of('/');
-  return slash == std::string::npos ? "camera_info"
-                                    : image_topic.substr(0, slash + 1) + "camera_info";
+  return rosmsg::cameraInfoTopic(image_topic);
 }
 
 }  // namespace cellguard::ros1

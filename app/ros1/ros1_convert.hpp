@@ -1,6 +1,7 @@
 #pragma once
 
-// Pure conversions between ROS 1 messages and cellguard's types (no node, no threads).
+// Pure conversions between ROS 1 messages and cellguard's types (no node, no threads), through
+// the ones ROS 2 shares (app/ros_common/ros_convert.hpp).
 
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/ros1/ros1_node.hpp"
+#include "app/ros_common/ros_convert.hpp"
 #include "perception/monitor.hpp"
 
 namespace cellguard::ros1 {
@@ -30,15 +31,7 @@ nav_msgs::OccupancyGrid zonesMessage(const geometry::Zones& zones,
   message.info.origin.position.x = grid.origin_x;
   message.info.origin.position.y = grid.origin_y;
   message.info.origin.orientation.w = 1.0;
-  // Both are row-major from the min corner (cell (0,0) at the origin), so indices carry over.
-  message.data.assign(static_cast<std::size_t>(grid.width) * grid.height, 0);
-  for (int i = 0; i < zones.danger.size(); ++i) {
-    if (zones.danger.at(i)) {
-      message.data[static_cast<std::size_t>(i)] = 100;
-    } else if (zones.robot.at(i)) {
-      message.data[static_cast<std::size_t>(i)] = 50;
-    }
-  }
+  message.data = rosmsg::zoneCells(zones, grid);
   return message;
 }
 

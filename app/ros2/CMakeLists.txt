@@ -47,7 +47,7 @@ add_library(cellguard_ros2 ros2_names.cpp ros2_convert.cpp ros2_participant.cpp 
             ros2_link.cpp)
 target_include_directories(cellguard_ros2 PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cellguard_ros2 PUBLIC cellguard_perception cellguard_ros2_msgs
-                      PRIVATE Threads::Threads cellguard_warnings)
+                      PRIVATE cellguard_ros_common Threads::Threads cellguard_warnings)
 # The executable adds CELLGUARD_HAVE_ROS2 when this is ON (or: if(TARGET cellguard_ros2)).
 set(CELLGUARD_HAVE_ROS2 ON CACHE INTERNAL "cellguard_ros2 is built")
 message(STATUS "Cyclone DDS ${CycloneDDS_VERSION}: ROS 2 source and link built")

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "app/ros_common/ros_convert.hpp"
+
 namespace cellguard::ros2 {
 
 std::string ddsTopic(const std::string& ros_topic) {
@@ -20,9 +22,7 @@ std::string privateTopic(const std::string& node_name, const std::string& name) 
 }
 
 std::string cameraInfoTopic(const std::string& image_topic) {
-  const std::size_t slash = image_topic.find_last_of('/');
-  return slash == std::string::npos ? "camera_info"
-                                    : image_topic.substr(0, slash + 1) + "camera_info";
+  return rosmsg::cameraInfoTopic(image_topic);
 }
 
 int domainId() {
