@@ -230,7 +230,8 @@ TEST(Footprint, TheRestFootprintWaitsUntilTheCameraHasSeenWhatTheArmHid) {
   MonitorSetup setup = test::fastLearningSetup();
   setup.monitor.confirm.release_settle = 0.3;
   MonitorHarness probe(setup);
-  const geometry::Capsule& fore = probe.robot().bodyAt(kHome).links[4];
+  const geometry::RobotBody body = probe.robot().bodyAt(kHome);
+  const geometry::Capsule& fore = body.links[4];
   const Eigen::Vector3d mid = 0.5 * (fore.a + fore.b);
   Scene base;
   base.boxes.push_back(test::handBox(mid.x(), mid.y(), 0.12, 0.06));
