@@ -9,6 +9,7 @@
 #include "app/live/message_rate.hpp"
 #include "app/ros1/ros1_convert.hpp"
 #include "app/ros1/ros1_node.hpp"
+#include "app/ros_common/ros_convert.hpp"
 
 namespace cellguard::ros1 {
 namespace {
@@ -53,16 +54,9 @@ class Ros1Source final : public live::FrameSource {
     std::lock_guard<std::mutex> lock(mutex_);
     const double now = clock_.now();
     live::LinkHealth copy = status_.at(now);
-    const bool fresh = copy.last_message >= 0.0 && now - copy.last_message < 1.0;
-    copy.connected = node_->masterUp() && fresh;
-    for (const std::string* p : {&frame_problem_, &info_problem_, &joint_problem_}) {
-      if (!p->empty()) copy.detail += (copy.detail.empty() ? "" : "; ") + *p;
-    }
-    if (copy.detail.empty()) {
-      copy.detail = fresh                     ? "receiving " + topic_
-                    : copy.last_message < 0.0 ? "waiting for " + topic_
-                                              : "no frame on " + topic_ + " for over 1 s";
-    }
+    copy.connected = node_->masterUp() && rosmsg::topicFresh(copy.last_message, now);
+    copy.detail = rosmsg::topicDetail(topic_, copy.last_message, now,
+                                      {frame_problem_, info_problem_, joint_problem_});
     if (!node_->masterUp()) copy.detail = "ROS master not reachable; " + copy.detail;
     copy.reconnects = node_->reconnects();
     return copy;

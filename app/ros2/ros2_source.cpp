@@ -8,6 +8,7 @@
 #include "app/ros2/ros2_convert.hpp"
 #include "app/ros2/ros2_names.hpp"
 #include "app/ros2/ros2_participant.hpp"
+#include "app/ros_common/ros_convert.hpp"
 
 namespace cellguard::ros2 {
 namespace {
@@ -31,7 +32,7 @@ class Ros2Source final : public live::FrameSource {
   Ros2Source(const std::string& topic, const geometry::CameraConfig& camera,
              const config::LiveConfig& live, const live::MonitorClock& clock)
       : topic_(topic), camera_(camera), ros2_(live.ros2), clock_(clock) {
-    health_.name = "ros2:" + topic;
+    status_.health.name = "ros2:" + topic;
     participant_ = Participant::acquire();
     image_ = listen(topic, &sensor_msgs_msg_dds__Image__desc, 4, &Ros2Source::onImage);
     info_ = listen(cameraInfoTopic(topic), &sensor_msgs_msg_dds__CameraInfo__desc, 1,
@@ -65,20 +66,12 @@ class Ros2Source final : public live::FrameSource {
 
   live::LinkHealth health() const override {
     std::lock_guard<std::mutex> lock(mutex_);
-    live::LinkHealth copy = health_;
     const double now = clock_.now();
-    const bool fresh = copy.last_message >= 0.0 && now - copy.last_message < 1.0;
-    copy.connected = fresh;
-    for (const std::string* p : {&frame_problem_, &info_problem_, &joint_problem_}) {
-      if (!p->empty()) copy.detail += (copy.detail.empty() ? "" : "; ") + *p;
-    }
-    if (copy.detail.empty()) {
-      copy.detail = fresh                     ? "receiving " + topic_
-                    : copy.last_message < 0.0 ? "waiting for " + topic_
-                                              : "no frame on " + topic_ + " for over 1 s";
-    }
+    live::LinkHealth copy = status_.at(now);
+    copy.connected = rosmsg::topicFresh(copy.last_message, now);
+    copy.detail = rosmsg::topicDetail(topic_, copy.last_message, now,
+                                      {frame_problem_, info_problem_, joint_problem_});
     if (cameraGone()) copy.detail = "no publisher on " + topic_ + " any more; " + copy.detail;
-    copy.rate_hz = rate_.rate(now);
     return copy;
   }
 
@@ -119,8 +112,7 @@ class Ros2Source final : public live::FrameSource {
       frame.index = index_++;
       frame.timestamp = now;
       frame.camera = 0;
-      health_.last_message = now;
-      rate_.add(now);
+      status_.message(now);
       frames_.push_back(std::move(frame));
       while (frames_.size() > 4) frames_.pop_front();
       arrived_.notify_all();
@@ -164,8 +156,7 @@ class Ros2Source final : public live::FrameSource {
   std::condition_variable arrived_;
   std::deque<perception::DepthFrame> frames_;
   std::vector<perception::RobotState> readings_;
-  live::LinkHealth health_;
-  mutable live::MessageRate rate_;
+  mutable live::RatedHealth status_;
   std::string frame_problem_, info_problem_, joint_problem_;  // the latest message's
   std::uint64_t index_ = 0;
 };

@@ -116,6 +116,21 @@ std::string cameraInfoTopic(const std::string& image_topic) {
                                     : image_topic.substr(0, slash + 1) + "camera_info";
 }
 
+bool topicFresh(double last_message, double now) {
+  return last_message >= 0.0 && now - last_message < 1.0;
+}
+
+std::string topicDetail(const std::string& topic, double last_message, double now,
+                        const std::vector<std::string>& problems) {
+  std::string detail;
+  for (const std::string& p : problems) {
+    if (!p.empty()) detail += (detail.empty() ? "" : "; ") + p;
+  }
+  if (!detail.empty()) return detail;
+  if (topicFresh(last_message, now)) return "receiving " + topic;
+  return last_message < 0.0 ? "waiting for " + topic : "no frame on " + topic + " for over 1 s";
+}
+
 std::vector<std::int8_t> zoneCells(const geometry::Zones& zones, const geometry::GridConfig& grid) {
   const int cells = grid.width * grid.height;
   if (zones.danger.size() != cells || zones.robot.size() != cells) return {};

@@ -56,6 +56,14 @@ std::string mapJoints(const std::vector<std::string>& message_names,
 /// ("/kinect2/sd/image_depth_rect" -> "/kinect2/sd/camera_info").
 std::string cameraInfoTopic(const std::string& image_topic);
 
+/// A depth-topic source's frames are fresh at `now` [s]: the last one (`last_message`, < 0 for
+/// none yet) came within the last second.
+bool topicFresh(double last_message, double now);
+/// What such a source reports as its health detail: the latest messages' problems joined by
+/// "; " (the empty ones left out), else whether frames arrive on `topic`.
+std::string topicDetail(const std::string& topic, double last_message, double now,
+                        const std::vector<std::string>& problems);
+
 /// The zones as nav_msgs/OccupancyGrid data, row-major from the grid's min corner: 100 in Z_d,
 /// 50 in Z_r, 0 elsewhere. Empty when the zones are not the grid's size.
 std::vector<std::int8_t> zoneCells(const geometry::Zones& zones, const geometry::GridConfig& grid);
