@@ -28,6 +28,7 @@ target_include_directories(cellguard_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${
 target_link_libraries(cellguard_sim PUBLIC cellguard_dataset cellguard_config cellguard_geometry cellguard_perception
                       PRIVATE opencv_core opencv_imgcodecs cellguard_warnings)
 
+add_subdirectory(ui)
 add_subdirectory(run)
 
 add_executable(cellguard

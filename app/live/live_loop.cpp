@@ -61,6 +61,8 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
   r.robot_obeys = obeys;
   r.max_records = kMaxRecords;
   r.deliver = [this](const perception::FrameResult& result) { return deliver(result, arrived_); };
+  r.views = options_.views;
+  r.view_context = [this] { return viewContext(); };
   runner_ = std::make_unique<run::Runner>(cell, loadBackground(cell, options_), std::move(r));
 }
 
@@ -148,6 +150,9 @@ void LiveLoop::pollLinks() {
     }
     for (const perception::Command& c : in.commands) applyInput(&c, now());
     if (hold.empty() && !in.hold.empty()) hold = in.hold;
+  }
+  if (options_.views) {
+    for (const perception::Command& c : options_.views->takeCommands()) applyInput(&c, now());
   }
   if (hold != hold_) {
     std::cerr << "monitor: "
@@ -268,6 +273,7 @@ double LiveLoop::deliver(const perception::FrameResult& r, SteadyTime arrived) {
   }
   const double ms = std::chrono::duration<double, std::milli>(sent - arrived).count();
   latency_.add(ms);
+  last_latency_ms_ = ms;
   return ms;
 }
 
@@ -275,6 +281,26 @@ void LiveLoop::heartbeat(double time) {
   source_.decided(mayMove());
   const Decision d = decision(time, last_speed_fraction_);
   for (auto& link : links_) link->send(d);
+}
+
+ui::UiContext LiveLoop::viewContext() {
+  ui::UiContext c;
+  c.frame = last_frame_ < 0 ? 0 : static_cast<std::uint64_t>(last_frame_);
+  c.time = have_frame_ ? last_frame_time_ : now();
+  c.state = state();
+  for (perception::Reason r : last_reasons_) c.reasons.push_back(perception::toString(r));
+  if (!hold_.empty()) c.reasons.push_back(hold_);
+  if (source_lost_) c.reasons.push_back("camera lost");
+  c.min_distance = last_min_distance_;
+  c.speed_fraction = mayMove() ? last_speed_fraction_ : 0.0;
+  const run::Stats lat = latency_.stats();
+  c.latency_ms = last_latency_ms_;
+  c.latency_p50_ms = lat.median;
+  c.latency_p99_ms = lat.p99;
+  c.fps = fps_.rate(clock_.now());
+  c.camera = source_.health();
+  for (const auto& link : links_) c.links.push_back(link->health());
+  return c;
 }
 
 LiveStatus LiveLoop::status() {
@@ -296,6 +322,7 @@ LiveStatus LiveLoop::status() {
   s.rss_mb = residentMemoryMb();
   s.source = source_.health();
   for (const auto& link : links_) s.links.push_back(link->health());
+  if (options_.views) s.views = options_.views->health();
   return s;
 }
 
@@ -312,7 +339,8 @@ void LiveLoop::report(bool force) {
 }
 
 LiveResult LiveLoop::shutdown() {
-  for (auto& link : links_) link->close();  // the robot is told to stop first
+  for (auto& link : links_) link->close();   // the robot is told to stop first
+  if (options_.views) runner_->showViews();  // the state the robot was left in
   LiveResult result;
   result.stop_reason = stop_reason_;
   result.late_joints = late_joints_;

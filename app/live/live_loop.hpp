@@ -14,6 +14,7 @@
 #include "app/live/recorder.hpp"
 #include "app/run/histogram.hpp"
 #include "app/run/runner.hpp"
+#include "app/ui/ui_feed.hpp"
 #include "config/cell_config.hpp"
 
 namespace cellguard::live {
@@ -27,6 +28,9 @@ struct LiveOptions {
   std::optional<std::filesystem::path> background;  ///< a `.bt` model instead of learning
   bool progress = true;                             ///< one line a second on stderr
   bool video = false;  ///< the overlay video of the decisions (costs loop time)
+  /// The operator views (projected UI, web dashboard), fed after each decision was sent; their
+  /// STOP commands are obeyed. Null: none. Not owned; outlives the loop.
+  ui::UiFeed* views = nullptr;
   /// Set by a signal handler: the loop stops cleanly at its next turn (within a frame period).
   const std::atomic<bool>* stop = nullptr;
 };
@@ -72,6 +76,8 @@ class LiveLoop {
   double deliver(const perception::FrameResult& result, SteadyTime arrived);
   /// Sends the current state to every link (between frames: the controller's heartbeat).
   void heartbeat(double time);
+  /// What the operator views show beside the monitor's state (links, latency, fps).
+  ui::UiContext viewContext();
   bool mayMove() const;
   /// The monitor's state, or FAULT while the camera is disconnected.
   perception::SafetyState state() const;
@@ -111,6 +117,7 @@ class LiveLoop {
   std::string hold_;  // why a link says the robot may not move; empty: none
   SteadyTime arrived_{};
   run::Histogram latency_{0.01, 1000.0};  // 10 µs bins to 1 s: 0.8 MB
+  double last_latency_ms_ = -1.0;
   std::vector<perception::Reason> last_reasons_;
   double last_min_distance_ = -1.0;
   double last_speed_fraction_ = 0.0;

@@ -62,6 +62,7 @@ nlohmann::json toJson(const LiveStatus& s) {
   nlohmann::json links = nlohmann::json::array();
   links.push_back(linkJson(s.source, "source"));
   for (const LinkHealth& h : s.links) links.push_back(linkJson(h, "robot"));
+  for (const LinkHealth& h : s.views) links.push_back(linkJson(h, "view"));
   j["links"] = links;
   return j;
 }
@@ -93,6 +94,7 @@ std::string progressLine(const LiveStatus& s) {
   }
   line += " | " + linkText(s.source);
   for (const LinkHealth& h : s.links) line += " | " + linkText(h);
+  for (const LinkHealth& h : s.views) line += " | " + linkText(h);
   return line;
 }
 

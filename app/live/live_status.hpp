@@ -28,13 +28,14 @@ struct LiveStatus {
   double rss_mb = 0.0;          ///< resident memory of the process [MB]
   LinkHealth source;
   std::vector<LinkHealth> links;
+  std::vector<LinkHealth> views;  ///< the operator views (projector, web dashboard)
 };
 
 /// The `--status` JSON: state, reasons, learning, fps, frames, halts, faults, latency_ms {p50,
 /// p99, max}, speed_fraction, min_distance_m (null unknown), rss_mb, time_s,
 /// unix_time_s (the wall clock at time_s, to line the monitor clock up with other logs), links (the
 /// source first, then each robot link: name, role, connected, detail, rate_hz, last_message_s,
-/// reconnects).
+/// reconnects), then each operator view with role "view").
 nlohmann::json toJson(const LiveStatus& status);
 
 /// Resident memory of this process [MB] (VmRSS of /proc/self/status); 0 when unknown.

@@ -39,7 +39,8 @@ add_library(cellguard_run
 target_include_directories(cellguard_run PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(cellguard_run
-  PUBLIC cellguard_dataset cellguard_config cellguard_perception nlohmann_json::nlohmann_json
+  PUBLIC cellguard_dataset cellguard_config cellguard_perception cellguard_ui
+         nlohmann_json::nlohmann_json
          opencv_core
   PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio pcl_io pcl_common cellguard_warnings)
 

@@ -149,6 +149,7 @@ const perception::FrameResult& Runner::process(const perception::DepthFrame& fra
   clusters_.write(last_);
   overlays(last_);
   progress(frame.index, frame.timestamp);
+  updateViews(&last_);
   if (options_.on_frame) options_.on_frame(last_);
   return last_;
 }
@@ -162,12 +163,48 @@ void Runner::keep(const FrameRecord& record) {
   }
 }
 
-void Runner::tick(double now) { logEvents(monitor_->tick(now), nullptr); }
+std::vector<perception::Event> Runner::tick(double now) {
+  std::vector<perception::Event> events = monitor_->tick(now);
+  logEvents(events, nullptr);
+  if (options_.views && !events.empty()) {
+    options_.views->addEvents(events);
+    updateViews(nullptr);
+  }
+  return events;
+}
 
 std::vector<perception::Event> Runner::command(const perception::Command& command, double now) {
   std::vector<perception::Event> events = monitor_->command(command, now);
   logEvents(events, nullptr);
+  if (options_.views) {
+    options_.views->addEvents(events);
+    updateViews(nullptr);
+  }
   return events;
+}
+
+void Runner::showViews() { updateViews(nullptr, true); }
+
+void Runner::updateViews(const perception::FrameResult* r, bool force) {
+  if (!options_.views) return;
+  const auto context = [this] {
+    return options_.view_context ? options_.view_context() : offlineContext();
+  };
+  options_.views->update(*monitor_, r, context, force);
+}
+
+ui::UiContext Runner::offlineContext() const {
+  ui::UiContext c;
+  c.frame = last_.frame;
+  c.time = last_.timestamp;
+  c.state = monitor_->state();
+  for (perception::Reason reason : last_.halt_reasons)
+    c.reasons.push_back(perception::toString(reason));
+  c.min_distance = std::isfinite(last_.min_distance) ? last_.min_distance : -1.0;
+  c.speed_fraction = last_.speed_fraction;
+  c.camera.name = options_.source;
+  c.camera.connected = true;
+  return c;
 }
 
 void Runner::fault(std::uint64_t frame, double time, const std::string& message) {

@@ -16,6 +16,7 @@
 #include "app/run/overlay.hpp"
 #include "app/run/report_html.hpp"
 #include "app/run/summary.hpp"
+#include "app/ui/ui_feed.hpp"
 #include "config/cell_config.hpp"
 #include "perception/monitor.hpp"
 
@@ -48,6 +49,12 @@ struct RunnerOptions {
   /// totals (RunningSummary) and only about the latest `max_records` records stay in memory
   /// for the report's plots, so that a run of hours has flat memory; frames.csv has them all.
   std::size_t max_records = 0;
+  /// The operator views (projected UI, web dashboard): given a snapshot after each frame is
+  /// logged and after each tick or command with events, when one is due. Not owned; null: none.
+  ui::UiFeed* views = nullptr;
+  /// What the views show beside the monitor (links, latency); default: the latest frame's
+  /// state, reasons and distance (offline runs).
+  std::function<ui::UiContext()> view_context;
 };
 
 /// The per-frame loop around one Monitor: feeds it joint readings and frames, writes every
@@ -66,8 +73,8 @@ class Runner {
   /// Processes one frame and logs it. The result stays valid until the next call.
   const perception::FrameResult& process(const perception::DepthFrame& frame,
                                          const perception::RobotState& robot);
-  /// The watchdog between frames (a gap in delivery); logs the events it causes.
-  void tick(double now);
+  /// The watchdog between frames (a gap in delivery); logs the events it causes. Returns them.
+  std::vector<perception::Event> tick(double now);
   /// Records a frame that was not processed (bad input, --keep-going): a fault event and a
   /// skipped frames.csv row. The monitor's state holds.
   void skip(std::uint64_t frame, double time, const std::string& message);
@@ -78,6 +85,8 @@ class Runner {
   std::vector<perception::Event> command(const perception::Command& command, double now);
   /// The live decision latency, for summary.json (set before finish()).
   void setLatency(const Stats& latency_ms) { summary_.latency_ms = latency_ms; }
+  /// Hands the views a snapshot now, whether one is due or not (the end of a run).
+  void showViews();
   /// Halts, faults and the other event counts so far.
   const RunSummary& counts() const { return summary_; }
 
@@ -94,6 +103,9 @@ class Runner {
   /// Adds an event to the report's list, with an overlay of `r` when there is one.
   void reportEvent(std::uint64_t frame, double time, EventKind kind, const std::string& label,
                    const perception::FrameResult* r);
+  /// Gives the views a snapshot when one is due; `r` null between frames.
+  void updateViews(const perception::FrameResult* r, bool force = false);
+  ui::UiContext offlineContext() const;
   void openVideo();
   std::string videoFile() const;
   void overlays(const perception::FrameResult& r);
