@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/live/factory.hpp"
 #include "app/live/live_loop.hpp"
+#include "app/ui/ui_feed.hpp"
 #include "config/config_error.hpp"
 #include "config/separation_check.hpp"
 
@@ -45,7 +46,11 @@ int runMonitor(const MonitorArgs& a) {
   live::MonitorClock clock;
   std::unique_ptr<live::FrameSource> source = live::makeSource(a.source, cell, clock, a.duration);
   std::vector<std::unique_ptr<live::RobotLink>> links = live::makeLinks(a.robots, cell, clock);
+  // The operator views (each adds its sink here); none: the loop feeds nothing.
+  std::vector<std::unique_ptr<ui::UiSink>> sinks;
+  ui::UiFeed views(cell, std::move(sinks));
   live::LiveOptions o;
+  if (!views.empty()) o.views = &views;
   o.record = a.record;
   o.out = a.record.empty() ? std::filesystem::path(a.out)
                            : std::filesystem::path(a.record) / "decisions";
