@@ -1,6 +1,7 @@
 #include "app/ui/ui_frame.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace cellguard::ui {
 
@@ -80,11 +81,17 @@ std::shared_ptr<UiFrame> makeUiFrame(const perception::Monitor& monitor,
   f->fps = context.fps;
   const geometry::Zones& zones = monitor.zones();
   f->grid = context.grid;
-  f->danger = zones.danger.data();
-  f->robot = zones.robot.data();
-  f->changes = monitor.humanChanges();
-  f->hidden = monitor.robotHidden();
+  const std::size_t cells = static_cast<std::size_t>(f->grid.width) * f->grid.height;
+  // Before the first frame the monitor has no zones or heights yet: empty, and unseen.
+  const auto mask = [cells](const std::vector<std::uint8_t>& m) {
+    return m.size() == cells ? m : std::vector<std::uint8_t>(cells, 0);
+  };
+  f->danger = mask(zones.danger.data());
+  f->robot = mask(zones.robot.data());
+  f->changes = mask(monitor.humanChanges());
+  f->hidden = mask(monitor.robotHidden());
   f->heights = monitor.currentHeights();
+  if (f->heights.size() != cells) f->heights.assign(cells, std::nanf(""));
   f->table_height = context.table_height;
   bool confirm_touched = false;
   f->buttons = buttonViews(monitor, buttons, context.events, confirm_touched);

@@ -44,7 +44,8 @@ struct RegionView {
 /// One snapshot of everything the operator's views show (the projected table UI, the web
 /// dashboard, the AR view), taken on the monitor loop's thread after a decision was sent, and
 /// then read-only: views on other threads share it through a shared_ptr<const UiFrame>.
-/// Grid masks are row-major over `grid` (cell (ix, iy) at iy * width + ix, x along the row).
+/// Grid masks are row-major over `grid` (cell (ix, iy) at iy * width + ix, x along the row) and
+/// always hold width × height cells (all 0, heights NaN, before the monitor's first frame).
 struct UiFrame {
   std::uint64_t seq = 0;    ///< +1 per snapshot
   std::uint64_t frame = 0;  ///< the latest frame seen
