@@ -12,7 +12,7 @@ if(TARGET cellguard_fake_ur_path)
                              CELLGUARD_EXE="$<TARGET_FILE:cellguard>")
 endif()
 # Slow: the live loop runs and the tests that start the executable; the inputs CSV tests are fast.
-cellguard_add_test(cellguard_live_tests LABEL slow EXCEPT LiveInputs.* SOURCES ${LIVE_TEST_SOURCES} live_support.cpp
+cellguard_add_test(cellguard_live_tests LABEL slow EXCEPT LiveInputs.* Recorder.* SOURCES ${LIVE_TEST_SOURCES} live_support.cpp
                    LIBS ${LIVE_TEST_LIBS})
 if(TARGET cellguard_openni2)
   target_compile_definitions(cellguard_live_tests PRIVATE CELLGUARD_TEST_OPENNI2)
