@@ -22,6 +22,7 @@ add_library(cellguard_sim
   sim/standin_controller.cpp
   sim/safety_chain.cpp
   sim/sim_dataset_writer.cpp
+  sim/ir_image.cpp
 )
 target_include_directories(cellguard_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OpenCV_INCLUDE_DIRS}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,6 +1,9 @@
 #include "calib/board.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -31,6 +34,26 @@ double laplacianVariance(const cv::Mat& image) {
   return stddev[0] * stddev[0];
 }
 
+int subpixHalfWindow(const std::vector<cv::Point2f>& corners, const cv::Size& pattern,
+                     int largest) {
+  // The search window must stay within one square, or the refinement is drawn to the
+  // neighbouring corners: boards seen small (a depth camera's IR image) need a small one.
+  double spacing = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < pattern.height; ++r) {
+    for (int c = 0; c < pattern.width; ++c) {
+      const cv::Point2f& p = corners[static_cast<size_t>(r * pattern.width + c)];
+      if (c + 1 < pattern.width)
+        spacing = std::min(spacing,
+                           cv::norm(p - corners[static_cast<size_t>(r * pattern.width + c + 1)]));
+      if (r + 1 < pattern.height)
+        spacing = std::min(spacing,
+                           cv::norm(p - corners[static_cast<size_t>((r + 1) * pattern.width + c)]));
+    }
+  }
+  const int fit = static_cast<int>(std::floor(spacing / 2.0)) - 1;
+  return std::clamp(fit, 2, std::max(2, largest));
+}
+
 Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
                            const DetectOptions& options) {
   Detection d;
@@ -52,7 +75,7 @@ Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
     d.reason = buf;
     return d;
   }
-  const int w = options.subpix_half_window;
+  const int w = subpixHalfWindow(corners, pattern, options.subpix_half_window);
   cv::cornerSubPix(grey, corners, cv::Size(w, w), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
   d.edge_width_px = cv::estimateChessboardSharpness(grey, pattern, corners)[0];

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,8 @@ std::vector<Eigen::Vector3d> boardPoints(const BoardSpec& board);
 
 /// When a view is usable.
 struct DetectOptions {
-  /// Sub-pixel refinement half-window [px]; the search window is (2w+1)² as in cornerSubPix.
+  /// Largest sub-pixel refinement half-window [px]; the search window is (2w+1)² as in
+  /// cornerSubPix. A board seen small gets a smaller one (subpixHalfWindow).
   int subpix_half_window = 11;
   /// Largest acceptable black-to-white edge width (cv::estimateChessboardSharpness) [px];
   /// larger means blurred.
@@ -45,6 +47,11 @@ struct Detection {
 /// and rejects a blurred view with the figure that failed. Never throws for image content.
 Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
                            const DetectOptions& options = {});
+
+/// The refinement half-window for corners found `corners` (pattern order): `largest`, or less so
+/// that the window stays inside one square (half the smallest corner spacing, less one pixel),
+/// at least 2.
+int subpixHalfWindow(const std::vector<cv::Point2f>& corners, const cv::Size& pattern, int largest);
 
 /// Variance of the Laplacian of an 8-bit image, a global sharpness figure [grey levels²].
 double laplacianVariance(const cv::Mat& image);

@@ -58,10 +58,12 @@ void describeWaypoint(Reader& v, WaypointConfig& w) {
   if (w.has_q == v.has("tool")) v.error("q", "give exactly one of 'q' (joints) and 'tool'");
   if (w.has_q) {
     if (v.has("tool_yaw")) v.error("tool_yaw", "applies only with 'tool'");
+    if (v.has("tool_tilt")) v.error("tool_tilt", "applies only with 'tool'");
     v.field("q", w.q, "rad, joint targets q1..q6", true);
   } else {
     v.field("tool", w.tool, {}, "m, tool centre point target; the tool points down", true);
     v.field("tool_yaw", w.tool_yaw, {}, "rad, gripper rotation about the vertical");
+    v.field("tool_tilt", w.tool_tilt, "rad, the tool tipped from straight down about x, then y");
   }
   if (v.has("duration") == v.has("speed"))
     v.error("duration", "give exactly one of 'duration' and 'speed'");
@@ -142,6 +144,32 @@ void describeFault(Reader& v, FaultConfig& f) {
   v.field("delay", f.delay, greaterThan(0), "s, age of the reported pose", f.type == "joint_delay");
 }
 
+void describeCalibration(Reader& v, CalibrationConfig& c) {
+  c.present = true;
+  v.field("board_cols", c.board_cols, betweenInt(3, 40), "inner corners along the board's x");
+  v.field("board_rows", c.board_rows, betweenInt(3, 40), "inner corners along the board's y");
+  v.field("square", c.square, between(0.005, 0.2), "m, square side");
+  v.field("margin", c.margin, between(0.0, 0.2), "m, white border beyond the squares");
+  v.field("mount", c.mount, oneOf({"gripper", "table"}), "gripper or table");
+  rejectInapplicable(v, c.mount, {{"board_in_tool", {"gripper"}}, {"placements", {"table"}}});
+  v.pose("board_in_tool", c.board_in_tool, "the print's centre in the tool frame (mount gripper)");
+  v.list(
+      "placements", c.placements,
+      [](Reader& s, BoardPlacementConfig& p) {
+        s.pose("pose", p.pose, "the print's centre in the robot frame", true);
+        s.field("duration", p.duration, greaterThan(0), "s it lies there");
+      },
+      c.mount == "table");
+  v.field("camera_position_offset", c.camera_position_offset, {},
+          "m, the true camera's shift from the cell's, robot frame");
+  v.field("camera_rotation_offset_deg", c.camera_rotation_offset_deg, between(-20, 20),
+          "deg, the true camera's turn about its own x, y, z axes");
+  v.field("fx_scale", c.fx_scale, between(0.5, 2.0), "true fx over the cell's");
+  v.field("fy_scale", c.fy_scale, between(0.5, 2.0), "true fy over the cell's");
+  v.field("cx_shift", c.cx_shift, between(-100, 100), "px, true cx minus the cell's");
+  v.field("cy_shift", c.cy_shift, between(-100, 100), "px, true cy minus the cell's");
+}
+
 void describeScenario(Reader& v, ScenarioConfig& s) {
   v.field("name", s.name, nonEmpty(), "scenario name", true);
   std::string cell;
@@ -160,6 +188,7 @@ void describeScenario(Reader& v, ScenarioConfig& s) {
   v.section("robot", [&](Reader& r) { describeRobot(r, s.robot); });
   v.section("person", [&](Reader& r) { describePerson(r, s.person); });
   v.list("faults", s.faults, [](Reader& r, FaultConfig& f) { describeFault(r, f); });
+  v.section("calibration", [&](Reader& r) { describeCalibration(r, s.calibration); });
 }
 
 std::string indexed(const char* list, size_t i, const char* key) {
@@ -227,6 +256,25 @@ ScenarioConfig parseScenario(const std::string& yaml_text, const std::string& fi
                              const std::filesystem::path& base_dir) {
   YAML::Node root = parseYamlText(yaml_text, file_label);
   return parseNode(root, file_label, base_dir);
+}
+
+geometry::CameraConfig trueCamera(const ScenarioConfig& scenario) {
+  geometry::CameraConfig camera = scenario.cell.cameras.front();
+  const CalibrationConfig& c = scenario.calibration;
+  if (!c.present) return camera;
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  camera.T_robot_camera.translation() += c.camera_position_offset;
+  camera.T_robot_camera.linear() =
+      camera.T_robot_camera.linear() *
+      (Eigen::AngleAxisd(c.camera_rotation_offset_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(c.camera_rotation_offset_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(c.camera_rotation_offset_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+          .matrix();
+  camera.intrinsics.fx *= c.fx_scale;
+  camera.intrinsics.fy *= c.fy_scale;
+  camera.intrinsics.cx += c.cx_shift;
+  camera.intrinsics.cy += c.cy_shift;
+  return camera;
 }
 
 ScenarioConfig loadScenario(const std::filesystem::path& path) {

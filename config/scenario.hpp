@@ -38,6 +38,9 @@ struct WaypointConfig {
   geometry::JointVector q{};                       ///< joint target [rad] (key `q`)
   Eigen::Vector3d tool = Eigen::Vector3d::Zero();  ///< tool centre point target [m] (key `tool`)
   double tool_yaw = 0.0;  ///< rotation of the gripper about the vertical [rad]
+  /// [rad] the tool tipped from straight down, about the robot's x then y axis (calibration
+  /// poses); {0, 0}: straight down
+  std::array<double, 2> tool_tilt{0.0, 0.0};
   double duration = 0.0;  ///< segment time [s]; give this or speed
   double speed = 0.0;     ///< peak joint speed of the segment [rad/s]
   double dwell = 0.0;     ///< wait after arrival [s]
@@ -99,6 +102,33 @@ struct FaultConfig {
   double delay = 0.0;         ///< joint_delay: readings show the pose this long ago [s]
 };
 
+/// Where the printed board lies in a calibration scenario with the board on the table, and for
+/// how long.
+struct BoardPlacementConfig {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< the print's centre, robot frame [m]
+  double duration = 1.0;                                   ///< [s] it lies there
+};
+
+/// A calibration scenario: the printed board the camera sees in its IR image, and the truth the
+/// calibration must recover (the camera as it really is, against the cell file's nominal one).
+struct CalibrationConfig {
+  bool present = false;
+  int board_cols = 9;             ///< inner corners along the board's x
+  int board_rows = 6;             ///< inner corners along y
+  double square = 0.04;           ///< [m]
+  double margin = 0.03;           ///< white border [m]
+  std::string mount = "gripper";  ///< gripper (on the tool, moved by robot.trajectory) or table
+  /// mount gripper: the print's centre in the tool frame (z along the tool axis) [m].
+  Eigen::Isometry3d board_in_tool = Eigen::Isometry3d::Identity();
+  std::vector<BoardPlacementConfig> placements;  ///< mount table: one after the other
+  Eigen::Vector3d camera_position_offset = Eigen::Vector3d::Zero();      ///< robot frame [m]
+  Eigen::Vector3d camera_rotation_offset_deg = Eigen::Vector3d::Zero();  ///< about camera x, y, z
+  double fx_scale = 1.0;  ///< true fx = fx_scale × the cell's fx
+  double fy_scale = 1.0;
+  double cx_shift = 0.0;  ///< true cx = the cell's cx + cx_shift [px]
+  double cy_shift = 0.0;
+};
+
 /// A simulation scenario: a cell plus the script of robot and person actions and the faults.
 struct ScenarioConfig {
   std::string name;
@@ -115,7 +145,13 @@ struct ScenarioConfig {
   RobotScriptConfig robot;
   PersonScriptConfig person;
   std::vector<FaultConfig> faults;
+  CalibrationConfig calibration;
 };
+
+/// The camera as it really is in a calibration scenario: the cell's first camera moved by the
+/// scenario's offsets (position in the robot frame, then rotation about the camera's own axes)
+/// with the true intrinsics. Without a calibration section, the cell's camera.
+geometry::CameraConfig trueCamera(const ScenarioConfig& scenario);
 
 /// Loads a scenario and its cell strictly. Throws ConfigError ("file: key.path: reason") for a
 /// missing file, bad YAML, unknown or missing keys, bad values, keys that do not apply to an

@@ -43,9 +43,12 @@ std::optional<geometry::JointVector> solveFrom(const geometry::RobotModel& robot
 
 std::optional<geometry::JointVector> solveToolDown(const geometry::RobotModel& robot,
                                                    const Eigen::Vector3d& tool_xyz, double yaw,
-                                                   const geometry::JointVector& seed) {
+                                                   const geometry::JointVector& seed,
+                                                   const Eigen::Vector2d& tilt) {
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+  target.linear() = (Eigen::AngleAxisd(tilt.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(tilt.x(), Eigen::Vector3d::UnitX()) *
+                     Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                      Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()))
                         .toRotationMatrix();
   target.translation() = tool_xyz;

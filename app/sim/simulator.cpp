@@ -29,7 +29,12 @@ Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& o
       grid_(scenario.cell.workspace.grid),
       model_(scenario.cell.robot),
       noise_(options.noise, camera_config_.min_range, camera_config_.max_range),
-      rng_(static_cast<std::uint64_t>(scenario.seed)) {
+      rng_(static_cast<std::uint64_t>(scenario.seed)),
+      ir_rng_(static_cast<std::uint32_t>(scenario.seed) + 7919u) {
+  if (scenario_.calibration.present) {
+    true_camera_ = std::make_unique<geometry::PinholeCamera>(config::trueCamera(scenario_));
+    renderer_ = std::make_unique<Renderer>(*true_camera_);
+  }
   const double cs = grid_.cellSize();
   capability_cells_ =
       std::max(1, static_cast<int>(std::lround(scenario_.detection_capability / (cs * cs))));
@@ -216,6 +221,7 @@ void Simulator::buildScene(std::vector<bool>& person_ids) {
   if (carried && body.object)
     scene_.addBox(scene_.addObject(carried->name, ObjectKind::kMovable, carried->material),
                   *body.object);
+  placeBoard();
   if (const Person* p = person()) {
     const auto id = scene_.addObject("person", ObjectKind::kPerson, Material::kMatte);
     for (const auto& c : p->capsules()) scene_.addCapsule(id, c);
@@ -224,6 +230,29 @@ void Simulator::buildScene(std::vector<bool>& person_ids) {
   for (int id = 1; id <= scene_.objectCount(); ++id)
     person_ids[static_cast<size_t>(id)] =
         scene_.info(static_cast<std::uint16_t>(id)).kind == ObjectKind::kPerson;
+}
+
+void Simulator::placeBoard() {
+  const config::CalibrationConfig& c = scenario_.calibration;
+  if (!c.present) return;
+  PrintedBoard b;
+  b.cols = c.board_cols;
+  b.rows = c.board_rows;
+  b.square = c.square;
+  b.margin = c.margin;
+  if (c.mount == "gripper") {
+    b.T_robot_board = model_.tool(motion_->q()) * c.board_in_tool;
+  } else {
+    double end = 0.0;
+    for (const config::BoardPlacementConfig& p : c.placements) {
+      b.T_robot_board = p.pose;  // after the last placement the board stays there
+      end += p.duration;
+      if (time_ < end) break;
+    }
+  }
+  b.id = scene_.addObject("board", ObjectKind::kMovable, Material::kMatte);
+  scene_.addBox(b.id, b.plate());
+  board_ = b;
 }
 
 void Simulator::renderDepth(double t, SimFrame& frame) {
@@ -254,11 +283,15 @@ void Simulator::renderDepth(double t, SimFrame& frame) {
       for (int u = static_cast<int>(f.region[0]); u < static_cast<int>(f.region[2]); ++u)
         depth[static_cast<size_t>(v * w + u)] = 0;
   }
+  if (board_) {
+    std::vector<PrintedBoard> boards{*board_};
+    renderIr(render_, renderer->camera(), scene_, boards, ir_, ir_rng_, frame.ir);
+  }
   frame.delivered = !faultActive("dropped_frames", t);
   if (frame.delivered)
     last_delivered_ = depth;
   else
-    depth.clear();
+    depth.clear(), frame.ir.clear();
 }
 
 void Simulator::computeTruth(const std::vector<bool>& person_ids, SimFrame& frame) const {

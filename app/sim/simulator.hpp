@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/sim/depth_noise.hpp"
+#include "app/sim/ir_image.hpp"
 #include "app/sim/person_script.hpp"
 #include "app/sim/renderer.hpp"
 #include "app/sim/robot_meshes.hpp"
@@ -32,6 +33,9 @@ struct SimFrame {
   /// False when a dropped_frames fault swallowed this frame: `depth` is then empty.
   bool delivered = true;
   perception::DepthFrame depth;
+  /// The amplitude (IR) image beside the depth, the same pixels (row-major); empty unless the
+  /// scenario has a calibration section (or a dropped frame).
+  std::vector<std::uint16_t> ir;
   /// Joint readings that arrived since the previous frame, in time order, at their own rate.
   std::vector<perception::RobotState> joint_readings;
   /// The latest joint reading at the frame's time (stale or invalid under joint faults).
@@ -84,6 +88,10 @@ class Simulator {
   /// command passed to step() no longer move it.
   void followRobot(const geometry::JointVector& q) { external_q_ = q; }
 
+  /// Off: the following steps render no image (truth and joint readings only, as
+  /// SimOptions::render false) until it is turned on again; for tools that need a few frames.
+  void setRendering(bool on) { options_.render = on; }
+
   /// Number of frames in the scenario's duration.
   std::uint64_t frameCount() const { return frame_count_; }
   bool done() const { return next_frame_ >= frame_count_; }
@@ -93,6 +101,13 @@ class Simulator {
   const geometry::WorkspaceGrid& grid() const { return grid_; }
   /// The calibrated camera (what the monitor is told), not a bumped one.
   const geometry::PinholeCamera& camera() const { return *camera_; }
+  /// The camera the frames are rendered from: camera() unless a calibration scenario moves it
+  /// (config::trueCamera), the truth a calibration must recover.
+  const geometry::PinholeCamera& renderCamera() const {
+    return true_camera_ ? *true_camera_ : *camera_;
+  }
+  /// A calibration scenario's printed board where it was in the last step; none otherwise.
+  const std::optional<PrintedBoard>& board() const { return board_; }
   const geometry::RobotModel& robotModel() const { return model_; }
   /// The safety chain's timing in effect (stop_time: the scenario's robot.stop_time when set).
   const ChainTiming& chain() const { return chain_; }
@@ -116,6 +131,8 @@ class Simulator {
   void emitReadings(double t_from, double t_to, SimFrame& frame);
   Sample sampleAt(double t) const;
   void buildScene(std::vector<bool>& person_ids);
+  /// Places a calibration scenario's board for the current time and adds it to the scene.
+  void placeBoard();
   void renderDepth(double t, SimFrame& frame);
   void computeTruth(const std::vector<bool>& person_ids, SimFrame& frame) const;
   std::string activeFaults(double t) const;
@@ -127,6 +144,7 @@ class Simulator {
   geometry::CameraConfig camera_config_;
   std::unique_ptr<geometry::PinholeCamera> camera_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<geometry::PinholeCamera> true_camera_;  // calibration scenarios only
   std::unique_ptr<geometry::PinholeCamera> bumped_camera_;
   std::unique_ptr<Renderer> bumped_renderer_;
   geometry::WorkspaceGrid grid_;
@@ -151,6 +169,9 @@ class Simulator {
   Scene static_scene_;
   Scene scene_;
   RenderImage render_;
+  std::optional<PrintedBoard> board_;
+  IrConfig ir_;
+  std::mt19937 ir_rng_;  // its own stream: the depth noise stays as without an IR image
 };
 
 }  // namespace cellguard::sim

@@ -1,8 +1,8 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # Slow: the scenario tests, each of which simulates a whole scenario.
-cellguard_add_test(cellguard_app_tests LABEL fast EXCEPT ScenariosTest.* SOURCES ${APP_TEST_SOURCES} LIBS cellguard_sim
-                   cellguard_config opencv_core opencv_imgcodecs)
+cellguard_add_test(cellguard_app_tests LABEL fast EXCEPT ScenariosTest.* CalibrationScene.* SOURCES ${APP_TEST_SOURCES} LIBS cellguard_sim
+                   cellguard_config cellguard_calib opencv_core opencv_imgcodecs)
 target_include_directories(cellguard_app_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # Google Benchmark of the simulator's per-frame cost; not a ctest test, and not in the sanitizer

@@ -1,0 +1,59 @@
+# A calibration session in simulation: the robot holds a printed chessboard up to the ceiling
+# camera at 24 poses (a 4 x 3 grid over its reach, each place twice, tipped by 0.35 and 0.55 rad), each still for a second, so that the wizard can calibrate the depth
+# camera's intrinsics from the IR (amplitude) images and the camera-to-robot pose from the
+# robot's poses. The camera as it really is differs from the cell file's nominal camera by a few
+# centimetres, a fraction of a degree and half a percent of focal length: the truth the
+# calibration must recover (calibration: below; the simulator renders from it).
+name: calibration
+cell: ../../config/cells/engine_assembly.yaml
+seed: 11
+duration: 73                 # [s] 24 poses x 3 s, and the start
+mode: open_loop
+
+table:
+  center: [0.0, 0.40]        # [m]
+  size: [2.4, 1.9]           # [m]
+  thickness: 0.05            # [m]
+  floor_z: -0.75             # [m]
+
+robot:
+  start: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
+  trajectory:
+    - {tool: [-0.45, 0.15, 0.71], tool_yaw: 1.21, tool_tilt: [3.2957, -0.53], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.45, 0.15, 0.79], tool_yaw: 1.20, tool_tilt: [3.4507, -0.16], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.15, 0.15, 0.56], tool_yaw: -0.17, tool_tilt: [3.6571, -0.19], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.15, 0.15, 0.71], tool_yaw: 2.00, tool_tilt: [3.4067, 0.23], duration: 2.0, dwell: 1.0}
+    - {tool: [0.15, 0.15, 0.67], tool_yaw: -1.27, tool_tilt: [2.6123, -0.15], duration: 2.0, dwell: 1.0}
+    - {tool: [0.15, 0.15, 0.69], tool_yaw: -2.43, tool_tilt: [3.2142, 0.34], duration: 2.0, dwell: 1.0}
+    - {tool: [0.45, 0.15, 0.62], tool_yaw: 2.08, tool_tilt: [3.1958, -0.55], duration: 2.0, dwell: 1.0}
+    - {tool: [0.45, 0.15, 0.59], tool_yaw: 1.49, tool_tilt: [3.3668, 0.27], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.45, 0.40, 0.70], tool_yaw: -1.87, tool_tilt: [3.6916, 0.01], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.45, 0.40, 0.77], tool_yaw: -1.45, tool_tilt: [3.2169, 0.34], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.15, 0.40, 0.80], tool_yaw: 1.86, tool_tilt: [3.0071, 0.53], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.15, 0.40, 0.79], tool_yaw: 0.20, tool_tilt: [2.9883, -0.31], duration: 2.0, dwell: 1.0}
+    - {tool: [0.15, 0.40, 0.60], tool_yaw: 2.20, tool_tilt: [2.9412, -0.51], duration: 2.0, dwell: 1.0}
+    - {tool: [0.15, 0.40, 0.79], tool_yaw: 1.97, tool_tilt: [3.0360, 0.33], duration: 2.0, dwell: 1.0}
+    - {tool: [0.45, 0.40, 0.64], tool_yaw: -1.67, tool_tilt: [3.4768, 0.44], duration: 2.0, dwell: 1.0}
+    - {tool: [0.45, 0.40, 0.57], tool_yaw: -0.99, tool_tilt: [2.8625, -0.21], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.45, 0.62, 0.55], tool_yaw: 0.89, tool_tilt: [2.8530, 0.47], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.45, 0.62, 0.63], tool_yaw: 1.59, tool_tilt: [2.7942, 0.04], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.15, 0.62, 0.63], tool_yaw: -0.09, tool_tilt: [2.9870, -0.53], duration: 2.0, dwell: 1.0}
+    - {tool: [-0.15, 0.62, 0.56], tool_yaw: 2.38, tool_tilt: [3.4880, 0.05], duration: 2.0, dwell: 1.0}
+    - {tool: [0.15, 0.62, 0.74], tool_yaw: 1.72, tool_tilt: [3.6881, 0.06], duration: 2.0, dwell: 1.0}
+    - {tool: [0.15, 0.62, 0.75], tool_yaw: -0.67, tool_tilt: [2.8333, -0.17], duration: 2.0, dwell: 1.0}
+    - {tool: [0.40, 0.55, 0.55], tool_yaw: -2.27, tool_tilt: [3.3729, 0.50], duration: 2.0, dwell: 1.0}
+    - {tool: [0.40, 0.55, 0.79], tool_yaw: -1.52, tool_tilt: [3.1542, -0.35], duration: 2.0, dwell: 1.0}
+
+calibration:
+  board_cols: 7              # inner corners
+  board_rows: 5
+  square: 0.07               # [m]: 15 px at 1.7 m from a Kinect V2
+  margin: 0.03               # [m]
+  mount: gripper
+  board_in_tool: {xyz: [0.0, 0.0, 0.07], rpy: [0, 0, 0]}   # 7 cm beyond the tool tip (clear of the gripper), print along the tool axis
+  camera_position_offset: [0.023, -0.017, 0.012]     # [m] the true camera against the cell's
+  camera_rotation_offset_deg: [0.6, -0.4, 0.8]       # [deg] about the camera's x, y, z axes
+  fx_scale: 1.006
+  fy_scale: 0.995
+  cx_shift: 2.3              # [px]
+  cy_shift: -1.6             # [px]

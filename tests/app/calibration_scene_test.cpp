@@ -1,0 +1,99 @@
+// The simulator's calibration scenes: the IR (amplitude) image shows the printed board where the
+// true camera sees it, well enough that OpenCV's chessboard calibration recovers the true
+// intrinsics, and the scenario's camera differs from the cell's by the stated offsets.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <opencv2/core.hpp>
+
+#include "app/sim/simulator.hpp"
+#include "calib/board.hpp"
+#include "calib/intrinsics.hpp"
+#include "config/scenario.hpp"
+#include "tests/support/data.hpp"
+
+namespace cellguard::sim {
+namespace {
+
+/// The IR image as the 8-bit picture OpenCV sees: scaled so that its brightest 0.5 % saturate,
+/// as amplitude images are usually shown.
+cv::Mat irPicture(const SimFrame& f) {
+  std::vector<std::uint16_t> sorted = f.ir;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() * 995 / 1000, sorted.end());
+  const double top = std::max<double>(1.0, sorted[sorted.size() * 995 / 1000]);
+  cv::Mat ir(f.depth.height, f.depth.width, CV_16UC1, const_cast<std::uint16_t*>(f.ir.data()));
+  cv::Mat out;
+  ir.convertTo(out, CV_8UC1, 255.0 / top);
+  return out;
+}
+
+config::ScenarioConfig scenario() {
+  return config::loadScenario(test::sourcePath("datasets/scenarios/calibration.yaml"));
+}
+
+TEST(CalibrationScene, TheTrueCameraIsTheCellsMovedByTheScenariosOffsets) {
+  const config::ScenarioConfig s = scenario();
+  const geometry::CameraConfig nominal = s.cell.cameras.front();
+  const geometry::CameraConfig truth = config::trueCamera(s);
+  EXPECT_NEAR((truth.T_robot_camera.translation() - nominal.T_robot_camera.translation()).norm(),
+              s.calibration.camera_position_offset.norm(), 1e-12);
+  const double angle =
+      Eigen::AngleAxisd(nominal.T_robot_camera.linear().transpose() * truth.T_robot_camera.linear())
+          .angle() *
+      180.0 / 3.14159265358979323846;
+  EXPECT_NEAR(angle, s.calibration.camera_rotation_offset_deg.norm(), 0.01);
+  EXPECT_DOUBLE_EQ(truth.intrinsics.fx, nominal.intrinsics.fx * s.calibration.fx_scale);
+  EXPECT_DOUBLE_EQ(truth.intrinsics.cy, nominal.intrinsics.cy + s.calibration.cy_shift);
+  Simulator sim(s);
+  EXPECT_DOUBLE_EQ(sim.renderCamera().config().intrinsics.fx, truth.intrinsics.fx);
+  EXPECT_DOUBLE_EQ(sim.camera().config().intrinsics.fx, nominal.intrinsics.fx);
+}
+
+// One frame in the middle of each of the still poses (3 s apart, the first at 2 to 3 s).
+constexpr int kPoses = 24;
+
+TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
+  const config::ScenarioConfig s = scenario();
+  Simulator sim(s);
+  calib::IntrinsicsOptions o;
+  o.board = {s.calibration.board_cols, s.calibration.board_rows, s.calibration.square};
+  o.fix_k3 = true;  // the board stays within the arm's reach, away from the image corners
+  std::vector<calib::ViewCorners> views;
+  int found = 0;
+  std::uint64_t next = 0;  // the frame the next step() renders
+  for (int pose = 0; pose < kPoses; ++pose) {
+    const auto wanted =
+        static_cast<std::uint64_t>(std::lround((2.5 + 3.0 * pose) / sim.framePeriod()));
+    sim.setRendering(false);
+    for (; next < wanted; ++next) sim.step();
+    sim.setRendering(true);
+    const SimFrame f = sim.step();
+    ++next;
+    ASSERT_EQ(f.ir.size(), f.depth.depth_mm.size());
+    const cv::Mat picture = irPicture(f);
+    const calib::Detection d = calib::detectChessboard(picture, o.board, o.detect);
+    calib::ViewCorners v;
+    v.name = "pose " + std::to_string(pose);
+    v.corners = d.corners;
+    v.rejection = d.reason;
+    if (!d.found) std::cout << v.name << ": " << d.reason << "\n";
+    found += d.found ? 1 : 0;
+    views.push_back(v);
+  }
+  // A real session loses a view or two too (the arm in the way, a view too oblique).
+  EXPECT_GE(found, kPoses - 3);
+  const geometry::Intrinsics truth = sim.renderCamera().config().intrinsics;
+  const calib::IntrinsicsResult r =
+      calib::calibrateFromCorners(views, truth.width, truth.height, o);
+  std::cout << "rms " << r.rms_px << " px; fx " << r.intrinsics.fx << " (true " << truth.fx
+            << "), fy " << r.intrinsics.fy << " (" << truth.fy << "), cx " << r.intrinsics.cx
+            << " (" << truth.cx << "), cy " << r.intrinsics.cy << " (" << truth.cy << ")\n";
+  EXPECT_LT(r.rms_px, 0.5);
+  EXPECT_NEAR(r.intrinsics.fx / truth.fx, 1.0, 0.005);
+  EXPECT_NEAR(r.intrinsics.fy / truth.fy, 1.0, 0.005);
+  EXPECT_NEAR(r.intrinsics.cx, truth.cx, 1.0);
+  EXPECT_NEAR(r.intrinsics.cy, truth.cy, 1.0);
+}
+
+}  // namespace
+}  // namespace cellguard::sim
