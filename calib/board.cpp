@@ -36,8 +36,9 @@ double laplacianVariance(const cv::Mat& image) {
 
 int subpixHalfWindow(const std::vector<cv::Point2f>& corners, const cv::Size& pattern,
                      int largest) {
-  // The search window must stay within one square, or the refinement is drawn to the
-  // neighbouring corners: boards seen small (a depth camera's IR image) need a small one.
+  // The neighbouring corners must stay well outside the search window, or the refinement is
+  // drawn to them: boards seen small (a depth camera's IR image) need a small one. Boards seen
+  // large keep `largest` (OpenCV's sample calibration is reproduced with its window of 11).
   double spacing = std::numeric_limits<double>::infinity();
   for (int r = 0; r < pattern.height; ++r) {
     for (int c = 0; c < pattern.width; ++c) {
@@ -50,7 +51,7 @@ int subpixHalfWindow(const std::vector<cv::Point2f>& corners, const cv::Size& pa
                            cv::norm(p - corners[static_cast<size_t>((r + 1) * pattern.width + c)]));
     }
   }
-  const int fit = static_cast<int>(std::floor(spacing / 2.0)) - 1;
+  const int fit = static_cast<int>(std::floor(0.75 * spacing)) - 1;
   return std::clamp(fit, 2, std::max(2, largest));
 }
 

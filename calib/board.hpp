@@ -49,8 +49,8 @@ Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
                            const DetectOptions& options = {});
 
 /// The refinement half-window for corners found `corners` (pattern order): `largest`, or less so
-/// that the window stays inside one square (half the smallest corner spacing, less one pixel),
-/// at least 2.
+/// that the neighbouring corners stay well outside the window (three quarters of the smallest
+/// corner spacing, less one pixel), at least 2.
 int subpixHalfWindow(const std::vector<cv::Point2f>& corners, const cv::Size& pattern, int largest);
 
 /// Variance of the Laplacian of an 8-bit image, a global sharpness figure [grey levels²].
