@@ -55,6 +55,44 @@ int subpixHalfWindow(const std::vector<cv::Point2f>& corners, const cv::Size& pa
   return std::clamp(fit, 2, std::max(2, largest));
 }
 
+namespace {
+
+// Grey level at p (nearest pixel), or -1 outside the image.
+double greyAt(const cv::Mat& grey, const cv::Point2f& p) {
+  const int u = static_cast<int>(std::lround(p.x)), v = static_cast<int>(std::lround(p.y));
+  if (u < 0 || v < 0 || u >= grey.cols || v >= grey.rows) return -1.0;
+  return grey.at<std::uint8_t>(v, u);
+}
+
+}  // namespace
+
+void orientCorners(const cv::Mat& grey, const cv::Size& pattern,
+                   std::vector<cv::Point2f>& corners) {
+  const int cols = pattern.width, rows = pattern.height;
+  if (cols < 2 || rows < 2 || corners.size() != static_cast<size_t>(cols * rows)) return;
+  const auto at = [&](int c, int r) { return corners[static_cast<size_t>(r * cols + c)]; };
+  // A row-major order whose rows run against its columns' turn is the board seen from behind
+  // (a mirror of the print): reverse each row, so that x along a row, y along a column and z
+  // into the print form a right-handed frame, as solvePnP's board points assume.
+  const cv::Point2f x = at(1, 0) - at(0, 0), y = at(0, 1) - at(0, 0);
+  if (x.x * y.y - x.y * y.x < 0.0f) {
+    for (int r = 0; r < rows; ++r) {
+      std::reverse(corners.begin() + r * cols, corners.begin() + (r + 1) * cols);
+    }
+  }
+  // Only boards whose two outer corner squares differ in colour can be told apart by 180°.
+  if ((cols + rows) % 2 == 0 || grey.type() != CV_8UC1) return;
+  // The centre of the outer square diagonally beyond corner (c, r), away from the board.
+  const auto outer = [&](int c, int r, int dc, int dr) {
+    const cv::Point2f p = at(c, r);
+    return p - 0.5f * (at(c + dc, r) - p) - 0.5f * (at(c, r + dr) - p);
+  };
+  const double first = greyAt(grey, outer(0, 0, 1, 1));
+  const double last = greyAt(grey, outer(cols - 1, rows - 1, -1, -1));
+  if (first < 0.0 || last < 0.0 || first <= last) return;
+  std::reverse(corners.begin(), corners.end());  // the board seen turned by 180 degrees
+}
+
 Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
                            const DetectOptions& options) {
   Detection d;
@@ -87,6 +125,7 @@ Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
     d.reason = buf;
     return d;
   }
+  orientCorners(grey, pattern, corners);
   for (const auto& p : corners) d.corners.emplace_back(p.x, p.y);
   d.found = true;
   return d;

@@ -45,6 +45,8 @@ struct Detection {
 
 /// Finds the board in an 8-bit grey or BGR image, refines the corners to sub-pixel accuracy
 /// and rejects a blurred view with the figure that failed. Never throws for image content.
+/// Corners come in OpenCV's row-major order, put in one orientation (orientCorners): every view
+/// of a board with cols + rows odd then has the same board frame, as hand-eye calibration needs.
 Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
                            const DetectOptions& options = {});
 
@@ -52,6 +54,15 @@ Detection detectChessboard(const cv::Mat& image, const BoardSpec& board,
 /// that the neighbouring corners stay well outside the window (three quarters of the smallest
 /// corner spacing, less one pixel), at least 2.
 int subpixHalfWindow(const std::vector<cv::Point2f>& corners, const cv::Size& pattern, int largest);
+
+/// Puts found corners in one order for every view of a board. OpenCV may return them mirrored
+/// (rows running against the columns' turn, as if the print were seen from behind) or turned
+/// by 180°. This reverses each row of a mirrored order, so that the board frame (x along a row,
+/// y down the columns, z into the print) is right-handed in the image; then, on a board with
+/// cols + rows odd, whose outer squares at the first and the last corner differ in colour, it
+/// reverses the whole order when the first one's is the lighter, so that corner 0 always lies
+/// beside the dark one. A board with cols + rows even keeps the 180° ambiguity.
+void orientCorners(const cv::Mat& grey, const cv::Size& pattern, std::vector<cv::Point2f>& corners);
 
 /// Variance of the Laplacian of an 8-bit image, a global sharpness figure [grey levels²].
 double laplacianVariance(const cv::Mat& image);

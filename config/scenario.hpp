@@ -118,7 +118,7 @@ struct CalibrationConfig {
   double square = 0.04;           ///< [m]
   double margin = 0.03;           ///< white border [m]
   std::string mount = "gripper";  ///< gripper (on the tool, moved by robot.trajectory) or table
-  /// mount gripper: the print's centre in the tool frame (z along the tool axis) [m].
+  /// mount gripper: the board frame (sim::PrintedBoard: z into the plate) in the tool frame [m].
   Eigen::Isometry3d board_in_tool = Eigen::Isometry3d::Identity();
   std::vector<BoardPlacementConfig> placements;  ///< mount table: one after the other
   Eigen::Vector3d camera_position_offset = Eigen::Vector3d::Zero();      ///< robot frame [m]

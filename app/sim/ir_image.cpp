@@ -61,7 +61,7 @@ Eigen::Vector3d PrintedBoard::plateSize() const {
 
 geometry::OrientedBox PrintedBoard::plate() const {
   geometry::OrientedBox box;
-  box.pose = T_robot_board * Eigen::Translation3d(0.0, 0.0, -0.5 * thickness);
+  box.pose = T_robot_board * Eigen::Translation3d(0.0, 0.0, 0.5 * thickness);
   box.half_extents = 0.5 * plateSize();
   return box;
 }

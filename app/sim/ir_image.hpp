@@ -11,12 +11,12 @@
 
 namespace cellguard::sim {
 
-/// A printed calibration chessboard on the top face (+z) of a thin box of the scene: `cols` x
-/// `rows` inner corners, squares of side `square`, a white margin around them. Board frame:
-/// origin at the board's centre on the printed face, x along the columns, y along the rows, z
-/// out of the print; inner corner (i, j) lies at ((i - (cols - 1) / 2) * square,
-/// (j - (rows - 1) / 2) * square, 0), the order OpenCV's findChessboardCorners reports them in
-/// when the board is seen with x to the right.
+/// A printed calibration chessboard on one face of a thin plate of the scene: `cols` x `rows`
+/// inner corners, squares of side `square`, a white margin around them. Board frame (OpenCV's):
+/// origin at the print's centre, x along the rows of corners, y down the columns, z into the
+/// plate (the print faces -z); inner corner (i, j) lies at ((i - (cols - 1) / 2) * square,
+/// (j - (rows - 1) / 2) * square, 0), and the outer square beside corner (0, 0) is dark, the
+/// order calib::detectChessboard reports them in.
 struct PrintedBoard {
   std::uint16_t id = 0;                                             ///< its object id in the scene
   Eigen::Isometry3d T_robot_board = Eigen::Isometry3d::Identity();  ///< [m]
@@ -28,7 +28,7 @@ struct PrintedBoard {
 
   /// The plate's edges along x, y, z [m].
   Eigen::Vector3d plateSize() const;
-  /// The plate as a box of the scene (its centre half a thickness below the print).
+  /// The plate as a box of the scene (its centre half a thickness behind the print, along +z).
   geometry::OrientedBox plate() const;
   /// Inner corners in the robot frame, row by row (i fastest) [m].
   std::vector<Eigen::Vector3d> corners() const;

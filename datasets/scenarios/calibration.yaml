@@ -1,6 +1,7 @@
 # A calibration session in simulation: the robot holds a printed chessboard up to the ceiling
-# camera at 24 poses (a 4 x 3 grid over its reach, each place twice, tipped by 0.35 and 0.55 rad), each still for a second, so that the wizard can calibrate the depth
-# camera's intrinsics from the IR (amplitude) images and the camera-to-robot pose from the
+# camera at 24 poses (a 4 x 3 grid over its reach, each place twice, tipped by 0.35 and
+# 0.55 rad), each still for a second, so that the wizard can calibrate the depth camera's
+# intrinsics from the IR (amplitude) images and the camera-to-robot pose from the
 # robot's poses. The camera as it really is differs from the cell file's nominal camera by a few
 # centimetres, a fraction of a degree and half a percent of focal length: the truth the
 # calibration must recover (calibration: below; the simulator renders from it).
@@ -45,12 +46,14 @@ robot:
     - {tool: [0.40, 0.55, 0.79], tool_yaw: -1.52, tool_tilt: [3.1542, -0.35], duration: 2.0, dwell: 1.0}
 
 calibration:
-  board_cols: 7              # inner corners
-  board_rows: 5
-  square: 0.07               # [m]: 15 px at 1.7 m from a Kinect V2
+  board_cols: 7              # inner corners; 7 + 6 odd, so that the board's orientation is known
+  board_rows: 6
+  square: 0.065              # [m]: 14 px at 1.7 m from a Kinect V2
   margin: 0.03               # [m]
   mount: gripper
-  board_in_tool: {xyz: [0.0, 0.0, 0.07], rpy: [0, 0, 0]}   # 7 cm beyond the tool tip (clear of the gripper), print along the tool axis
+  # 7 cm beyond the tool tip (clear of the gripper), the print facing along the tool axis
+  # (the board's z, into the plate, points back at the tool)
+  board_in_tool: {xyz: [0.0, 0.0, 0.07], rpy: [3.141592653589793, 0, 0]}
   camera_position_offset: [0.023, -0.017, 0.012]     # [m] the true camera against the cell's
   camera_rotation_offset_deg: [0.6, -0.4, 0.8]       # [deg] about the camera's x, y, z axes
   fx_scale: 1.006

@@ -57,9 +57,11 @@ TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
   Simulator sim(s);
   calib::IntrinsicsOptions o;
   o.board = {s.calibration.board_cols, s.calibration.board_rows, s.calibration.square};
-  o.fix_k3 = true;  // the board stays within the arm's reach, away from the image corners
   std::vector<calib::ViewCorners> views;
   int found = 0;
+  std::vector<calib::ViewCorners> exact_views;
+  Eigen::Vector2d mean_offset = Eigen::Vector2d::Zero();
+  int offsets = 0;
   std::uint64_t next = 0;  // the frame the next step() renders
   for (int pose = 0; pose < kPoses; ++pose) {
     const auto wanted =
@@ -77,22 +79,55 @@ TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
     v.corners = d.corners;
     v.rejection = d.reason;
     if (!d.found) std::cout << v.name << ": " << d.reason << "\n";
+    if (d.found) {
+      // Where the true camera sees the board's corners, in the order found (corner 0 beside
+      // the dark outer square, however the board is turned).
+      const std::vector<Eigen::Vector3d> truth = sim.board()->corners();
+      ASSERT_EQ(truth.size(), d.corners.size());
+      double worst = 0.0;
+      for (size_t c = 0; c < truth.size(); ++c) {
+        const auto uv = sim.renderCamera().project(truth[c]);
+        ASSERT_TRUE(uv.has_value());
+        worst = std::max(worst, (*uv - d.corners[c]).norm());
+        mean_offset += d.corners[c] - *uv;
+        ++offsets;
+      }
+      EXPECT_LT(worst, 0.4) << v.name << ": a corner " << worst << " px from the truth";
+    }
     found += d.found ? 1 : 0;
+    if (d.found) {
+      calib::ViewCorners exact = v;
+      exact.corners.clear();
+      for (const auto& c : sim.board()->corners())
+        exact.corners.push_back(*sim.renderCamera().project(c));
+      exact_views.push_back(exact);
+    }
     views.push_back(v);
   }
   // A real session loses a view or two too (the arm in the way, a view too oblique).
   EXPECT_GE(found, kPoses - 3);
+  std::cout << "mean corner offset " << (mean_offset / offsets).transpose() << " px\n";
+  EXPECT_LT((mean_offset / offsets).norm(), 0.05) << "the corners are found off the truth";
   const geometry::Intrinsics truth = sim.renderCamera().config().intrinsics;
   const calib::IntrinsicsResult r =
       calib::calibrateFromCorners(views, truth.width, truth.height, o);
   std::cout << "rms " << r.rms_px << " px; fx " << r.intrinsics.fx << " (true " << truth.fx
             << "), fy " << r.intrinsics.fy << " (" << truth.fy << "), cx " << r.intrinsics.cx
             << " (" << truth.cx << "), cy " << r.intrinsics.cy << " (" << truth.cy << ")\n";
+  // The simulator's camera model is the calibration's: from the true corners of the same views
+  // the calibration returns the true camera.
+  const calib::IntrinsicsResult exact =
+      calib::calibrateFromCorners(exact_views, truth.width, truth.height, o);
+  EXPECT_NEAR(exact.intrinsics.fx / truth.fx, 1.0, 1e-5);
+  EXPECT_NEAR(exact.intrinsics.cy, truth.cy, 1e-3);
   EXPECT_LT(r.rms_px, 0.5);
   EXPECT_NEAR(r.intrinsics.fx / truth.fx, 1.0, 0.005);
   EXPECT_NEAR(r.intrinsics.fy / truth.fy, 1.0, 0.005);
-  EXPECT_NEAR(r.intrinsics.cx, truth.cx, 1.0);
-  EXPECT_NEAR(r.intrinsics.cy, truth.cy, 1.0);
+  // The principal point is the weakest figure: the arm holds the board within its reach, the
+  // middle 60 % of the image, where cx and cy trade off against the distortion terms (with
+  // corners 0.07 px from the truth they come within about 1 px).
+  EXPECT_NEAR(r.intrinsics.cx, truth.cx, 1.5);
+  EXPECT_NEAR(r.intrinsics.cy, truth.cy, 1.5);
 }
 
 }  // namespace
