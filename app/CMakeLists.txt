@@ -43,6 +43,8 @@ add_executable(cellguard
   calibrate/check_cmd.cpp
   calibrate/wizard_cmd.cpp
   calibrate/live_capture.cpp
+  calibrate/board_capture.cpp
+  calibrate/source_wizard.cpp
   cmd_process.cpp
   cmd_demo.cpp
   cmd_evaluate.cpp

@@ -314,6 +314,21 @@ std::string toYaml(const CellConfig& config) {
   return std::string(out.c_str()) + "\n";
 }
 
+std::string calibratedCellYaml(const CellConfig& config, size_t camera,
+                               const std::string& intrinsics_file,
+                               const std::string& extrinsics_file) {
+  YAML::Node root = YAML::Load(toYaml(config));
+  YAML::Node cam = root["cameras"][camera];
+  cam.remove("intrinsics");
+  cam.remove("pose");
+  cam["intrinsics_file"] = intrinsics_file;
+  cam["extrinsics_file"] = extrinsics_file;
+  YAML::Emitter out;
+  out << root;
+  return "# Written by `cellguard calibrate wizard`: the cell with its camera's calibration.\n" +
+         std::string(out.c_str()) + "\n";
+}
+
 perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera) {
   perception::MonitorSetup s;
   s.camera = config.cameras.at(camera);

@@ -64,6 +64,14 @@ std::string toYaml(const CellConfig& config);
 
 /// What the safety monitor of camera `camera` (an index into config.cameras) needs from the cell.
 /// Throws std::out_of_range for a camera index that does not exist.
+/// The cell as toYaml writes it (everything resolved and inline), except that camera `camera`
+/// takes its intrinsics and its pose from calibration files (`intrinsics_file:`,
+/// `extrinsics_file:`, paths as given: relative ones resolve against the folder the YAML is
+/// saved in). What the calibration wizard writes.
+std::string calibratedCellYaml(const CellConfig& config, size_t camera,
+                               const std::string& intrinsics_file,
+                               const std::string& extrinsics_file);
+
 perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera = 0);
 
 /// Path of a config shipped with cellguard, e.g. shippedConfig("cells/engine_assembly.yaml").

@@ -2,29 +2,77 @@
 
 #include "app/calibrate/calibrate_commands.hpp"
 #include "app/calibrate/live_capture.hpp"
+#include "app/calibrate/source_wizard.hpp"
+#include "app/live/factory.hpp"
 #include "calib/wizard.hpp"
 
 namespace cellguard::app::calibrate {
 
+namespace {
+
+struct WizardArgs {
+  calib::WizardOptions files;  // without --source: the walk through folders of images
+  std::string live;
+  SourceWizardOptions source;
+  std::string cell;
+};
+
+void runFiles(WizardArgs& a) {
+  const char* display = std::getenv("DISPLAY");
+  if (!a.live.empty() && (display == nullptr || *display == '\0'))
+    std::cout << "--live ignored: no display (DISPLAY is not set); using plain files\n";
+  else if (!a.live.empty())
+    a.files.live = liveCapture(a.live);
+  if (!calib::runWizard(a.files, std::cin, std::cout)) throw CLI::RuntimeError(1);
+}
+
+}  // namespace
+
 void addWizardCommand(CLI::App* parent) {
-  auto o = std::make_shared<calib::WizardOptions>();
-  auto live = std::make_shared<std::string>();
+  auto a = std::make_shared<WizardArgs>();
   CLI::App* cmd = parent->add_subcommand(
       "wizard",
-      "Walk through intrinsics, extrinsics, the projector and the check in the terminal, saving "
-      "each step in the session folder; run it again to resume. With --live DEVICE and a "
-      "display (DISPLAY set), captures come from the camera in an OpenCV window; otherwise the "
-      "wizard asks for folders of image files.");
-  cmd->add_option("--session", o->session, "session folder")->capture_default_str();
-  cmd->add_option("--live", *live, "camera for cv::VideoCapture: index (0) or path/URL");
-  cmd->callback([o, live] {
+      "Calibrate a cell's camera in one guided session. With CELL and --source: views of the "
+      "board the robot holds are captured from the source's IR images by themselves, each with "
+      "the robot's pose from its joints (the source's, or --robot's), then intrinsics, "
+      "camera-to-robot pose and a check follow, and DIR gets the calibration files, cell.yaml "
+      "(the cell using them) and report.json; run it again to resume. Without --source: the "
+      "terminal walk through folders of image files (--session, --live DEVICE).");
+  cmd->add_option("CELL", a->cell, "cell config whose first camera is calibrated (with --source)");
+  cmd->add_option("--source", a->source.source,
+                  "where frames come from: " + live::sourceForms() +
+                      " (a sim: calibration scenario, e.g. sim:datasets/scenarios/"
+                      "calibration.yaml@max)");
+  cmd->add_option("--robot", a->source.robots,
+                  "robot link that reads the joints (e.g. ur:HOST); default: the source's joints");
+  cmd->add_option("--out", a->source.out, "session folder (with --source)");
+  cmd->add_flag("--auto", a->source.automatic, "take every default, ask nothing");
+  auto* board = cmd->add_option("--board", a->source.board.size,
+                                "chessboard inner corners COLSxROWS (with --source; default: "
+                                "a sim scenario's board, else 9x6)");
+  auto* square = cmd->add_option("--square", a->source.board.square, "square side [m]");
+  cmd->add_option("--capture-seconds", a->source.capture_seconds,
+                  "stop capturing after this much source time [s]; default: when the source "
+                  "ends or --max-views are taken");
+  cmd->add_option("--max-views", a->source.max_views, "views to capture at most")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 200));
+  cmd->add_option("--session", a->files.session, "session folder (without --source)")
+      ->capture_default_str();
+  cmd->add_option("--live", a->live, "camera for cv::VideoCapture: index (0) or path/URL");
+  cmd->callback([a, board, square] {
     guarded([&] {
-      const char* display = std::getenv("DISPLAY");
-      if (!live->empty() && (display == nullptr || *display == '\0'))
-        std::cout << "--live ignored: no display (DISPLAY is not set); using plain files\n";
-      else if (!live->empty())
-        o->live = liveCapture(*live);
-      if (!calib::runWizard(*o, std::cin, std::cout)) throw CLI::RuntimeError(1);
+      if (a->source.source.empty()) {
+        if (!a->cell.empty()) throw CLI::ValidationError("CELL", "needs --source");
+        runFiles(*a);
+        return;
+      }
+      if (a->cell.empty()) throw CLI::ValidationError("--source", "needs the CELL file");
+      if (a->source.out.empty()) throw CLI::ValidationError("--source", "needs --out DIR");
+      if (a->source.robots.empty()) a->source.robots = {"none"};
+      a->source.cell = a->cell;
+      a->source.board_given = board->count() > 0 || square->count() > 0;
+      if (!runSourceWizard(a->source, std::cin, std::cout)) throw CLI::RuntimeError(1);
     });
   });
 }

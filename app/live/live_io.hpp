@@ -92,6 +92,13 @@ class FrameSource {
   /// A later write failure never throws: that file just ends there.
   virtual void record(const std::filesystem::path& dir) { (void)dir; }
 
+  /// The amplitude (IR) image of the frame next() returned last, the same pixels as its depth
+  /// (row-major, 16-bit), for calibrating the camera; empty when the source delivers none.
+  virtual const std::vector<std::uint16_t>& amplitude() const {
+    static const std::vector<std::uint16_t> none;
+    return none;
+  }
+
   virtual LinkHealth health() const = 0;
 };
 

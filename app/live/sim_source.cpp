@@ -84,6 +84,7 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
       continue;
     }
     frame = std::move(f.depth);
+    ir_ = std::move(f.ir);
     // Following a controller, the arm is drawn at its latest reading: the frame shows the cell
     // at that reading's time, so that the monitor places the robot exactly where it is drawn.
     frame.timestamp = follow_time_ ? *follow_time_ : frame.timestamp + offset_ + cycle_start;

@@ -43,6 +43,8 @@ class SimSource : public FrameSource {
   bool timestampIsArrival() const override { return false; }
   LinkHealth health() const override;
   void record(const std::filesystem::path& dir) override;
+  /// A calibration scenario's IR image (sim::SimFrame::ir); empty otherwise.
+  const std::vector<std::uint16_t>& amplitude() const override { return ir_; }
 
   const sim::Simulator& simulator() const { return *sim_; }
 
@@ -67,6 +69,7 @@ class SimSource : public FrameSource {
   double last_message_ = -1.0;
   mutable MessageRate rate_;
   std::FILE* truth_ = nullptr;  // truth.csv while recording
+  std::vector<std::uint16_t> ir_;
 };
 
 }  // namespace cellguard::live

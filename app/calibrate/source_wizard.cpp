@@ -1,0 +1,259 @@
+#include "app/calibrate/source_wizard.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "app/calibrate/board_capture.hpp"
+#include "app/live/factory.hpp"
+#include "calib/calib_error.hpp"
+#include "config/cell_config.hpp"
+#include "config/extrinsics_file.hpp"
+#include "config/robot_poses.hpp"
+#include "config/scenario.hpp"
+#include "geometry/robot_body.hpp"
+
+namespace cellguard::app::calibrate {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Session {
+  const SourceWizardOptions& o;
+  std::istream& in;
+  std::ostream& out;
+  config::CellConfig cell;
+  std::optional<config::ScenarioConfig> scenario;  // a sim: source's, for the board and truth
+  calib::BoardChoice board;
+  nlohmann::json report = nlohmann::json::object();
+};
+
+std::string ask(Session& s, const std::string& question, const std::string& fallback) {
+  s.out << question << " [" << fallback << "]: ";
+  if (s.o.automatic) {
+    s.out << fallback << " (--auto)\n";
+    return fallback;
+  }
+  s.out << std::flush;
+  std::string line;
+  if (!std::getline(s.in, line)) throw calib::CalibrationError("wizard: input ended");
+  return line.empty() ? fallback : line;
+}
+
+std::optional<config::ScenarioConfig> simScenario(const std::string& source) {
+  if (source.rfind("sim:", 0) != 0) return std::nullopt;
+  std::string path = source.substr(4);
+  if (const auto at = path.rfind('@'); at != std::string::npos) path = path.substr(0, at);
+  return config::loadScenario(path);
+}
+
+calib::BoardChoice chooseBoard(Session& s) {
+  calib::BoardChoice b = s.o.board;
+  if (!s.o.board_given && s.scenario && s.scenario->calibration.present) {
+    const auto& c = s.scenario->calibration;
+    b.size = std::to_string(c.board_cols) + "x" + std::to_string(c.board_rows);
+    b.square = c.square;
+  }
+  b.size = ask(s, "board (inner corners COLSxROWS)", b.size);
+  b.square = std::stod(ask(s, "square side [m]", std::to_string(b.square)));
+  return b;
+}
+
+// Runs `step` unless `done` exists.
+template <class Step>
+void stepOnce(Session& s, int n, const std::string& title, const fs::path& done, Step&& step) {
+  if (fs::exists(done)) {
+    s.out << "Step " << n << "/5 (" << title << ") already done: " << done.string()
+          << " (delete it to redo)\n";
+    return;
+  }
+  s.out << "Step " << n << "/5: " << title << "\n";
+  step();
+}
+
+/// The joints: from a robot link that reads them when there is one, else the source's own.
+struct JointFeed {
+  std::vector<std::unique_ptr<live::RobotLink>> links;
+  live::RobotLink* reader = nullptr;
+  perception::RobotState latest;
+
+  void take(const std::vector<perception::RobotState>& readings) {
+    if (!readings.empty()) latest = readings.back();
+  }
+  void poll() {
+    if (reader) take(reader->poll().joints);
+  }
+};
+
+void capture(Session& s) {
+  s.out << "The robot holds the board under the camera (eye-to-hand). Move it through 15-30 "
+           "poses over the whole image, tipped up to about 35 degrees, and hold each still for "
+           "half a second: views are captured by themselves.\n";
+  const calib::BoardSpec spec = calib::chessboardSpec(s.board);
+  live::MonitorClock clock;
+  std::unique_ptr<live::FrameSource> source = live::makeSource(s.o.source, s.cell, clock);
+  JointFeed joints;
+  joints.links = live::makeLinks(s.o.robots, s.cell, clock);
+  for (auto& l : joints.links) {
+    if (l->providesJoints()) joints.reader = l.get();
+  }
+  CaptureOptions co;
+  co.board = spec;
+  co.max_views = s.o.max_views;
+  BoardCapture capture(co);
+  const geometry::RobotModel robot(s.cell.robot);
+  const fs::path views = s.o.out / "intrinsics";
+  fs::create_directories(views);
+  std::vector<config::RobotPose> poses;
+  perception::DepthFrame frame, last_frame;
+  perception::RobotState last_frame_joints;
+  std::vector<perception::RobotState> readings;
+  double first = -1.0, last_status = -1e9;
+  const auto& k = s.cell.cameras.front().intrinsics;
+  for (;;) {
+    readings.clear();
+    const live::SourceStatus st = source->next(clock.now() + 1.0, frame, readings);
+    if (!joints.reader) joints.take(readings);
+    joints.poll();
+    if (st == live::SourceStatus::kEnd) break;
+    if (st != live::SourceStatus::kFrame) continue;
+    if (first < 0.0) first = frame.timestamp;
+    if (source->amplitude().empty()) {
+      throw calib::CalibrationError("wizard: " + source->health().name +
+                                    " delivers no amplitude (IR) image to find the board in");
+    }
+    const cv::Mat picture = amplitudePicture(source->amplitude(), k.width, k.height);
+    std::string status;
+    if (const auto v = capture.offer(picture, frame.timestamp, joints.latest, status)) {
+      char name[32];
+      std::snprintf(name, sizeof name, "view_%02zu.png", capture.views().size());
+      cv::imwrite((views / name).string(), v->image);
+      if (!v->joints.valid) {
+        throw calib::CalibrationError("wizard: no joint reading from the robot at " +
+                                      std::string(name) + " (give --robot ur:HOST)");
+      }
+      config::RobotPose p;
+      p.image = fs::path("intrinsics") / name;
+      geometry::JointVector q;
+      std::copy(v->joints.q.begin(), v->joints.q.end(), q.begin());
+      p.T_robot_gripper = robot.tool(q);
+      poses.push_back(p);
+      s.out << "  " << status << " at " << std::fixed << std::setprecision(1)
+            << frame.timestamp - first << " s\n";
+    } else if (frame.timestamp - last_status >= 5.0) {
+      last_status = frame.timestamp;
+      s.out << "  " << std::fixed << std::setprecision(1) << frame.timestamp - first << " s, "
+            << capture.views().size() << " views: " << status << "\n";
+    }
+    last_frame = frame;
+    last_frame_joints = joints.latest;
+    if (capture.full()) break;
+    if (s.o.capture_seconds > 0.0 && frame.timestamp - first >= s.o.capture_seconds) break;
+  }
+  for (auto& l : joints.links) l->close();
+  if (poses.size() < 3) {
+    throw calib::CalibrationError("wizard: only " + std::to_string(poses.size()) +
+                                  " views captured; need at least 3 (is the board in view?)");
+  }
+  // The last frame, for the check: the table and the robot where its joints put it.
+  cv::Mat depth(last_frame.height, last_frame.width, CV_16UC1, last_frame.depth_mm.data());
+  cv::imwrite((s.o.out / "check_depth.png").string(), depth);
+  std::ofstream(s.o.out / "check_joints.txt") << [&] {
+    std::ostringstream j;
+    j.precision(9);
+    for (double q : last_frame_joints.q) j << q << " ";
+    return j.str();
+  }() << "\n";
+  config::saveRobotPoses(s.o.out / "poses.yaml", poses);
+  s.out << "captured " << poses.size() << " views in " << views.string() << "\n";
+  s.report["capture"] = {{"views", poses.size()}};
+}
+
+std::vector<double> readJoints(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<double> q;
+  double v = 0.0;
+  while (in >> v) q.push_back(v);
+  if (q.size() != 6) throw calib::CalibrationError(file.string() + ": expected 6 joint values");
+  return q;
+}
+
+bool check(Session& s) {
+  calib::CheckStep c;
+  c.camera = (s.o.out / "camera.yaml").string();
+  c.extrinsics = (s.o.out / "extrinsics.yaml").string();
+  c.depth = (s.o.out / "check_depth.png").string();
+  c.cell = s.o.cell.string();
+  c.joints = readJoints(s.o.out / "check_joints.txt");
+  c.table.table_height = s.cell.workspace.table_height;
+  std::ostringstream log;
+  const bool pass = calib::runCheckStep(c, log);
+  s.out << log.str();
+  if (pass) std::ofstream(s.o.out / "check.txt") << log.str();
+  s.report["check"] = {{"passed", pass}};
+  return pass;
+}
+
+void truth(Session& s) {
+  if (!s.scenario || !s.scenario->calibration.present) return;
+  const geometry::CameraConfig t = config::trueCamera(*s.scenario);
+  const geometry::Intrinsics k = calib::loadIntrinsics(s.o.out / "camera.yaml");
+  const Eigen::Isometry3d T = config::loadExtrinsics(s.o.out / "extrinsics.yaml");
+  const double rot = Eigen::AngleAxisd(t.T_robot_camera.linear().transpose() * T.linear()).angle();
+  s.report["truth"] = {
+      {"fx_error_rel", std::abs(k.fx - t.intrinsics.fx) / t.intrinsics.fx},
+      {"fy_error_rel", std::abs(k.fy - t.intrinsics.fy) / t.intrinsics.fy},
+      {"cx_error_px", std::abs(k.cx - t.intrinsics.cx)},
+      {"cy_error_px", std::abs(k.cy - t.intrinsics.cy)},
+      {"camera_position_error_m", (T.translation() - t.T_robot_camera.translation()).norm()},
+      {"camera_rotation_error_deg", rot * 180.0 / kPi},
+      {"projector_border_error_px", nullptr},
+  };
+}
+
+}  // namespace
+
+bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostream& out) {
+  Session s{o, in, out, config::loadCellConfig(o.cell), simScenario(o.source), {}, {}};
+  fs::create_directories(o.out);
+  out << "Calibration of " << s.cell.cameras.front().name << " (" << o.cell.string() << ") from "
+      << o.source << " in " << o.out.string() << (o.automatic ? " (--auto)" : "") << "\n";
+  s.board = chooseBoard(s);
+  s.report["board"] = {{"size", s.board.size}, {"square_m", s.board.square}};
+  stepOnce(s, 1, "capture views", o.out / "poses.yaml", [&] { capture(s); });
+  stepOnce(s, 2, "camera intrinsics", o.out / "camera.yaml", [&] {
+    calib::IntrinsicsStep a;
+    a.images = (o.out / "intrinsics").string();
+    a.out = (o.out / "camera.yaml").string();
+    a.board = s.board;
+    calib::runIntrinsicsStep(a, out);
+  });
+  stepOnce(s, 3, "camera in the robot frame", o.out / "extrinsics.yaml", [&] {
+    calib::ExtrinsicsStep a;
+    a.camera = (o.out / "camera.yaml").string();
+    a.poses = (o.out / "poses.yaml").string();
+    a.board = s.board;
+    a.out = (o.out / "extrinsics.yaml").string();
+    calib::runExtrinsicsStep(a, out);
+  });
+  out << "Step 4/5: projector skipped (not part of this session)\n";
+  s.report["projector"] = {{"skipped", true}};
+  bool pass = true;
+  stepOnce(s, 5, "check on a depth frame", o.out / "check.txt", [&] { pass = check(s); });
+  std::ofstream(o.out / "cell.yaml")
+      << config::calibratedCellYaml(s.cell, 0, "camera.yaml", "extrinsics.yaml");
+  config::loadCellConfig(o.out / "cell.yaml");  // what `cellguard config` will read
+  truth(s);
+  s.report["passed"] = pass;
+  std::ofstream(o.out / "report.json") << s.report.dump(2) << "\n";
+  out << "wrote " << (o.out / "cell.yaml").string() << " and " << (o.out / "report.json").string()
+      << "\n"
+      << (pass ? "Calibration complete.\n"
+               : "Check failed: redo step 3 (delete extrinsics.yaml).\n");
+  return pass;
+}
+
+}  // namespace cellguard::app::calibrate

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <filesystem>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "calib/steps.hpp"
+
+namespace cellguard::app::calibrate {
+
+/// `cellguard calibrate wizard CELL --source SRC [--robot ROBOT] --out DIR [--auto]`.
+struct SourceWizardOptions {
+  std::filesystem::path cell;       ///< the cell file whose first camera is calibrated
+  std::string source;               ///< a live source (live::makeSource): sim:, openni2, ros1, ...
+  std::vector<std::string> robots;  ///< robot links; the one that reads joints gives the poses
+  std::filesystem::path out;        ///< the session folder: every step saves here and resumes
+  bool automatic = false;           ///< --auto: every default, no questions
+  bool board_given = false;         ///< --board/--square given (else a sim scenario's board)
+  calib::BoardChoice board;
+  double capture_seconds = 0.0;  ///< [s] of source time to capture at most; 0: until the source
+                                 ///< ends or enough views
+  int max_views = 30;
+};
+
+/// The wizard on a live source: captures views of the board held by the robot (eye-to-hand)
+/// from the source's amplitude (IR) images by itself, reading the robot's pose for each from the
+/// joints the source or a robot link delivers (nothing is typed), then calibrates the
+/// intrinsics, the camera-to-robot pose (Park–Martin, refined) and checks the result on the
+/// cell's table and the robot. Writes into `out`: intrinsics/view_NN.png, poses.yaml,
+/// camera.yaml, extrinsics.yaml, check.txt, cell.yaml (the cell using them, which `cellguard
+/// config` accepts) and report.json (with `truth.*` errors when the source is a simulation of a
+/// calibration scenario). A step whose file exists is skipped (rerun resumes). Returns whether
+/// the check passed. Throws calib::CalibrationError, config::ConfigError or std::runtime_error
+/// naming what failed; the steps before it stay saved.
+bool runSourceWizard(const SourceWizardOptions& options, std::istream& in, std::ostream& out);
+
+}  // namespace cellguard::app::calibrate
