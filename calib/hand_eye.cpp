@@ -156,13 +156,17 @@ HandEyeResult calibrateHandEye(const std::vector<HandEyeView>& views,
   result.target = meanPose(targets);
   result.rms_px_closed_form = totalRms(views, intrinsics, setup, result.camera, result.target);
   result.rms_px = result.rms_px_closed_form;
+  result.intrinsics = intrinsics;
   if (options.refine) {
-    const HandEyeResult refined = refineHandEye(views, intrinsics, setup, result);
+    const HandEyeResult refined = options.refine_intrinsics
+                                      ? refineHandEyeAndIntrinsics(views, intrinsics, setup, result)
+                                      : refineHandEye(views, intrinsics, setup, result);
     result.camera = refined.camera;
     result.target = refined.target;
-    result.rms_px = totalRms(views, intrinsics, setup, result.camera, result.target);
+    result.intrinsics = refined.intrinsics;
+    result.rms_px = totalRms(views, result.intrinsics, setup, result.camera, result.target);
   }
-  fillResiduals(views, cams, intrinsics, setup, options, result);
+  fillResiduals(views, cams, result.intrinsics, setup, options, result);
   return result;
 }
 

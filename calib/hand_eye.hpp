@@ -33,6 +33,11 @@ struct HandEyeView {
 struct HandEyeOptions {
   HandEyeMethod method = HandEyeMethod::kPark;
   bool refine = true;  ///< minimise reprojection error over X and the target pose
+  /// Refine the camera's intrinsics (f, c, k1, k2, p1, p2, k3) together with X and the target
+  /// pose: the robot's poses tie every view's target pose to two transforms, which constrains
+  /// the intrinsics far better than free per-view poses (the principal point above all). Only
+  /// as good as the robot's kinematics: off for a robot whose poses are known to a few mm only.
+  bool refine_intrinsics = false;
   /// A pose is flagged when its implied target pose is further off than max(flag_mm, 3 × the
   /// median over all poses) [mm], or likewise in rotation [deg] or reprojection error [px].
   double flag_mm = 5.0;
@@ -57,6 +62,8 @@ struct HandEyeResult {
   Eigen::Isometry3d camera_closed_form = Eigen::Isometry3d::Identity();  ///< before refinement
   double rms_px_closed_form = 0;  ///< reprojection RMS of the closed form [px]
   double rms_px = 0;              ///< reprojection RMS of the final solution [px]
+  /// The intrinsics in effect: as given, or as refined with refine_intrinsics.
+  geometry::Intrinsics intrinsics;
   std::vector<PoseResidual> residuals;
   double max_translation_mm = 0;
   double max_rotation_deg = 0;
@@ -75,6 +82,12 @@ HandEyeResult calibrateHandEye(const std::vector<HandEyeView>& views,
 HandEyeResult refineHandEye(const std::vector<HandEyeView>& views,
                             const geometry::Intrinsics& intrinsics, HandEyeSetup setup,
                             const HandEyeResult& initial);
+
+/// The same over the intrinsics too (refine_intrinsics): 12 + 9 unknowns. Returns the refined
+/// pair with `intrinsics` set.
+HandEyeResult refineHandEyeAndIntrinsics(const std::vector<HandEyeView>& views,
+                                         const geometry::Intrinsics& intrinsics, HandEyeSetup setup,
+                                         const HandEyeResult& initial);
 
 /// The target-to-camera transform that `camera` and `target` predict for a view.
 Eigen::Isometry3d predictedTargetInCamera(const Eigen::Isometry3d& T_robot_gripper,

@@ -56,6 +56,9 @@ struct ExtrinsicsStep {
   int tag_id = -1;  ///< >= 0: an AprilTag 36h11 instead of the board
   double tag_size = 0.048;
   bool no_refine = false;
+  /// Not empty: refine the intrinsics with the hand-eye transforms (HandEyeOptions::
+  /// refine_intrinsics) and write them here (OpenCV, and _ros.yaml beside it).
+  std::string refine_intrinsics;
 };
 /// Hand-eye (poses or ViSP folder; camera from the folder's *camera.xml when camera is empty)
 /// or touched board; prints the residuals and writes OUT.

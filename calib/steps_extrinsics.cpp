@@ -8,6 +8,7 @@
 #include "calib/steps_io.hpp"
 #include "calib/touch_points.hpp"
 #include "calib/visp_camera.hpp"
+#include "config/camera_file.hpp"
 #include "config/config_error.hpp"
 #include "config/extrinsics_file.hpp"
 #include "config/robot_poses.hpp"
@@ -98,6 +99,9 @@ void runExtrinsicsStep(const ExtrinsicsStep& s, std::ostream& log) {
   if (!parseHandEyeMethod(s.method, o.method))
     throw CalibrationError("--method " + s.method + ": tsai, park, horaud, andreff or daniilidis");
   o.refine = !s.no_refine;
+  o.refine_intrinsics = !s.refine_intrinsics.empty();
+  if (o.refine_intrinsics && s.no_refine)
+    throw CalibrationError("--refine-intrinsics needs the refinement (drop --no-refine)");
   if (s.camera.empty() && s.visp.empty()) throw CalibrationError("give --camera FILE");
   const std::filesystem::path camera =
       s.camera.empty() ? findVispCameraXml(s.visp) : std::filesystem::path(s.camera);
@@ -107,12 +111,22 @@ void runExtrinsicsStep(const ExtrinsicsStep& s, std::ostream& log) {
   const char* key = in_hand ? "T_gripper_camera" : "T_robot_camera";
   printHandEye(r, key, log);
   const std::string method = std::string(in_hand ? "eye_in_hand " : "eye_to_hand ") +
-                             toString(o.method) + (o.refine ? " + reprojection refinement" : "");
+                             toString(o.method) + (o.refine ? " + reprojection refinement" : "") +
+                             (o.refine_intrinsics ? " with the intrinsics" : "");
   config::saveExtrinsics(s.out, r.camera,
                          {method, static_cast<int>(r.residuals.size()), r.rms_px,
                           r.max_translation_mm, r.max_rotation_deg},
                          key);
   log << "wrote " << s.out << " (" << key << ")\n";
+  if (o.refine_intrinsics) {
+    const geometry::Intrinsics& k = r.intrinsics;
+    log << format("intrinsics refined with the robot's poses: fx %.3f fy %.3f cx %.3f cy %.3f px\n",
+                  k.fx, k.fy, k.cx, k.cy);
+    config::saveCameraOpenCv(s.refine_intrinsics, k);
+    config::saveCameraInfoRos(sibling(s.refine_intrinsics, "_ros.yaml"), k,
+                              std::filesystem::path(s.refine_intrinsics).stem().string());
+    log << "wrote " << s.refine_intrinsics << "\n";
+  }
 }
 
 }  // namespace cellguard::calib

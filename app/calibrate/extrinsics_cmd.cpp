@@ -20,6 +20,9 @@ void addExtrinsicsCommand(CLI::App* parent) {
   cmd->add_option("--method", a->method, "tsai, park, horaud, andreff, daniilidis")
       ->capture_default_str();
   cmd->add_flag("--no-refine", a->no_refine, "keep the closed-form solution");
+  cmd->add_option("--refine-intrinsics", a->refine_intrinsics,
+                  "also refine the camera's intrinsics with the robot's poses and write them to "
+                  "this file (eye-to-hand with an accurate robot: pins down the principal point)");
   cmd->add_option("--tag-id", a->tag_id, "use an AprilTag 36h11 of this id instead of the board");
   cmd->add_option("--tag-size", a->tag_size, "AprilTag side [m]")->capture_default_str();
   cmd->add_option("--touch", a->touch, "touched points YAML (touch_points: [{board, robot}])");

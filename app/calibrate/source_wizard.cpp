@@ -83,8 +83,12 @@ struct JointFeed {
   void take(const std::vector<perception::RobotState>& readings) {
     if (!readings.empty()) latest = readings.back();
   }
-  void poll() {
-    if (reader) take(reader->poll().joints);
+  /// The link's readings since the last poll (a simulated source then draws the arm there).
+  std::vector<perception::RobotState> poll() {
+    if (!reader) return {};
+    std::vector<perception::RobotState> r = reader->poll().joints;
+    take(r);
+    return r;
   }
 };
 
@@ -117,7 +121,7 @@ void capture(Session& s) {
     readings.clear();
     const live::SourceStatus st = source->next(clock.now() + 1.0, frame, readings);
     if (!joints.reader) joints.take(readings);
-    joints.poll();
+    if (const auto r = joints.poll(); !r.empty()) source->followRobot(r);
     if (st == live::SourceStatus::kEnd) break;
     if (st != live::SourceStatus::kFrame) continue;
     if (first < 0.0) first = frame.timestamp;
@@ -237,6 +241,11 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
     a.poses = (o.out / "poses.yaml").string();
     a.board = s.board;
     a.out = (o.out / "extrinsics.yaml").string();
+    // The robot's poses tie the views together: the intrinsics come out better refined with the
+    // hand-eye transforms than from the views alone (kept as camera_views.yaml).
+    fs::copy_file(o.out / "camera.yaml", o.out / "camera_views.yaml",
+                  fs::copy_options::overwrite_existing);
+    a.refine_intrinsics = (o.out / "camera.yaml").string();
     calib::runExtrinsicsStep(a, out);
   });
   out << "Step 4/5: projector skipped (not part of this session)\n";

@@ -43,10 +43,12 @@ const char* usage() {
   return "usage: fake_ur --rtde-port P --dashboard-port Q --trajectory FILE --log FILE\n"
          "               [--version 5.11] [--rate HZ] [--watchdog-hz 10] [--duration S]\n"
          "               [--protective-stop-at T] [--max-protocol 2] [--halt-register 24]\n"
-         "               [--heartbeat-register 25] [--permit-bit 64]\n"
+         "               [--heartbeat-register 25] [--permit-bit 64] [--own-program 1]\n"
          "A test double of a Universal Robots controller on 127.0.0.1 (RTDE + dashboard).\n"
          "--trajectory: a dataset's joints.csv, or a scenario (.yaml) whose robot script is\n"
          "played without stops.\n"
+         "--own-program 1: the controller runs a program that ignores cellguard (a calibration\n"
+         "session): the trajectory plays whatever the permit, heartbeat and halt register say.\n"
          "Port 0 picks a free port; the ports are printed on stdout.\n";
 }
 
@@ -72,6 +74,8 @@ Options parseOptions(int argc, char** argv) {
       {"--heartbeat-register",
        [&](const std::string& v) { o.heartbeat_register = toInt("--heartbeat-register", v); }},
       {"--permit-bit", [&](const std::string& v) { o.permit_bit = toInt("--permit-bit", v); }},
+      {"--own-program",
+       [&](const std::string& v) { o.own_program = toInt("--own-program", v) != 0; }},
   };
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];

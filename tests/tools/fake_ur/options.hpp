@@ -21,6 +21,9 @@ struct Options {
   int halt_register = 24;       ///< input_int_register_N the URScript treats as HALT when != 0
   int heartbeat_register = 25;  ///< input_int_register_N the watchdog watches
   int permit_bit = 64;          ///< input_bit_register_N: 1 = may move
+  /// The controller runs another program than cellguard's URScript (a calibration session):
+  /// the trajectory plays whatever the permit, the heartbeat and the halt register say.
+  bool own_program = false;
 };
 
 /// Parses argv; throws std::invalid_argument with the usage on a bad command line.

@@ -124,6 +124,7 @@ static std::int32_t readInt(const std::map<std::string, Value>& inputs, const st
 std::string RobotSim::blockReason() const {
   if (protective_stop_) return "protective_stop";
   if (program_ != "PLAYING") return program_ == "PAUSED" ? "paused" : "stopped";
+  if (options_.own_program) return traj_t_ >= trajectory_.endTime() ? "end" : "";
   if (log_.now() - heartbeat_changed_ > 1.0 / options_.watchdog_hz) return "watchdog";
   if (!readBit(inputs_, "input_bit_register_" + std::to_string(options_.permit_bit))) {
     return "permit";
