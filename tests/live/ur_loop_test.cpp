@@ -32,10 +32,11 @@ constexpr double kRender = 0.04;        // [s] the simulator's render time, at m
 constexpr double kUrCycle = 1.0 / 125;  // [s] fake_ur (CB3) reads the permit once a cycle
 
 /// Starts fake_ur on free loopback ports; returns (rtde port, dashboard port), or {0, 0}.
-std::pair<int, int> startFakeUr(const fs::path& dir, const fs::path& trajectory) {
+std::pair<int, int> startFakeUr(const fs::path& dir, const fs::path& trajectory,
+                                const std::string& extra = "") {
   const std::string cmd = std::string(CELLGUARD_FAKE_UR) +
                           " --rtde-port 0 --dashboard-port 0 --version 3.14 --duration 120" +
-                          " --trajectory " + trajectory.string() + " --log " +
+                          extra + " --trajectory " + trajectory.string() + " --log " +
                           (dir / "fake_ur.jsonl").string() + " > " + (dir / "ports.txt").string() +
                           " 2>&1 & echo $! > " + (dir / "fake_ur.pid").string();
   if (runCommand("sh -c '" + cmd + "'") != 0) return {0, 0};
@@ -258,6 +259,37 @@ TEST(UrLoop, EveryIntrusionStopsTheFakeControllersTrajectoryWithinAFramePeriod) 
     ++running;
   }
   EXPECT_GE(running, 5) << "too few intrusions found the fake robot running: ENABLE+GO lost?";
+}
+
+// The calibration wizard with the robot's poses read over RTDE: fake_ur plays the calibration
+// scenario's robot script as a controller running its own program (not cellguard's URScript),
+// the simulator draws the arm and the board at the joints it reports, and the wizard reads each
+// view's pose from the same link. The result must land as close to the true camera as with
+// the simulator's own joints.
+TEST(UrLoop, TheWizardReadsThePosesFromTheControllerAndRecoversTheTrueCamera) {
+  const fs::path dir = freshDir("ur_wizard");
+  const fs::path scenario = sourcePath("datasets/scenarios/calibration.yaml");
+  const auto [rtde, dash] = startFakeUr(dir, scenario, " --own-program 1");
+  ASSERT_GT(rtde, 0) << "fake_ur did not start";
+  const std::string kill_fake_ur = "kill $(cat " + (dir / "fake_ur.pid").string() + ") 2>/dev/null";
+  const std::string log = (dir / "wizard.txt").string();
+  const int rc = runCommand(
+      std::string(CELLGUARD_EXE) + " calibrate wizard " +
+      sourcePath("config/cells/engine_assembly.yaml").string() +
+      " --source sim:" + scenario.string() + " --robot ur:127.0.0.1:" + std::to_string(rtde) + ":" +
+      std::to_string(dash) + " --auto --out " + (dir / "session").string() + " >" + log + " 2>&1");
+  runCommand("sh -c '" + kill_fake_ur + "'");
+  ASSERT_EQ(rc, 0) << lines(log).back();
+  const auto report = nlohmann::json::parse(std::ifstream(dir / "session" / "report.json"));
+  const nlohmann::json& t = report["truth"];
+  EXPECT_LT(t["fx_error_rel"].get<double>(), 0.005);
+  EXPECT_LT(t["fy_error_rel"].get<double>(), 0.005);
+  EXPECT_LT(t["cx_error_px"].get<double>(), 1.0);
+  EXPECT_LT(t["cy_error_px"].get<double>(), 1.0);
+  EXPECT_LT(t["camera_position_error_m"].get<double>(), 0.005);
+  EXPECT_LT(t["camera_rotation_error_deg"].get<double>(), 0.2);
+  EXPECT_TRUE(report["check"]["passed"].get<bool>());
+  EXPECT_GE(report["capture"]["views"].get<int>(), 15);
 }
 
 }  // namespace
