@@ -1,0 +1,59 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+
+#include "calib/projector.hpp"
+#include "geometry/camera.hpp"
+
+namespace cellguard::ui::projector {
+
+/// A calibrated projector as the projected UI uses it: an inverse camera (intrinsics, pose) and
+/// the homography from table (x, y) to projector pixels. Immutable after construction; the
+/// project calls are const and may be called from any thread.
+class ProjectorModel {
+ public:
+  /// Throws std::invalid_argument when the intrinsics are unusable (geometry::validate).
+  explicit ProjectorModel(const calib::ProjectorResult& calibration);
+
+  const calib::ProjectorResult& calibration() const { return calibration_; }
+  int width() const { return calibration_.intrinsics.width; }
+  int height() const { return calibration_.intrinsics.height; }
+
+  /// Projector pixel of a point on the table plane, robot (x, y) [m], through the homography.
+  Eigen::Vector2d table(const Eigen::Vector2d& xy) const;
+  /// Projector pixel of any robot-frame point [m] (a point at a height) through the full
+  /// projection (intrinsics with distortion, T_robot_projector); nullopt behind the projector.
+  std::optional<Eigen::Vector2d> point(const Eigen::Vector3d& p_robot) const;
+  /// Local scale of the homography at a table point: projector pixels per metre along the
+  /// direction in which the table is most compressed (the smaller singular value).
+  double minPixelsPerMetre(const Eigen::Vector2d& xy) const;
+
+ private:
+  calib::ProjectorResult calibration_;
+  Eigen::Isometry3d T_projector_robot_;
+};
+
+/// The homography robot (x, y) on the horizontal plane z = table_height -> projector pixels of an
+/// undistorted projector with `intrinsics` at `T_robot_projector` (normalised so H(2, 2) = 1).
+Eigen::Matrix3d tableHomography(const geometry::Intrinsics& intrinsics,
+                                const Eigen::Isometry3d& T_robot_projector, double table_height);
+
+/// Loads what `cellguard calibrate projector --out FILE` writes: FILE (the projector's intrinsics,
+/// OpenCV YAML, with image_width / image_height) and its sibling FILE-stem + "_pose.yaml"
+/// (T_robot_projector and H_projector_table). Strict: a missing file, a missing image size, a
+/// missing T_robot_projector or H_projector_table key or an unknown key is a config::ConfigError
+/// naming the file and the key.
+calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& file);
+
+/// The pose file that belongs to an intrinsics file: "dir/projector.yaml" ->
+/// "dir/projector_pose.yaml".
+std::filesystem::path projectorPoseFile(const std::filesystem::path& file);
+
+/// Writes a calibration in the layout loadProjectorCalibration reads (tests, synthetic cells).
+/// Throws config::ConfigError when a file cannot be written.
+void saveProjectorCalibration(const std::filesystem::path& file,
+                              const calib::ProjectorResult& calibration);
+
+}  // namespace cellguard::ui::projector
