@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/live/factory.hpp"
 #include "app/live/live_loop.hpp"
+#include "app/ui/projector/projector_options.hpp"
 #include "app/ui/ui_feed.hpp"
 #include "config/config_error.hpp"
 #include "config/separation_check.hpp"
@@ -30,6 +31,7 @@ struct MonitorArgs {
   double duration = 0.0;
   bool quiet = false;
   bool video = false;
+  ui::projector::ProjectorArgs projector;
 };
 
 void installSignals() {
@@ -48,6 +50,8 @@ int runMonitor(const MonitorArgs& a) {
   std::vector<std::unique_ptr<live::RobotLink>> links = live::makeLinks(a.robots, cell, clock);
   // The operator views (each adds its sink here); none: the loop feeds nothing.
   std::vector<std::unique_ptr<ui::UiSink>> sinks;
+  if (auto p = ui::projector::makeProjectorSink(a.projector, cell, false))
+    sinks.push_back(std::move(p));
   ui::UiFeed views(cell, std::move(sinks));
   live::LiveOptions o;
   if (!views.empty()) o.views = &views;
@@ -114,6 +118,7 @@ void addMonitorCommand(CLI::App& app) {
   addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--quiet", a->quiet, "no progress line every second");
   cmd->add_flag("--video", a->video, "write the overlay video of the decisions (costs loop time)");
+  ui::projector::addProjectorOptions(*cmd, a->projector, false);
   cmd->callback([a]() {
     try {
       const int code = runMonitor(*a);

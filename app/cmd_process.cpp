@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/run/process_dataset.hpp"
+#include "app/ui/projector/projector_options.hpp"
 #include "config/config_error.hpp"
 
 namespace cellguard::app {
@@ -14,6 +15,7 @@ struct ProcessArgs {
   std::string dataset;
   std::string joints;
   run::ProcessOptions options;
+  ui::projector::ProjectorArgs projector;
 };
 
 geometry::JointVector parseJoints(const std::string& text) {
@@ -41,6 +43,18 @@ void printSummary(const run::RunSummary& s, const std::string& out) {
   }
   std::cerr << "\nprocess: wrote " << out
             << "/{events.jsonl,frames.csv,summary.json,report.html}\n";
+}
+
+// The projected UI for every frame (--projector png:DIR); its feed needs the cell the run uses.
+std::unique_ptr<ui::UiFeed> projectorFeed(const ProcessArgs& a) {
+  if (a.projector.output.empty()) return nullptr;
+  const std::filesystem::path file =
+      a.options.config ? *a.options.config
+                       : dataset::listDataset(a.dataset, a.options.list).cell_file;
+  const config::CellConfig cell = config::loadCellConfig(file, a.options.sets);
+  std::vector<std::unique_ptr<ui::UiSink>> sinks;
+  sinks.push_back(ui::projector::makeProjectorSink(a.projector, cell, true));
+  return std::make_unique<ui::UiFeed>(cell, std::move(sinks));
 }
 
 }  // namespace
@@ -81,6 +95,7 @@ void addProcessCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--clouds", a->options.list.clouds, "read the dataset's clouds/ instead of depth/");
+  ui::projector::addProjectorOptions(*cmd, a->projector, true);
   cmd->callback([a]() {
     try {
       if (!a->joints.empty()) a->options.robot_joints = parseJoints(a->joints);
@@ -89,7 +104,11 @@ void addProcessCommand(CLI::App& app) {
       throw CLI::RuntimeError(2);
     }
     try {
-      const run::RunSummary s = run::processDataset(a->dataset, a->options);
+      const std::unique_ptr<ui::UiFeed> views = projectorFeed(*a);
+      run::ProcessOptions options = a->options;
+      options.runner.views = views.get();
+      const run::RunSummary s = run::processDataset(a->dataset, options);
+      if (views) views->close();
       printSummary(s, a->options.runner.out.string());
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";

@@ -136,8 +136,12 @@ cv::Mat ProjectorRenderer::render(const UiFrame& frame) const {
 void ProjectorRenderer::drawZones(cv::Mat& image, const UiFrame& f) const {
   drawSegments(image, model_, offsetContour(f.robot, f.grid, 0.0), robotColour(),
                options_.robot_width_px);
+  // Z_d excludes Z_r (a ring around it): the border a person must not cross goes around both.
+  std::vector<std::uint8_t> zone = f.danger;
+  if (f.robot.size() == zone.size())
+    for (size_t i = 0; i < zone.size(); ++i) zone[i] = zone[i] || f.robot[i];
   // Red last among the zones, so that nothing covers the danger border.
-  drawSegments(image, model_, offsetContour(f.danger, f.grid, dangerCentreOffset(f.grid)),
+  drawSegments(image, model_, offsetContour(zone, f.grid, dangerCentreOffset(f.grid)),
                dangerColour(), options_.danger_width_px);
 }
 

@@ -30,7 +30,8 @@ struct RenderOptions {
 };
 
 /// Draws one UiFrame in projector pixels: a black image (a projector adds light) of the
-/// calibration's size with the danger zone's red border, the robot zone's outline, the confirm
+/// calibration's size with the danger zone's red border (around Z_d ∪ Z_r: Z_d is the ring
+/// around the robot zone), the robot zone's outline, the confirm
 /// regions, the buttons and the status strip. Table geometry goes through the calibration's
 /// homography (contours computed on the table, their points projected, lines drawn directly in
 /// projector pixels); the status strip at status_height uses the full projection. Not thread

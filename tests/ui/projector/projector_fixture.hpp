@@ -33,6 +33,23 @@ inline calib::ProjectorResult syntheticProjector(double table_height = 0.0) {
   return r;
 }
 
+/// A 1920 × 1080 projector 2.7 m above the engine_assembly cell's table (centre (0, 0.40),
+/// 2.4 × 1.9 m), tilted 0.05 rad: it lights the whole table top, buttons included.
+inline calib::ProjectorResult engineProjector() {
+  calib::ProjectorResult r;
+  r.intrinsics.width = 1920;
+  r.intrinsics.height = 1080;
+  r.intrinsics.fx = 1400;
+  r.intrinsics.fy = 1400;
+  r.intrinsics.cx = 960;
+  r.intrinsics.cy = 540;
+  r.T_robot_projector.linear() =
+      Eigen::AngleAxisd(M_PI + 0.05, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  r.T_robot_projector.translation() = Eigen::Vector3d(0.0, 0.40 - 2.7 * std::tan(0.05), 2.7);
+  r.H_projector_table = tableHomography(r.intrinsics, r.T_robot_projector, 0.0);
+  return r;
+}
+
 /// The table point (z = table_height) that projector pixel (u, v) lights: the pixel's ray
 /// (no distortion) cut with the table plane. nullopt when the ray misses it.
 inline std::optional<Eigen::Vector2d> tableOfPixel(const calib::ProjectorResult& c, double u,
