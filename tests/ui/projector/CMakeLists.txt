@@ -1,7 +1,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 file(GLOB PROJECTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-# Slow: the tests that run the cellguard executable.
-cellguard_add_test(cellguard_ui_projector_tests LABEL fast EXCEPT ProjectorCommand.*
+# Slow: the tests that run the cellguard executable or an X server.
+cellguard_add_test(cellguard_ui_projector_tests LABEL fast EXCEPT ProjectorCommand.* ProjectorWindow.*
                    SOURCES ${PROJECTOR_TEST_SOURCES}
                    LIBS cellguard_ui_projector cellguard_config cellguard_geometry opencv_core
                         opencv_imgproc opencv_imgcodecs)

@@ -1,0 +1,197 @@
+// The projector window for real: GLFW + OpenGL full screen on an Xvfb display, the screen read
+// back with xwd and compared with the image the renderer made. Skips only when no X server can
+// be started here (no Xvfb).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <thread>
+
+#include "app/ui/projector/projector_renderer.hpp"
+#include "app/ui/projector/projector_sink.hpp"
+#include "app/ui/projector/window_output.hpp"
+#include "tests/ui/projector/projector_fixture.hpp"
+
+extern char** environ;
+
+namespace cellguard::ui::projector {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string which(const std::string& program) {
+  for (const char* dir : {"/usr/bin", "/usr/local/bin", "/bin"}) {
+    const fs::path p = fs::path(dir) / program;
+    if (fs::exists(p)) return p.string();
+  }
+  return "";
+}
+
+// An Xvfb server on a free display number, stopped (by its pid) when this goes away.
+class Xvfb {
+ public:
+  Xvfb(int width, int height) {
+    const std::string exe = which("Xvfb");
+    if (exe.empty()) {
+      problem_ = "Xvfb is not installed (Debian package xvfb)";
+      return;
+    }
+    for (int n = 91; n < 120 && pid_ <= 0; ++n) {
+      if (fs::exists("/tmp/.X11-unix/X" + std::to_string(n)) ||
+          fs::exists("/tmp/.X" + std::to_string(n) + "-lock"))
+        continue;
+      display_ = ":" + std::to_string(n);
+      const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
+      std::vector<std::string> args = {exe, display_, "-screen", "0", screen, "-nolisten", "tcp"};
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      pid_t pid = 0;
+      if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) break;
+      // Ready when its socket exists; a server that exits (display taken) tries the next number.
+      const auto deadline = std::chrono::steady_clock::now() + 10s;
+      while (std::chrono::steady_clock::now() < deadline) {
+        if (fs::exists("/tmp/.X11-unix/X" + std::to_string(n))) {
+          pid_ = pid;
+          break;
+        }
+        int status = 0;
+        if (waitpid(pid, &status, WNOHANG) == pid) break;
+        std::this_thread::sleep_for(50ms);
+      }
+      if (pid_ <= 0 && waitpid(pid, nullptr, WNOHANG) == 0) {
+        kill(pid, SIGTERM);
+        waitpid(pid, nullptr, 0);
+      }
+    }
+    if (pid_ <= 0) problem_ = "Xvfb did not start on any display :91-:119";
+  }
+  ~Xvfb() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool running() const { return pid_ > 0; }
+  const std::string& problem() const { return problem_; }
+  const std::string& display() const { return display_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string display_;
+  std::string problem_;
+};
+
+std::uint32_t be32(const unsigned char* p) {
+  return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
+}
+
+int shiftOf(std::uint32_t mask) {
+  int s = 0;
+  while (mask && !(mask & 1)) mask >>= 1, ++s;
+  return s;
+}
+
+// A TrueColor XWD dump (xwd -root) as a BGR image; empty when it is not one.
+cv::Mat readXwd(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::vector<unsigned char> data((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  if (data.size() < 100) return {};
+  auto field = [&](int i) { return be32(&data[size_t(i) * 4]); };
+  const std::uint32_t header = field(0), width = field(4), height = field(5);
+  const std::uint32_t byte_order = field(7), bpp = field(11), bpl = field(12);
+  const std::uint32_t rmask = field(14), gmask = field(15), bmask = field(16), ncolors = field(19);
+  const size_t start = header + size_t(ncolors) * 12;
+  if (bpp != 32 || data.size() < start + size_t(bpl) * height) return {};
+  cv::Mat img(int(height), int(width), CV_8UC3);
+  for (std::uint32_t y = 0; y < height; ++y)
+    for (std::uint32_t x = 0; x < width; ++x) {
+      const unsigned char* p = &data[start + size_t(y) * bpl + size_t(x) * 4];
+      const std::uint32_t v = byte_order == 0
+                                  ? (std::uint32_t(p[3]) << 24 | std::uint32_t(p[2]) << 16 |
+                                     std::uint32_t(p[1]) << 8 | p[0])
+                                  : be32(p);
+      img.at<cv::Vec3b>(int(y), int(x)) = cv::Vec3b(std::uint8_t((v & bmask) >> shiftOf(bmask)),
+                                                    std::uint8_t((v & gmask) >> shiftOf(gmask)),
+                                                    std::uint8_t((v & rmask) >> shiftOf(rmask)));
+    }
+  return img;
+}
+
+TEST(ProjectorWindow, FullScreenWindowUnderXvfbShowsTheRenderedImage) {
+  if (!haveWindowOutput()) GTEST_SKIP() << "built without GLFW: no projector window to test";
+  const calib::ProjectorResult cal = testing::syntheticProjector();
+  Xvfb x(cal.intrinsics.width, cal.intrinsics.height);
+  if (!x.running()) GTEST_SKIP() << "no X server can be started here: " << x.problem();
+  const std::string xwd = which("xwd");
+  ASSERT_FALSE(xwd.empty())
+      << "xwd is missing (Debian package x11-apps; scripts/setup installs it)";
+  setenv("DISPLAY", x.display().c_str(), 1);
+
+  RenderOptions render;
+  render.status_at = {0.0, 0.8};
+  SinkOptions o;
+  o.name = "projector:0";
+  o.rate_hz = 30;
+  ProjectorSink sink(cal, render,
+                     makeWindowOutput("0", cal.intrinsics.width, cal.intrinsics.height), o);
+  const auto frame = std::make_shared<UiFrame>(testing::knownFrame());
+  sink.publish(frame);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (sink.shown() < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
+  ASSERT_GE(sink.shown(), 1u) << sink.health().detail;
+  ASSERT_TRUE(sink.health().connected) << sink.health().detail;
+  std::this_thread::sleep_for(300ms);  // a few more presents of the same image
+
+  const fs::path shot =
+      fs::temp_directory_path() / ("cellguard_projector_xwd_" + x.display().substr(1));
+  const std::string cmd = xwd + " -root -silent -display " + x.display() + " -out " + shot.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const cv::Mat screen = readXwd(shot);
+  sink.close();
+  ASSERT_FALSE(screen.empty()) << "not a 32-bit TrueColor XWD: " << shot;
+  const cv::Mat expected = ProjectorRenderer(cal, render).render(*frame);
+  ASSERT_EQ(screen.size(), expected.size());
+  cv::Mat diff;
+  cv::absdiff(screen, expected, diff);
+  int off = 0, lit = 0;
+  for (int v = 0; v < diff.rows; ++v)
+    for (int u = 0; u < diff.cols; ++u) {
+      const cv::Vec3b d = diff.at<cv::Vec3b>(v, u);
+      off += std::max({d[0], d[1], d[2]}) > 8;
+      lit += expected.at<cv::Vec3b>(v, u) != cv::Vec3b(0, 0, 0);
+    }
+  EXPECT_GT(lit, 10000);
+  EXPECT_LT(off, diff.rows * diff.cols / 1000) << "pixels of the screen that differ from the image";
+  std::cout << "window: " << off << " of " << diff.total() << " screen pixels differ\n";
+  fs::remove(shot);
+}
+
+TEST(ProjectorWindow, NoSuchMonitorIsReportedInHealth) {
+  if (!haveWindowOutput()) GTEST_SKIP() << "built without GLFW: no projector window to test";
+  const calib::ProjectorResult cal = testing::syntheticProjector();
+  Xvfb x(640, 480);
+  if (!x.running()) GTEST_SKIP() << "no X server can be started here: " << x.problem();
+  setenv("DISPLAY", x.display().c_str(), 1);
+  ProjectorSink sink(cal, {}, makeWindowOutput("HDMI-9", 1280, 800), {});
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (sink.health().connected && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
+  sink.close();
+  EXPECT_FALSE(sink.health().connected);
+  EXPECT_NE(sink.health().detail.find("no monitor 'HDMI-9'"), std::string::npos)
+      << sink.health().detail;
+}
+
+}  // namespace
+}  // namespace cellguard::ui::projector
