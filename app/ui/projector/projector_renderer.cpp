@@ -106,15 +106,23 @@ ProjectorRenderer::ProjectorRenderer(const calib::ProjectorResult& calibration,
 }
 
 double ProjectorRenderer::dangerCentreOffset(const geometry::GridConfig& g) const {
-  // The smallest scale over the grid's corners and centre: the homography's scale changes
-  // smoothly across the table, so the extremes are at the corners.
+  // The smallest scale over the part of the grid the projector lights (9 × 9 samples; the
+  // homography's scale changes smoothly, so its extremes there are at the samples' edges).
+  // Points off the image or behind the projector draw nothing and do not count.
   double scale = 1e12;
-  const double x1 = g.origin_x + g.width * g.cell_size, y1 = g.origin_y + g.height * g.cell_size;
-  for (const Eigen::Vector2d& p :
-       {Eigen::Vector2d(g.origin_x, g.origin_y), Eigen::Vector2d(x1, g.origin_y),
-        Eigen::Vector2d(g.origin_x, y1), Eigen::Vector2d(x1, y1),
-        Eigen::Vector2d((g.origin_x + x1) / 2, (g.origin_y + y1) / 2)})
-    scale = std::min(scale, model_.minPixelsPerMetre(p));
+  const Eigen::Matrix3d& h = model_.calibration().H_projector_table;
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j) {
+      const Eigen::Vector2d p(g.origin_x + g.width * g.cell_size * i / 8.0,
+                              g.origin_y + g.height * g.cell_size * j / 8.0);
+      if ((h * p.homogeneous()).z() <= 0) continue;
+      const Eigen::Vector2d px = model_.table(p);
+      if (px.x() < 0 || px.y() < 0 || px.x() > model_.width() || px.y() > model_.height()) continue;
+      scale = std::min(scale, model_.minPixelsPerMetre(p));
+    }
+  if (scale == 1e12)
+    scale = model_.minPixelsPerMetre(
+        {g.origin_x + g.width * g.cell_size / 2, g.origin_y + g.height * g.cell_size / 2});
   // Two pixels more than half the width: OpenCV's antialiased thick line lights pixels up to
   // about a pixel beyond its nominal width, and a lit pixel lights its whole footprint (up to
   // 0.71 px from its centre).

@@ -46,7 +46,8 @@ class ProjectorRenderer {
 
   /// [m] Distance from Z_d's true border to the centre line of the red border as drawn:
   /// danger_outset plus half the border's width and 2 pixels (antialiasing, the lit pixels'
-  /// footprint) at the table's most compressed scale over the grid, plus the contour's
+  /// footprint) at the table's most compressed scale over the part of the grid the
+  /// projector lights, plus the contour's
   /// interpolationSlack(), so that its inner edge lies at least danger_outset outside Z_d
   /// everywhere.
   double dangerCentreOffset(const geometry::GridConfig& grid) const;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -140,7 +141,10 @@ TEST(ProjectorRoundTrip, BorderSeenByTheCameraLandsOnTheDangerZoneBorder) {
 
   const calib::ProjectorResult cal = testing::engineProjector();
   const ProjectorRenderer renderer(cal);
+  const auto t0 = std::chrono::steady_clock::now();
   const cv::Mat projected = renderer.render(f);
+  const double render_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const geometry::PinholeCamera cam(cell.cameras.at(0));
   const double table = cell.workspace.table_height;
   const cv::Mat seen = cameraView(cam, renderer.model(), projected, table);
@@ -197,7 +201,8 @@ TEST(ProjectorRoundTrip, BorderSeenByTheCameraLandsOnTheDangerZoneBorder) {
   EXPECT_GE(seen_red, visible * 99 / 100) << seen_red << " of " << visible << " border points";
   std::cout << "round trip: " << found << " red camera pixels, the border " << worst_in * 1000
             << " mm in / " << worst_out * 1000 << " mm out of its centre line at " << centre * 1000
-            << " mm from the zone (camera footprint " << footprint * 1000 << " mm)\n";
+            << " mm from the zone (camera footprint " << footprint * 1000 << " mm); rendering took "
+            << render_ms << " ms\n";
 }
 
 }  // namespace
