@@ -57,7 +57,9 @@ std::unique_ptr<UiSink> makeProjectorSink(const ProjectorArgs& a, const config::
   std::unique_ptr<ProjectorOutput> output;
   if (a.output.rfind("png:", 0) == 0) {
     if (a.output.size() <= 4) throw std::invalid_argument("--projector png:DIR needs a folder");
-    output = std::make_unique<PngOutput>(a.output.substr(4));
+    auto png = std::make_unique<PngOutput>(a.output.substr(4));
+    png->open();  // a folder that cannot be made stops the command here, naming it
+    output = std::move(png);
     options.every_frame = every_frame;
   } else {
     if (!haveWindowOutput())

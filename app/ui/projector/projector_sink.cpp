@@ -48,8 +48,8 @@ void ProjectorSink::publish(std::shared_ptr<const UiFrame> frame) {
   if (stopping_) return;
   if (options_.every_frame) {
     // Offline only (SinkOptions::every_frame): wait for the render thread to take one.
-    changed_.wait(lock, [&] { return stopping_ || pending_.size() < options_.queue; });
-    if (stopping_) return;
+    changed_.wait(lock, [&] { return stopping_ || !running_ || pending_.size() < options_.queue; });
+    if (stopping_ || !running_) return;
   } else {
     pending_.clear();
   }
@@ -90,6 +90,17 @@ std::shared_ptr<const UiFrame> ProjectorSink::next(Clock::time_point until) {
 }
 
 void ProjectorSink::run() {
+  render();
+  // Nothing renders any more (a failed output, a closed window): publish() must not wait.
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = false;
+    pending_.clear();
+  }
+  changed_.notify_all();
+}
+
+void ProjectorSink::render() {
   try {
     output_->open();
   } catch (const std::exception& e) {

@@ -48,7 +48,8 @@ struct SinkOptions {
   double rate_hz = 10.0;           ///< [Hz] render rate on the sink's own steady clock
   /// Render every snapshot (offline `process --frames`): publish() waits while `queue` snapshots
   /// are pending, so no frame is dropped. Only for runs without a robot: the live monitor keeps
-  /// false (the newest snapshot wins, publish never waits).
+  /// false (the newest snapshot wins, publish never waits). Once the output has failed to open
+  /// or has closed, publish() drops snapshots instead of waiting.
   bool every_frame = false;
   std::size_t queue = 4;  ///< pending snapshots at most with every_frame
 };
@@ -76,6 +77,7 @@ class ProjectorSink : public UiSink {
 
  private:
   void run();
+  void render();
   std::shared_ptr<const UiFrame> next(std::chrono::steady_clock::time_point until);
 
   ProjectorRenderer renderer_;
@@ -85,6 +87,7 @@ class ProjectorSink : public UiSink {
   std::condition_variable changed_;
   std::deque<std::shared_ptr<const UiFrame>> pending_;
   bool stopping_ = false;
+  bool running_ = true;  ///< the render thread still takes snapshots
   std::string detail_;
   bool ok_ = true;
   std::atomic<std::uint64_t> shown_{0};

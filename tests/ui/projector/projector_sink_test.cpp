@@ -92,7 +92,8 @@ TEST(ProjectorSink, AnUnwritableFolderShowsInHealth) {
   o.every_frame = true;
   ProjectorSink sink(testing::syntheticProjector(), {}, std::make_unique<PngOutput>(file / "png"),
                      o);
-  sink.publish(frameNumber(1));
+  // Nothing renders, so publish() must not wait for a free place in the queue.
+  for (std::uint64_t i = 1; i <= 10; ++i) sink.publish(frameNumber(i));
   sink.close();
   EXPECT_FALSE(sink.health().connected);
   EXPECT_NE(sink.health().detail.find("cannot create the folder"), std::string::npos)

@@ -14,9 +14,11 @@
 #include <opencv2/core.hpp>
 #include <thread>
 
+#include "app/ui/projector/projector_calibration.hpp"
 #include "app/ui/projector/projector_renderer.hpp"
 #include "app/ui/projector/projector_sink.hpp"
 #include "app/ui/projector/window_output.hpp"
+#include "tests/support/data.hpp"
 #include "tests/ui/projector/projector_fixture.hpp"
 
 extern char** environ;
@@ -175,6 +177,65 @@ TEST(ProjectorWindow, FullScreenWindowUnderXvfbShowsTheRenderedImage) {
   EXPECT_LT(off, diff.rows * diff.cols / 1000) << "pixels of the screen that differ from the image";
   std::cout << "window: " << off << " of " << diff.total() << " screen pixels differ\n";
   fs::remove(shot);
+}
+
+// `cellguard monitor --projector 0`: the window on the display's first monitor, from the command
+// line, shows the danger border while the simulated cell runs.
+TEST(ProjectorWindow, MonitorCommandShowsTheUiFullScreen) {
+  if (!haveWindowOutput()) GTEST_SKIP() << "built without GLFW: no projector window to test";
+  const calib::ProjectorResult cal = testing::engineProjector();
+  Xvfb x(cal.intrinsics.width, cal.intrinsics.height);
+  if (!x.running()) GTEST_SKIP() << "no X server can be started here: " << x.problem();
+  const std::string xwd = which("xwd");
+  ASSERT_FALSE(xwd.empty()) << "xwd is missing (Debian package x11-apps)";
+  const fs::path dir =
+      fs::temp_directory_path() / ("cellguard_projector_window_" + x.display().substr(1));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  saveProjectorCalibration(dir / "projector.yaml", cal);
+  const fs::path shot = dir / "screen.xwd";
+  // A paced run of 8 s; the screen is read until the border shows (the monitor may take a few
+  // seconds to start on a loaded machine), then the run ends by itself.
+  const std::string cmd =
+      "DISPLAY=" + x.display() + " " + CELLGUARD_EXE + " monitor " +
+      test::sourcePath("config/cells/engine_assembly.yaml").string() +
+      " --source sim:" + test::sourcePath("datasets/scenarios/empty_cell.yaml").string() +
+      " --duration 8 --quiet --out " + (dir / "out").string() +
+      " --projector 0 --projector-calibration " + (dir / "projector.yaml").string() + " 2>" +
+      (dir / "log.txt").string();
+  std::string sh = "/bin/sh", dash_c = "-c", line = cmd;
+  char* argv[] = {sh.data(), dash_c.data(), line.data(), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, argv, environ), 0);
+  int red = 0, status = 0;
+  bool exited = false;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(red > 5000 ? 50ms : 250ms);
+    if (red > 5000) continue;  // seen: wait for the run's end
+    const std::string grab =
+        xwd + " -root -silent -display " + x.display() + " -out " + shot.string();
+    if (std::system(grab.c_str()) != 0) continue;
+    const cv::Mat screen = readXwd(shot);
+    red = 0;
+    for (int v = 0; v < screen.rows; ++v)
+      for (int u = 0; u < screen.cols; ++u)
+        red += screen.at<cv::Vec3b>(v, u) == cv::Vec3b(0, 0, 255);
+  }
+  if (!exited) {
+    kill(pid, SIGKILL);  // our own child, still unreaped
+    waitpid(pid, &status, 0);
+  }
+  std::ifstream log(dir / "log.txt");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(exited && WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+  EXPECT_NE(text.find("projector: 0 at 1920x1080"), std::string::npos) << text;
+  EXPECT_EQ(text.find("cannot"), std::string::npos) << text;
+  EXPECT_GT(red, 5000) << "the danger border on the screen";
 }
 
 TEST(ProjectorWindow, NoSuchMonitorIsReportedInHealth) {
