@@ -196,8 +196,10 @@ TEST(ProjectorWindow, MonitorCommandShowsTheUiFullScreen) {
   const fs::path shot = dir / "screen.xwd";
   // A paced run of 8 s; the screen is read until the border shows (the monitor may take a few
   // seconds to start on a loaded machine), then the run ends by itself.
+  // exec: the child is cellguard itself, so a kill on the deadline ends it, not only a shell.
+  setenv("DISPLAY", x.display().c_str(), 1);
   const std::string cmd =
-      "DISPLAY=" + x.display() + " " + CELLGUARD_EXE + " monitor " +
+      std::string("exec ") + CELLGUARD_EXE + " monitor " +
       test::sourcePath("config/cells/engine_assembly.yaml").string() +
       " --source sim:" + test::sourcePath("datasets/scenarios/empty_cell.yaml").string() +
       " --duration 8 --quiet --out " + (dir / "out").string() +
