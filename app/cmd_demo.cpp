@@ -7,6 +7,7 @@
 #include "app/run/report_format.hpp"
 #include "app/run/report_verdict.hpp"
 #include "app/run/scenario_run.hpp"
+#include "app/ui/projector/projector_options.hpp"
 #include "config/cell_config.hpp"
 #include "config/scenario.hpp"
 #include "config/separation_check.hpp"
@@ -18,6 +19,7 @@ struct DemoArgs {
   std::string scenario = "datasets/scenarios/engine_assembly.yaml";
   run::ScenarioRunOptions options;
   bool allow_undersized = false;
+  ui::projector::ProjectorArgs projector;
 };
 
 void printDemo(const run::ScenarioResult& r, const std::filesystem::path& out) {
@@ -58,15 +60,27 @@ void addDemoCommand(CLI::App& app) {
   addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--frames", a->options.runner.frame_pngs, "also write frames/NNNNNN.png overlays");
   cmd->add_flag("!--no-video", a->options.runner.video, "do not write the overlay video");
+  ui::projector::addProjectorOptions(*cmd, a->projector, true);
   cmd->callback([a]() {
     std::filesystem::path scenario = a->scenario;
     if (!std::filesystem::exists(scenario) && scenario.is_relative()) {
       scenario = config::shippedConfig("../" + a->scenario);
     }
     try {
-      config::requireSizedZone(config::loadScenario(scenario).cell, a->allow_undersized);
+      const config::CellConfig cell = config::loadScenario(scenario).cell;
+      config::requireSizedZone(cell, a->allow_undersized);
       a->options.closed_loop = true;
+      // The projected table UI of every frame (--projector png:DIR).
+      std::unique_ptr<ui::UiFeed> views;
+      if (auto sink = ui::projector::makeProjectorSink(a->projector, cell, true)) {
+        std::vector<std::unique_ptr<ui::UiSink>> sinks;
+        sinks.push_back(std::move(sink));
+        views = std::make_unique<ui::UiFeed>(cell, std::move(sinks));
+        a->options.runner.views = views.get();
+      }
       const run::ScenarioResult r = run::runScenario(scenario, a->options);
+      a->options.runner.views = nullptr;
+      if (views) views->close();
       printDemo(r, a->options.runner.out);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
