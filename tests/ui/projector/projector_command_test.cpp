@@ -139,6 +139,20 @@ TEST(ProjectorCommand, MonitorWritesPngsWithTheBorderWhereTheCalibrationPutsIt) 
   EXPECT_EQ(rendered, 150u) << "one PNG per frame of the 5 s at 30 Hz";
 }
 
+TEST(ProjectorCommand, DemoRendersEveryFrame) {
+  const fs::path dir = freshDir("demo");
+  saveProjectorCalibration(dir / "projector.yaml", testing::engineProjector());
+  const std::string cmd = std::string(CELLGUARD_EXE) + " demo --duration 1 --no-video --out " +
+                          (dir / "out").string() + " --projector png:" + (dir / "png").string() +
+                          " --projector-calibration " + (dir / "projector.yaml").string() +
+                          " >/dev/null 2>" + (dir / "log.txt").string();
+  ASSERT_EQ(run(cmd), 0) << tail(dir / "log.txt");
+  size_t rendered = 0;
+  for (const auto& e : fs::directory_iterator(dir / "png"))
+    rendered += e.path().extension() == ".png";
+  EXPECT_EQ(rendered, 30u) << "one PNG per frame of 1 s at 30 Hz";
+}
+
 TEST(ProjectorCommand, MissingCalibrationSaysWhatIsMissing) {
   const fs::path dir = freshDir("nocal");
   const std::string cell = sourcePath("config/cells/engine_assembly.yaml").string();
