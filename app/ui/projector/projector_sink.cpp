@@ -100,19 +100,24 @@ void ProjectorSink::run() {
   changed_.notify_all();
 }
 
-void ProjectorSink::render() {
+bool ProjectorSink::open() {
   try {
     output_->open();
+    return true;
   } catch (const std::exception& e) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ok_ = false;
-    detail_ = e.what();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ok_ = false;
+      detail_ = e.what();
+    }
     std::cerr << options_.name << ": " << e.what() << "\n";
   }
-  if (!ok_) {
-    output_->close();
-    return;
-  }
+  output_->close();
+  return false;
+}
+
+void ProjectorSink::render() {
+  if (!open()) return;
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / options_.rate_hz));
   Clock::time_point tick = Clock::now() + period;

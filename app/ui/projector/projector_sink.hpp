@@ -77,6 +77,7 @@ class ProjectorSink : public UiSink {
 
  private:
   void run();
+  bool open();
   void render();
   std::shared_ptr<const UiFrame> next(std::chrono::steady_clock::time_point until);
 

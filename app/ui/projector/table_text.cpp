@@ -23,6 +23,19 @@ Glyphs measure(const std::string& text, double scale) {
   return g;
 }
 
+// A projector adds light: each pixel becomes max(pixel, colour * coverage).
+void addLight(cv::Mat& target, const cv::Mat& alpha, const cv::Scalar& colour) {
+  for (int r = 0; r < alpha.rows; ++r) {
+    const std::uint8_t* a = alpha.ptr<std::uint8_t>(r);
+    cv::Vec3b* t = target.ptr<cv::Vec3b>(r);
+    for (int c = 0; c < alpha.cols; ++c) {
+      if (!a[c]) continue;
+      for (int k = 0; k < 3; ++k)
+        t[c][k] = std::max(t[c][k], cv::saturate_cast<std::uint8_t>(colour[k] * a[c] / 255.0));
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::Vector2d textBox(const std::string& text, double letter_height) {
@@ -78,15 +91,7 @@ double drawTableText(cv::Mat& image, const ProjectorModel& model, const std::str
   cv::Mat alpha;
   cv::warpPerspective(patch, alpha, h, roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
   cv::Mat target = image(roi);
-  for (int r = 0; r < alpha.rows; ++r) {
-    const std::uint8_t* a = alpha.ptr<std::uint8_t>(r);
-    cv::Vec3b* t = target.ptr<cv::Vec3b>(r);
-    for (int c = 0; c < alpha.cols; ++c) {
-      if (!a[c]) continue;
-      for (int k = 0; k < 3; ++k)
-        t[c][k] = std::max(t[c][k], cv::saturate_cast<std::uint8_t>(colour[k] * a[c] / 255.0));
-    }
-  }
+  addLight(target, alpha, colour);
   return bounds.width;
 }
 
