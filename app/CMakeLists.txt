@@ -50,7 +50,7 @@ add_executable(cellguard
 )
 target_include_directories(cellguard PRIVATE ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cellguard PRIVATE cellguard_live cellguard_run cellguard_run_sim cellguard_sim cellguard_config cellguard_geometry cellguard_perception
+target_link_libraries(cellguard PRIVATE cellguard_ui_web cellguard_live cellguard_run cellguard_run_sim cellguard_sim cellguard_config cellguard_geometry cellguard_perception
                       cellguard_calib opencv_highgui opencv_videoio spdlog::spdlog cellguard_warnings)
 # The executable sits at the top of the build tree: build/cellguard.
 set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,6 +7,7 @@
 #include "app/live/factory.hpp"
 #include "app/live/live_loop.hpp"
 #include "app/ui/ui_feed.hpp"
+#include "app/ui/web/web_cli.hpp"
 #include "config/config_error.hpp"
 #include "config/separation_check.hpp"
 
@@ -30,6 +31,8 @@ struct MonitorArgs {
   double duration = 0.0;
   bool quiet = false;
   bool video = false;
+  std::string http;             // the web dashboard's address, empty: none
+  std::string http_token_file;  // its access token; empty: a random one
 };
 
 void installSignals() {
@@ -48,6 +51,8 @@ int runMonitor(const MonitorArgs& a) {
   std::vector<std::unique_ptr<live::RobotLink>> links = live::makeLinks(a.robots, cell, clock);
   // The operator views (each adds its sink here); none: the loop feeds nothing.
   std::vector<std::unique_ptr<ui::UiSink>> sinks;
+  if (!a.http.empty())
+    sinks.push_back(ui::web::startDashboard(cell, a.http, a.http_token_file, std::cerr));
   ui::UiFeed views(cell, std::move(sinks));
   live::LiveOptions o;
   if (!views.empty()) o.views = &views;
@@ -113,6 +118,12 @@ void addMonitorCommand(CLI::App& app) {
                   "override a cell config value, e.g. --set live.ur.permit_bit=65");
   addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--quiet", a->quiet, "no progress line every second");
+  cmd->add_option("--http", a->http,
+                  "serve the web dashboard at HOST:PORT (PORT alone: on 127.0.0.1), e.g. "
+                  "127.0.0.1:8080; prints its address with the access token (docs/operator-ui.md)");
+  cmd->add_option("--http-token-file", a->http_token_file,
+                  "the dashboard's access token (first line of FILE) instead of a random one")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--video", a->video, "write the overlay video of the decisions (costs loop time)");
   cmd->callback([a]() {
     try {

@@ -5,3 +5,5 @@ add_library(cellguard_ui ui_frame.cpp ui_feed.cpp)
 target_include_directories(cellguard_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cellguard_ui PUBLIC cellguard_perception cellguard_config_types
                       PRIVATE cellguard_warnings)
+
+add_subdirectory(web)

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "app/ui/web/web_server.hpp"
+#include "config/cell_config.hpp"
+
+namespace cellguard::ui::web {
+
+/// The dashboard as the commands start it: `--http ADDR` (HOST:PORT, or PORT on 127.0.0.1) and
+/// `--http-token-file FILE` (else a random token). Prints the address to open, with the token,
+/// on `log`, and a warning when the address is not loopback. Throws std::invalid_argument or
+/// std::runtime_error on a bad address, an unreadable token file or a port in use.
+std::unique_ptr<WebServer> startDashboard(const config::CellConfig& cell, const std::string& http,
+                                          const std::string& token_file, std::ostream& log);
+
+}  // namespace cellguard::ui::web
