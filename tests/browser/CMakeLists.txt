@@ -7,3 +7,12 @@ add_test(NAME ReportBrowserTest
 set_tests_properties(ReportBrowserTest PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 240)
 # The slow tests' binaries include the program this test runs.
 set_property(GLOBAL APPEND PROPERTY CELLGUARD_TESTS_slow cellguard)
+
+# The live web dashboard (issue 16): `cellguard monitor` on the simulated intrusions at real time
+# with --http; the page sees HALT within 200 ms, sends STOP, and is refused without the token.
+# Real time on the 2 shared cores: run alone.
+add_test(NAME DashboardBrowserTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:cellguard>
+                 ${CMAKE_CURRENT_BINARY_DIR}/dashboard)
+set_tests_properties(DashboardBrowserTest PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 120
+                     RUN_SERIAL TRUE ENVIRONMENT BROWSER_TEST=dashboard_test.mjs)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# CTest's entry to the browser test (report_test.mjs): skips with exit 77 and a message when
-# node, Chromium or the pinned playwright-core (npm ci --prefix tests/browser) is missing.
-#   tests/browser/run.sh CELLGUARD_EXE OUT_DIR [report_test.mjs options]
+# CTest's entry to the browser tests (report_test.mjs, or the script in BROWSER_TEST, e.g.
+# dashboard_test.mjs): skips with exit 77 and a message when node, Chromium or the pinned
+# playwright-core (npm ci --prefix tests/browser) is missing.
+#   [BROWSER_TEST=dashboard_test.mjs] tests/browser/run.sh CELLGUARD_EXE OUT_DIR [options]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 if ! command -v node >/dev/null; then
@@ -19,4 +20,4 @@ fi
 exe=$1
 out=$2
 shift 2
-exec node "$here/report_test.mjs" --cellguard "$exe" --out "$out" "$@"
+exec node "$here/${BROWSER_TEST:-report_test.mjs}" --cellguard "$exe" --out "$out" "$@"

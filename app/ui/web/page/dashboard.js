@@ -40,10 +40,10 @@
     const cell = dash.cell;
     if (plot.distance) return;
     plot.distance = charts.distanceChart($('chart-distance'), {t: plot.t, d: plot.d},
-      {omega: cell.robot_margin, delta: cell.danger_margin,
+      {omega: cell.robot_margin, delta: cell.danger_margin, height: 200,
        title: 'Closest change to the robot (last ' + HISTORY_S / 60 + ' min)'});
     plot.latency = charts.latencyChart($('chart-latency'), {t: plot.t, ms: plot.ms},
-      {title: 'Decision latency: frame arrival to permit sent'});
+      {title: 'Decision latency: frame arrival to permit sent', height: 200});
   }
 
   function redrawCharts(force) {

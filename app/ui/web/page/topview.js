@@ -149,14 +149,13 @@
       ctx.arc(x, y, Math.max(5, 2 * s), 0, 2 * Math.PI);
       ctx.stroke();
       ctx.fillStyle = ctx.strokeStyle;
-      ctx.fillText(c.size + ' cells, ' + (c.top * 100).toFixed(0) + ' cm' + (c.still ? ', still' : ''),
-                   x + 3 * s, y - 2 * s);
+      ctx.fillText((c.top * 100).toFixed(0) + ' cm' + (c.still ? ' still' : ''), x + 3 * s, y + 4);
     }
   }
 
   function drawButtons(ctx, cell, f, toPx, s, cs) {
     ctx.textAlign = 'center';
-    ctx.font = 'bold ' + Math.max(11, 3 * s) + 'px sans-serif';
+    ctx.font = 'bold ' + Math.max(9, 2 * s) + 'px sans-serif';
     cell.buttons.forEach((b, i) => {
       const look = f.buttons[i] ? f.buttons[i].look : 'idle';
       const [x, y] = toPx(b.x, b.y);
@@ -170,8 +169,10 @@
       ctx.strokeStyle = b.kind === 'stop' ? '#c92a2a' : '#333';
       ctx.lineWidth = 2;
       ctx.stroke();
+      // Labels alternate below and above, so that buttons side by side stay legible.
       ctx.fillStyle = '#111';
-      ctx.fillText(b.name.toUpperCase(), x, y + 4);
+      const dy = i % 2 ? -(r + 4) : r + 12;
+      ctx.fillText(b.name.toUpperCase(), x, y + dy);
     });
   }
 

@@ -1,0 +1,242 @@
+// The live web dashboard in a real browser (issue 16, "Done when"): runs `cellguard monitor` on
+// the simulated intrusions scenario at real time with `--http`, opens the page with the token,
+// and checks that the page sees the state turn HALT within 200 ms of the intrusion frame (the
+// page's receive time of that frame's snapshot against the time the monitor sent the frame's
+// decision: frames.csv's timestamp + latency, on the wall clock through the status file), that
+// it gets at least 10 updates a second, that STOP from the page reaches the monitor's event
+// log, and that the page, the WebSocket and STOP are refused without the token. Saves a
+// screenshot for the README.
+//
+//   node dashboard_test.mjs --cellguard build/cellguard --out DIR [--screenshot PNG]
+//
+// Exits 0 when every check passes, 1 on a failure, 77 (CTest's skip) when Chromium cannot start.
+import {spawn} from 'node:child_process';
+import fs from 'node:fs';
+import net from 'node:net';
+import path from 'node:path';
+
+import {chromium} from 'playwright-core';
+
+const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
+const DURATION_S = 11;  // the first intrusion halts the robot about 5 s in
+
+function args() {
+  const a = {screenshot: ''};
+  const argv = process.argv.slice(2);
+  for (let i = 0; i + 1 < argv.length; i += 2) a[argv[i].replace(/^--/, '')] = argv[i + 1];
+  if (!a.cellguard || !a.out) {
+    console.error('usage: dashboard_test.mjs --cellguard EXE --out DIR [--screenshot PNG]');
+    process.exit(2);
+  }
+  return a;
+}
+
+const failures = [];
+function check(ok, what) {
+  console.log((ok ? 'ok   ' : 'FAIL ') + what);
+  if (!ok) failures.push(what);
+}
+
+function findChromium() {
+  const candidates = [process.env.CHROMIUM, '/usr/bin/chromium', '/usr/bin/chromium-browser'];
+  return candidates.find((c) => c && fs.existsSync(c));
+}
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.on('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const port = s.address().port;
+      s.close(() => resolve(port));
+    });
+  });
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function until(what, fn, timeoutMs) {
+  const end = Date.now() + timeoutMs;
+  while (Date.now() < end) {
+    const v = await fn();
+    if (v) return v;
+    await sleep(20);
+  }
+  throw new Error('timed out waiting for ' + what);
+}
+
+// The monitor, with its stderr collected; resolves `exited` with its exit code.
+function startMonitor(a, port, tokenFile) {
+  const out = path.join(a.out, 'monitor');
+  const argv = ['monitor', path.join(ROOT, 'config/cells/engine_assembly.yaml'),
+                '--source', 'sim:' + path.join(ROOT, 'datasets/scenarios/intrusions.yaml'),
+                '--duration', String(DURATION_S), '--out', out, '--quiet',
+                '--status', path.join(a.out, 'status.json'),
+                '--http', '127.0.0.1:' + port, '--http-token-file', tokenFile];
+  const child = spawn(a.cellguard, argv, {stdio: ['ignore', 'pipe', 'pipe']});
+  const m = {child, out, log: ''};
+  child.stdout.on('data', (d) => (m.log += d));
+  child.stderr.on('data', (d) => (m.log += d));
+  m.exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  return m;
+}
+
+function readCsv(file) {
+  const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
+  const head = lines[0].split(',');
+  return lines.slice(1).map((l) => {
+    const v = l.split(',');
+    return Object.fromEntries(head.map((h, i) => [h, v[i]]));
+  });
+}
+
+// The first frame that turned RUN into HALT, and when its decision left [ms, wall clock].
+function intrusionFrame(m, status) {
+  const rows = readCsv(path.join(m.out, 'frames.csv'));
+  const offset = status.unix_time_s - status.time_s;  // wall clock minus monitor clock [s]
+  for (let i = 1; i < rows.length; ++i) {
+    if (rows[i].state === 'HALT' && rows[i - 1].state === 'RUN') {
+      const t = parseFloat(rows[i].timestamp) + parseFloat(rows[i].latency_ms) / 1000;
+      return {frame: parseInt(rows[i].index, 10), sentMs: (offset + t) * 1000};
+    }
+  }
+  return null;
+}
+
+async function refusedWithoutToken(browser, base) {
+  const context = await browser.newContext();
+  const page = await context.newPage();
+  const res = await page.goto(base + '/');
+  check(res.status() === 401, `the page without the token: ${res.status()}`);
+  const r = await page.evaluate(async () => {
+    const stop = await fetch('/stop', {method: 'POST'});
+    const ws = await new Promise((resolve) => {
+      const s = new WebSocket('ws://' + location.host + '/ws');
+      s.onopen = () => resolve('open');
+      s.onerror = () => resolve('refused');
+    });
+    return {stop: stop.status, ws};
+  });
+  check(r.stop === 401, `STOP without the token: ${r.stop}`);
+  check(r.ws === 'refused', `the WebSocket without the token: ${r.ws}`);
+  const wrong = await page.goto(base + '/?token=0000000000000000');
+  check(wrong.status() === 401, `a wrong token: ${wrong.status()}`);
+  await context.close();
+}
+
+async function dashboardChecks(page, m) {
+  const dash = () => page.evaluate(() => window.cellguardDashboard.received.slice());
+  await until('the first frame', async () => (await dash()).length > 0, 10000);
+  await sleep(2000);
+  let got = await dash();
+  const last = got[got.length - 1].at;
+  const recent = got.filter((x) => x.at > last - 2000).length;
+  check(recent >= 20, `at least 10 updates a second: ${recent} in the last 2 s`);
+  // The first RUN, then the first HALT after it.
+  await until('RUN', async () => (await dash()).some((x) => x.state === 'RUN'), 10000);
+  const halt = await until('HALT after RUN', async () => {
+    const r = await dash();
+    const run = r.findIndex((x) => x.state === 'RUN');
+    return r.slice(run).find((x) => x.state === 'HALT');
+  }, 10000);
+  console.log(`page: HALT at frame ${halt.frame}`);
+  await sleep(400);
+  const facts = await page.evaluate(() => ({
+    state: document.getElementById('state').textContent,
+    events: window.cellguardDashboard.events,
+    charts: window.cellguardCharts.instances.map((u) => u.data[0].length),
+    canvas: document.getElementById('topview').width,
+  }));
+  check(/^HALT/.test(facts.state), `the page shows HALT in big letters: "${facts.state}"`);
+  check(facts.events >= 4, `the event log grows: ${facts.events} events`);
+  check(facts.charts.length === 2 && facts.charts.every((n) => n > 20),
+        `distance and latency plots drawn: ${facts.charts.join(', ')} points`);
+  check(facts.canvas >= 320, `the top view is drawn: ${facts.canvas} px wide`);
+  return halt;
+}
+
+async function stopChecks(page) {
+  await page.click('#stop');
+  const stop = await until('STOP sent', () => page.evaluate(() => window.cellguardDashboard.stops[0]), 3000);
+  check(stop.ok && stop.via === 'POST /stop', `STOP sent by ${stop.via}`);
+  const shown = await until('state STOP', () => page.evaluate(
+    () => window.cellguardDashboard.frame.state === 'STOP'), 3000).catch(() => false);
+  check(shown, 'the page shows the monitor in STOP');
+}
+
+async function main() {
+  const a = args();
+  const exe = findChromium();
+  if (!exe) {
+    console.log('SKIP: no Chromium (/usr/bin/chromium; Debian package `chromium`, or set CHROMIUM)');
+    process.exit(77);
+  }
+  fs.rmSync(a.out, {recursive: true, force: true});
+  fs.mkdirSync(a.out, {recursive: true});
+  let browser;
+  try {
+    browser = await chromium.launch({executablePath: exe, args: ['--no-sandbox']});
+  } catch (e) {
+    console.log('SKIP: Chromium does not start: ' + e.message.split('\n')[0]);
+    process.exit(77);
+  }
+  const token = 'dashboardtest' + Math.random().toString(16).slice(2).padEnd(16, '0');
+  const tokenFile = path.join(a.out, 'token.txt');
+  fs.writeFileSync(tokenFile, token + '\n');
+  const port = await freePort();
+  const base = 'http://127.0.0.1:' + port;
+  const m = startMonitor(a, port, tokenFile);
+  try {
+    await until('the dashboard', () => /dashboard: http/.test(m.log), 15000);
+    const context = await browser.newContext({viewport: {width: 1280, height: 1100}});
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('console', (c) => c.type() === 'error' && errors.push(c.text()));
+    await page.goto(base + '/?token=' + token);
+    check(page.url() === base + '/', `the token leaves the address bar: ${page.url()}`);
+    const cookie = (await context.cookies()).find((c) => c.name === 'cellguard_token');
+    check(cookie && cookie.httpOnly && cookie.sameSite === 'Strict', 'an HttpOnly SameSite=Strict cookie');
+    const halt = await dashboardChecks(page, m);
+    const shot = path.join(a.out, 'dashboard.png');
+    await page.screenshot({path: shot});
+    if (a.screenshot) fs.copyFileSync(shot, a.screenshot);
+    console.log('screenshot: ' + (a.screenshot || shot));
+    await stopChecks(page);
+    await refusedWithoutToken(browser, base);
+    check(errors.length === 0, 'no script errors ' + errors.join('; '));
+    const code = await Promise.race([m.exited, sleep(30000).then(() => 'timeout')]);
+    check(code === 0, `the monitor exits cleanly: ${code}`);
+    const status = JSON.parse(fs.readFileSync(path.join(a.out, 'status.json'), 'utf8'));
+    const intrusion = intrusionFrame(m, status);
+    check(intrusion !== null, 'frames.csv has a RUN -> HALT frame');
+    if (intrusion) {
+      const seen = (await page.evaluate(() => window.cellguardDashboard.received))
+        .find((x) => x.frame >= intrusion.frame && x.state === 'HALT');
+      const delay = seen ? seen.at - intrusion.sentMs : Infinity;
+      check(seen && seen.frame === intrusion.frame,
+            `the page got the intrusion frame ${intrusion.frame} itself (${seen ? seen.frame : '-'})`);
+      check(delay < 200, `HALT on the page ${delay.toFixed(0)} ms after the monitor decided it`);
+    }
+    const events = fs.readFileSync(path.join(m.out, 'events.jsonl'), 'utf8').trim().split('\n')
+      .map((l) => JSON.parse(l));
+    const stopEvent = events.find((e) => e.state === 'STOP' && /dashboard 127\.0\.0\.1/.test(e.detail));
+    check(Boolean(stopEvent), 'the monitor logged the STOP from the dashboard' +
+          (stopEvent ? `: "${stopEvent.detail}"` : ''));
+    check(/web: refused GET \/ from 127\.0\.0\.1/.test(m.log), 'the monitor logged the refusals');
+  } finally {
+    if (m.child.exitCode === null) m.child.kill('SIGTERM');
+    await browser.close();
+  }
+  if (failures.length) {
+    console.error(m.log.split('\n').slice(-15).join('\n'));
+    console.error(`${failures.length} check(s) failed`);
+    process.exit(1);
+  }
+  console.log('all checks passed');
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});
