@@ -5,6 +5,8 @@
 
 #include "app/commands.hpp"
 #include "app/run/process_dataset.hpp"
+#include "app/ui/ui_feed.hpp"
+#include "app/ui/web/web_cli.hpp"
 #include "config/config_error.hpp"
 
 namespace cellguard::app {
@@ -14,7 +16,18 @@ struct ProcessArgs {
   std::string dataset;
   std::string joints;
   run::ProcessOptions options;
+  std::string serve;            // --serve: the replay page's address after the run
+  std::string http_token_file;  // its access token; empty: a random one
+  double serve_for = 0.0;       // [s] how long to serve; 0: until Ctrl-C
 };
+
+// The cell the run will use (as processDataset loads it), for the replay's feed.
+config::CellConfig processCell(const ProcessArgs& a) {
+  if (a.options.config) return config::loadCellConfig(*a.options.config, a.options.sets);
+  const dataset::DatasetListing l = dataset::listDataset(a.dataset, a.options.list);
+  if (!l.info) throw std::invalid_argument(a.dataset + ": a plain folder needs --config");
+  return config::loadCellConfig(l.cell_file, a.options.sets);
+}
 
 geometry::JointVector parseJoints(const std::string& text) {
   geometry::JointVector q{};
@@ -81,6 +94,14 @@ void addProcessCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--clouds", a->options.list.clouds, "read the dataset's clouds/ instead of depth/");
+  cmd->add_option("--serve", a->serve,
+                  "after the run, serve its replay on the web dashboard at HOST:PORT (PORT "
+                  "alone: on 127.0.0.1) until Ctrl-C; prints the address with the token");
+  cmd->add_option("--http-token-file", a->http_token_file,
+                  "the --serve page's access token (first line of FILE) instead of a random one")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--serve-for", a->serve_for, "stop serving after S seconds (tests)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([a]() {
     try {
       if (!a->joints.empty()) a->options.robot_joints = parseJoints(a->joints);
@@ -89,8 +110,24 @@ void addProcessCommand(CLI::App& app) {
       throw CLI::RuntimeError(2);
     }
     try {
+      // --serve: the run's snapshots are kept and shown on the dashboard's replay page.
+      std::optional<config::CellConfig> cell;
+      std::unique_ptr<ui::UiFeed> feed;
+      ui::web::RecordingSink* recording = nullptr;
+      if (!a->serve.empty()) {
+        cell = processCell(*a);
+        std::vector<std::unique_ptr<ui::UiSink>> sinks;
+        sinks.push_back(ui::web::makeRecording(*cell));
+        recording = static_cast<ui::web::RecordingSink*>(sinks.back().get());
+        feed = std::make_unique<ui::UiFeed>(*cell, std::move(sinks));
+        a->options.runner.views = feed.get();
+      }
       const run::RunSummary s = run::processDataset(a->dataset, a->options);
       printSummary(s, a->options.runner.out.string());
+      if (recording) {
+        ui::web::serveRecording(*cell, *recording, a->serve, a->http_token_file, a->serve_for,
+                                std::cerr);
+      }
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
       throw CLI::RuntimeError(1);

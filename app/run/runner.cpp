@@ -141,6 +141,9 @@ const perception::FrameResult& Runner::process(const perception::DepthFrame& fra
                                                const perception::RobotState& robot) {
   last_ = monitor_->process(frame, robot);
   const double latency = options_.deliver ? options_.deliver(last_) : std::nan("");
+  // The views right after the robot: a halt's key frame (written in logEvents) takes tens of
+  // ms, which the operator would otherwise wait for on the screen.
+  updateViews(&last_);
   logEvents(last_.events, &last_);
   FrameRecord record = recordOf(last_);
   record.latency_ms = latency;
@@ -149,7 +152,6 @@ const perception::FrameResult& Runner::process(const perception::DepthFrame& fra
   clusters_.write(last_);
   overlays(last_);
   progress(frame.index, frame.timestamp);
-  updateViews(&last_);
   if (options_.on_frame) options_.on_frame(last_);
   return last_;
 }

@@ -5,12 +5,13 @@
 // decision: frames.csv's timestamp + latency, on the wall clock through the status file), that
 // it gets at least 10 updates a second, that STOP from the page reaches the monitor's event
 // log, and that the page, the WebSocket and STOP are refused without the token. Saves a
-// screenshot for the README.
+// screenshot for the README. Then `cellguard process --serve` on a short simulated recording:
+// the replay page loads the run's snapshots and its time slider shows the HALT.
 //
 //   node dashboard_test.mjs --cellguard build/cellguard --out DIR [--screenshot PNG]
 //
 // Exits 0 when every check passes, 1 on a failure, 77 (CTest's skip) when Chromium cannot start.
-import {spawn} from 'node:child_process';
+import {spawn, spawnSync} from 'node:child_process';
 import fs from 'node:fs';
 import net from 'node:net';
 import path from 'node:path';
@@ -18,7 +19,8 @@ import path from 'node:path';
 import {chromium} from 'playwright-core';
 
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
-const DURATION_S = 11;  // the first intrusion halts the robot about 5 s in
+const DURATION_S = 14;  // the first intrusion halts the robot about 5 s in
+const RATE_HZ = 30;     // the scenario's camera
 
 function args() {
   const a = {screenshot: ''};
@@ -91,13 +93,16 @@ function readCsv(file) {
 }
 
 // The first frame that turned RUN into HALT, and when its decision left [ms, wall clock].
+// frames.csv's timestamps are the simulator's schedule: they are the times the frames arrived
+// only while the simulator keeps up with real time (`late`: it fell behind).
 function intrusionFrame(m, status) {
   const rows = readCsv(path.join(m.out, 'frames.csv'));
+  const late = rows.length < 0.9 * DURATION_S * RATE_HZ ? rows.length : 0;
   const offset = status.unix_time_s - status.time_s;  // wall clock minus monitor clock [s]
   for (let i = 1; i < rows.length; ++i) {
     if (rows[i].state === 'HALT' && rows[i - 1].state === 'RUN') {
       const t = parseFloat(rows[i].timestamp) + parseFloat(rows[i].latency_ms) / 1000;
-      return {frame: parseInt(rows[i].index, 10), sentMs: (offset + t) * 1000};
+      return {frame: parseInt(rows[i].index, 10), sentMs: (offset + t) * 1000, late};
     }
   }
   return null;
@@ -127,11 +132,6 @@ async function refusedWithoutToken(browser, base) {
 async function dashboardChecks(page, m) {
   const dash = () => page.evaluate(() => window.cellguardDashboard.received.slice());
   await until('the first frame', async () => (await dash()).length > 0, 10000);
-  await sleep(2000);
-  let got = await dash();
-  const last = got[got.length - 1].at;
-  const recent = got.filter((x) => x.at > last - 2000).length;
-  check(recent >= 20, `at least 10 updates a second: ${recent} in the last 2 s`);
   // The first RUN, then the first HALT after it.
   await until('RUN', async () => (await dash()).some((x) => x.state === 'RUN'), 10000);
   const halt = await until('HALT after RUN', async () => {
@@ -140,6 +140,10 @@ async function dashboardChecks(page, m) {
     return r.slice(run).find((x) => x.state === 'HALT');
   }, 10000);
   console.log(`page: HALT at frame ${halt.frame}`);
+  // The rate while the robot ran: the 2 s before the halt (learning, earlier, is slower).
+  const got = await dash();
+  const recent = got.filter((x) => x.at > halt.at - 2000 && x.at <= halt.at).length;
+  check(recent >= 20, `at least 10 updates a second: ${recent} in the 2 s before the halt`);
   await sleep(400);
   const facts = await page.evaluate(() => ({
     state: document.getElementById('state').textContent,
@@ -162,6 +166,52 @@ async function stopChecks(page) {
   const shown = await until('state STOP', () => page.evaluate(
     () => window.cellguardDashboard.frame.state === 'STOP'), 3000).catch(() => false);
   check(shown, 'the page shows the monitor in STOP');
+}
+
+// `process --serve` on a simulated recording; the replay page shows the run with a slider.
+async function replayChecks(a, browser, token, tokenFile) {
+  const data = path.join(a.out, 'sim');
+  const sim = spawnSync(a.cellguard, ['simulate', path.join(ROOT, 'datasets/scenarios/intrusions.yaml'),
+                                      '--out', data, '--duration', '6', '--force'],
+                        {encoding: 'utf8', timeout: 60000});
+  check(sim.status === 0, 'simulate a 6 s recording');
+  const port = await freePort();
+  const child = spawn(a.cellguard, ['process', data, '--out', path.join(a.out, 'processed'),
+                                    '--no-video', '--serve', '127.0.0.1:' + port,
+                                    '--http-token-file', tokenFile, '--serve-for', '60'],
+                      {stdio: ['ignore', 'pipe', 'pipe']});
+  let log = '';
+  child.stderr.on('data', (d) => (log += d));
+  try {
+    await until('the replay server', () => /snapshots at http/.test(log), 60000);
+    const context = await browser.newContext({viewport: {width: 1280, height: 1100}});
+    const page = await context.newPage();
+    await page.goto('http://127.0.0.1:' + port + '/replay?token=' + token);
+    const n = await until('the recording', () => page.evaluate(
+      () => window.cellguardDashboard.replay && window.cellguardDashboard.replay.frames), 10000);
+    check(n > 30, `the replay holds the run's snapshots: ${n}`);
+    const facts = await page.evaluate(async () => {
+      const d = window.cellguardDashboard;
+      const doc = await (await fetch('/recording.json')).json();
+      const run = doc.frames.findIndex((f) => f.state === 'RUN');
+      const halt = doc.frames.findIndex((f, i) => i > run && f.state === 'HALT');
+      d.replay.show(halt);
+      await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 50)));
+      return {run, halt, state: document.getElementById('state').textContent,
+              slider: Number(document.getElementById('slider').value),
+              stopHidden: document.getElementById('control').hidden,
+              events: d.events, canvas: document.getElementById('topview').width};
+    });
+    check(facts.run >= 0 && facts.halt > facts.run && /^HALT/.test(facts.state) &&
+          facts.slider === facts.halt, `the slider shows the HALT at snapshot ${facts.halt}`);
+    check(facts.stopHidden, 'no STOP on a replay');
+    check(facts.events >= 4 && facts.canvas >= 320, `events (${facts.events}) and the top view`);
+    await context.close();
+  } finally {
+    child.kill('SIGTERM');
+  }
+  const code = await new Promise((r) => (child.exitCode !== null ? r(child.exitCode) : child.on('exit', r)));
+  check(code === 0, `process --serve stops cleanly on SIGTERM: ${code}`);
 }
 
 async function main() {
@@ -216,7 +266,10 @@ async function main() {
       const delay = seen ? seen.at - intrusion.sentMs : Infinity;
       check(seen && seen.frame === intrusion.frame,
             `the page got the intrusion frame ${intrusion.frame} itself (${seen ? seen.frame : '-'})`);
-      check(delay < 200, `HALT on the page ${delay.toFixed(0)} ms after the monitor decided it`);
+      check(delay < 200, `HALT on the page ${delay.toFixed(0)} ms after the monitor decided it` +
+            (seen ? ` (${(seen.sent - intrusion.sentMs).toFixed(0)} ms to leave the server)` : '') +
+            (intrusion.late ? `; the simulator fell behind real time (${intrusion.late} of ` +
+                              `${DURATION_S * RATE_HZ} frames): the machine is too busy` : ''));
     }
     const events = fs.readFileSync(path.join(m.out, 'events.jsonl'), 'utf8').trim().split('\n')
       .map((l) => JSON.parse(l));
@@ -224,6 +277,10 @@ async function main() {
     check(Boolean(stopEvent), 'the monitor logged the STOP from the dashboard' +
           (stopEvent ? `: "${stopEvent.detail}"` : ''));
     check(/web: refused GET \/ from 127\.0\.0\.1/.test(m.log), 'the monitor logged the refusals');
+    await replayChecks(a, browser, token, tokenFile);
+  } catch (e) {
+    console.error(m.log.split('\n').slice(-15).join('\n'));
+    throw e;
   } finally {
     if (m.child.exitCode === null) m.child.kill('SIGTERM');
     await browser.close();

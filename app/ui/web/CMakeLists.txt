@@ -27,6 +27,7 @@ add_custom_command(OUTPUT ${web_assets_cpp}
 add_library(cellguard_ui_web
   ${web_assets_cpp}
   frame_json.cpp
+  recording.cpp
   web_auth.cpp
   web_cli.cpp
   web_http.cpp

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "app/ui/web/recording.hpp"
 #include "app/ui/web/web_server.hpp"
 #include "config/cell_config.hpp"
 
@@ -15,5 +16,14 @@ namespace cellguard::ui::web {
 /// std::runtime_error on a bad address, an unreadable token file or a port in use.
 std::unique_ptr<WebServer> startDashboard(const config::CellConfig& cell, const std::string& http,
                                           const std::string& token_file, std::ostream& log);
+
+/// The sink that keeps an offline run's snapshots for `process --serve` (RecordingSink).
+std::unique_ptr<RecordingSink> makeRecording(const config::CellConfig& cell);
+
+/// Serves `recording` on the dashboard's replay page (/replay) until SIGINT or SIGTERM, or for
+/// `seconds` when > 0. Prints the address to open on `log`. Throws like startDashboard.
+void serveRecording(const config::CellConfig& cell, const RecordingSink& recording,
+                    const std::string& http, const std::string& token_file, double seconds,
+                    std::ostream& log);
 
 }  // namespace cellguard::ui::web

@@ -26,6 +26,7 @@ const char* contentType(std::string_view name) {
 std::string_view assetFor(std::string_view path) {
   if (path == "/" || path == "/index.html") return "index.html";
   if (path == "/ar") return "ar.html";
+  if (path == "/replay") return "index.html";
   if (path.size() > 1 && path.find('/', 1) == std::string_view::npos) return path.substr(1);
   return {};
 }
@@ -107,6 +108,9 @@ std::shared_ptr<Response> answer(WebServer::Impl& server, const Request& r,
     res->set(http::field::set_cookie,
              std::string(kTokenCookie) + "=" + p.token + "; HttpOnly; SameSite=Strict; Path=/");
     return res;
+  }
+  if (path == "/recording.json" && server.options.recording) {
+    return makeResponse(r, http::status::ok, *server.options.recording, "application/json");
   }
   const std::string_view name = assetFor(path);
   const std::string_view body = name.empty() ? std::string_view() : webAsset(name);

@@ -151,7 +151,10 @@ std::string WebServer::Impl::frameFor(std::uint64_t event_cursor) const {
     out += events[i - first];
     comma = true;
   }
-  out += "],";
+  // When the frame left the server [ms, wall clock], for the page's latency figures.
+  const auto wall = std::chrono::system_clock::now().time_since_epoch();
+  out += "],\"sent_ms\":" +
+         std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(wall).count()) + ",";
   // frame_body is an object "{...}" whose keys follow.
   out.append(frame_body, 1, std::string::npos);
   return out;

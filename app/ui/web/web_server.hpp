@@ -27,6 +27,9 @@ struct WebOptions {
   std::string cell_name;
   double robot_margin = 0.10;   ///< ω [m]: the distance plot's Z_r edge
   double danger_margin = 0.25;  ///< Δω [m]: Z_d's width beyond it
+  /// A recorded run (RecordingSink::document()) served at /recording.json for the replay page
+  /// /replay; null: none (a live monitor).
+  std::shared_ptr<const std::string> recording;
 };
 
 /// `host:port` or `port` (then on 127.0.0.1) as WebOptions' address and port. Throws

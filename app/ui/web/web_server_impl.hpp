@@ -106,7 +106,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 };
 
 /// One WebSocket client: sends the cell once, the history, then the newest frame whenever the
-/// previous message has left; reads STOP.
+/// previous message has left (and, once the client sends acks, has been acknowledged); reads
+/// STOP and acks.
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
   WsSession(std::shared_ptr<WebServer::Impl> server, tcp::socket socket, std::string peer);
@@ -138,6 +139,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   std::uint64_t sent_seq_ = 0;
   std::uint64_t event_cursor_ = 0;
   std::chrono::steady_clock::time_point write_started_{};
+  bool acking_ = false;        // the client acknowledges frames ({"type":"ack"})
+  bool awaiting_ack_ = false;  // a frame went out and its ack has not come back
+  std::chrono::steady_clock::time_point ack_wait_started_{};
 };
 
 /// The answer to one HTTP request (not an upgrade), or null when the request is handed on.

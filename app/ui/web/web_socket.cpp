@@ -45,8 +45,15 @@ void WsSession::onRead(beast::error_code ec) {
   const std::string text = beast::buffers_to_string(in_.data());
   in_.consume(in_.size());
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_object() && j.value("type", "") == "stop") {
+  const std::string type = j.is_object() ? j.value("type", "") : "";
+  if (type == "stop") {
     server_->addCommand({perception::CommandKind::kStop, "dashboard " + peer_});
+  } else if (type == "ack") {
+    // The page has handled the previous frame: from now on it gets one frame per ack, so that
+    // frames cannot queue up in a busy browser (they would arrive late).
+    acking_ = true;
+    awaiting_ack_ = false;
+    offer();
   } else {
     // GO, CONFIRM or anything else: a screen never makes the robot move.
     server_->refuse("WebSocket message from " + peer_ + ": only {\"type\":\"stop\"} is taken");
@@ -65,8 +72,10 @@ void WsSession::offer() {
     sent_history_ = true;
     return write(server_->historyMessage());
   }
-  if (sent_seq_ == server_->frame_seq) return;
+  if (sent_seq_ == server_->frame_seq || (acking_ && awaiting_ack_)) return;
   sent_seq_ = server_->frame_seq;
+  awaiting_ack_ = acking_;
+  ack_wait_started_ = std::chrono::steady_clock::now();
   write(server_->frameFor(event_cursor_));
   event_cursor_ = server_->next_event;
   ++server_->frames_sent;
@@ -85,7 +94,9 @@ void WsSession::write(std::string message) {
 }
 
 bool WsSession::stalled(std::chrono::steady_clock::duration timeout) const {
-  return writing_ && std::chrono::steady_clock::now() - write_started_ > timeout;
+  const auto now = std::chrono::steady_clock::now();
+  return (writing_ && now - write_started_ > timeout) ||
+         (awaiting_ack_ && now - ack_wait_started_ > timeout);
 }
 
 void WsSession::close() {

@@ -240,6 +240,29 @@ TEST(WebServer, NewClientGetsTheEventsItMissedAndSkipsToTheNewestFrame) {
   EXPECT_EQ((*f)["events"][0]["detail"], "event 6");
 }
 
+TEST(WebServer, AClientThatAcksGetsOneFramePerAck) {
+  WebServer server(options());
+  WsClient c;
+  ASSERT_TRUE(c.connect(server.port(), "/ws", bearer()));
+  server.publish(frame(1, 20));
+  auto f = readType(c, "frame");
+  ASSERT_TRUE(f);
+  ASSERT_TRUE(c.write(R"({"type":"ack"})"));  // from now on: one frame per ack
+  server.publish(frame(2, 20));
+  f = readType(c, "frame");
+  ASSERT_TRUE(f);
+  EXPECT_EQ((*f)["frame"], 2);
+  server.publish(frame(3, 20));
+  server.publish(frame(4, 20));
+  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(c.write(R"({"type":"ack"})"));
+  f = readType(c, "frame");
+  ASSERT_TRUE(f);
+  EXPECT_EQ((*f)["frame"], 4) << "frame 3 went out before the ack";
+  EXPECT_EQ((*f)["events"].size(), 2u);   // frame 3's event is not lost
+  EXPECT_EQ(server.stats().refused, 0u);  // an ack is not a refused command
+}
+
 TEST(WebServer, SlowClientIsDroppedWhileAnotherKeepsUp) {
   WebOptions o = options();
   o.write_timeout_s = 0.5;

@@ -23,7 +23,8 @@
   };
   root.cellguardDashboard = dash;
 
-  const plot = {t: [], d: [], ms: [], distance: null, latency: null, dirty: false, last: 0};
+  const plot = {t: [], d: [], ms: [], distance: null, latency: null, dirty: false, last: 0,
+                title: ''};
 
   function trimPlot() {
     const t0 = plot.t.length ? plot.t[plot.t.length - 1] - HISTORY_S : 0;
@@ -41,7 +42,7 @@
     if (plot.distance) return;
     plot.distance = charts.distanceChart($('chart-distance'), {t: plot.t, d: plot.d},
       {omega: cell.robot_margin, delta: cell.danger_margin, height: 200,
-       title: 'Closest change to the robot (last ' + HISTORY_S / 60 + ' min)'});
+       title: 'Closest change to the robot (' + (plot.title || 'last ' + HISTORY_S / 60 + ' min') + ')'});
     plot.latency = charts.latencyChart($('chart-latency'), {t: plot.t, ms: plot.ms},
       {title: 'Decision latency: frame arrival to permit sent', height: 200});
   }
@@ -128,7 +129,8 @@
 
   let drawPending = false;
   function onFrame(f) {
-    dash.received.push({seq: f.seq, frame: f.frame, time: f.time, state: f.state, at: Date.now()});
+    dash.received.push({seq: f.seq, frame: f.frame, time: f.time, state: f.state, at: Date.now(),
+                        sent: f.sent_ms});
     if (dash.received.length > RECEIVED_KEPT) dash.received.splice(0, dash.received.length - RECEIVED_KEPT);
     dash.frame = f;
     showFigures(f);
@@ -138,18 +140,21 @@
     plot.ms.push(f.latency_ms);
     trimPlot();
     plot.dirty = true;
-    // The canvas is drawn once per animation frame, with the newest snapshot.
-    if (!drawPending && dash.cell) {
-      drawPending = true;
-      root.requestAnimationFrame(() => {
-        drawPending = false;
-        const d = root.cellguardTopView.decode(dash.cell, dash.frame);
-        const canvas = $('topview');
-        const s = Math.max(1, Math.floor(Math.min(720, canvas.parentNode.clientWidth) / d.grid.width));
-        root.cellguardTopView.draw(canvas, dash.cell, dash.frame, d, s);
-        redrawCharts(false);
-      });
-    }
+    drawSoon();
+  }
+
+  // The canvas is drawn once per animation frame, with the newest snapshot.
+  function drawSoon() {
+    if (drawPending || !dash.cell) return;
+    drawPending = true;
+    root.requestAnimationFrame(() => {
+      drawPending = false;
+      const d = root.cellguardTopView.decode(dash.cell, dash.frame);
+      const canvas = $('topview');
+      const s = Math.max(1, Math.floor(Math.min(720, canvas.parentNode.clientWidth) / d.grid.width));
+      root.cellguardTopView.draw(canvas, dash.cell, dash.frame, d, s);
+      redrawCharts(false);
+    });
   }
 
   function connect() {
@@ -160,7 +165,11 @@
       const m = JSON.parse(ev.data);
       if (m.type === 'cell') onCell(m);
       else if (m.type === 'history') onHistory(m);
-      else if (m.type === 'frame') onFrame(m);
+      else if (m.type === 'frame') {
+        onFrame(m);
+        // Ready for the next one: the server sends a frame per ack, so none queue up here.
+        ws.send('{"type":"ack"}');
+      }
     };
     ws.onclose = () => {
       $('connection').textContent = 'disconnected: reconnecting';
@@ -192,6 +201,69 @@
   }
   dash.stop = stop;
 
+  // The replay of a recorded run (`cellguard process --serve`): every kept snapshot at once,
+  // a time slider, play / pause; no STOP (there is no robot).
+  async function replay() {
+    $('control').hidden = true;
+    $('connection').textContent = 'replay of a recorded run';
+    const doc = await (await fetch('/recording.json', {cache: 'no-store'})).json();
+    const frames = doc.frames;
+    if (!doc.cell || !frames.length) {
+      $('reasons').textContent = 'the run has no snapshots';
+      return;
+    }
+    plot.title = 'whole run';
+    onCell(doc.cell);
+    plot.t = frames.map((f) => f.time);
+    plot.d = frames.map((f) => f.min_distance);
+    plot.ms = frames.map((f) => f.latency_ms);
+    plot.dirty = true;
+    redrawCharts(true);
+    const slider = $('slider');
+    slider.max = String(frames.length - 1);
+    $('replay').hidden = false;
+    const show = (i) => {
+      i = Math.max(0, Math.min(frames.length - 1, i));
+      slider.value = String(i);
+      dash.frame = frames[i];
+      dash.index = i;
+      showFigures(frames[i]);
+      $('events').tBodies[0].textContent = '';
+      dash.events = 0;
+      for (let k = 0; k <= i; ++k) addEvents(frames[k].events);
+      $('replay-time').textContent = fixed(frames[i].time, 2) + ' s of ' +
+                                     fixed(frames[frames.length - 1].time, 2) + ' s';
+      drawSoon();
+    };
+    let timer = null;
+    const play = () => {
+      if (timer) {
+        clearInterval(timer);
+        timer = null;
+        $('play').textContent = 'play';
+        return;
+      }
+      $('play').textContent = 'pause';
+      let i = Number(slider.value) >= frames.length - 1 ? 0 : Number(slider.value);
+      const wall0 = Date.now();
+      const t0 = frames[i].time;
+      timer = setInterval(() => {
+        const t = t0 + (Date.now() - wall0) / 1000;
+        while (i + 1 < frames.length && frames[i + 1].time <= t) ++i;
+        show(i);
+        if (i >= frames.length - 1) play();
+      }, 50);
+    };
+    slider.addEventListener('input', () => show(Number(slider.value)));
+    $('play').addEventListener('click', play);
+    dash.replay = {frames: frames.length, show};
+    show(0);
+  }
+
   $('stop').addEventListener('click', stop);
-  connect();
+  if (location.pathname === '/replay') {
+    replay();
+  } else {
+    connect();
+  }
 })(window);
