@@ -16,3 +16,11 @@ add_test(NAME DashboardBrowserTest
                  ${CMAKE_CURRENT_BINARY_DIR}/dashboard)
 set_tests_properties(DashboardBrowserTest PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 120
                      RUN_SERIAL TRUE ENVIRONMENT BROWSER_TEST=dashboard_test.mjs)
+
+# The AR view (/ar) with the npm `iwer` WebXR emulator: an immersive-ar session on a live sim:
+# monitor, registration by touching the markers, the fence on Z_d's border within one cell.
+add_test(NAME ArBrowserTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:cellguard>
+                 ${CMAKE_CURRENT_BINARY_DIR}/ar)
+set_tests_properties(ArBrowserTest PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 120
+                     RUN_SERIAL TRUE ENVIRONMENT BROWSER_TEST=ar_test.mjs)

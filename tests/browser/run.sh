@@ -17,6 +17,10 @@ if [[ ! -f $here/node_modules/playwright-core/package.json ]]; then
   echo "SKIP: no playwright-core in tests/browser/node_modules (run: npm ci --prefix tests/browser)"
   exit 77
 fi
+if [[ ${BROWSER_TEST:-} == ar_test.mjs && ! -f $here/node_modules/iwer/package.json ]]; then
+  echo "SKIP: no iwer in tests/browser/node_modules (run: npm ci --prefix tests/browser)"
+  exit 77
+fi
 exe=$1
 out=$2
 shift 2

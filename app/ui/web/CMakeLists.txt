@@ -12,6 +12,9 @@ set(web_assets
   ${page_dir}/dashboard.js
   ${page_dir}/dashboard.css
   ${page_dir}/topview.js
+  ${page_dir}/ar.html
+  ${page_dir}/ar.js
+  ${page_dir}/ar_math.js
   ${report_dir}/web/charts.js
   ${report_dir}/vendor/uplot/uPlot.iife.min.js
   ${report_dir}/vendor/uplot/uPlot.min.css)

@@ -106,6 +106,29 @@ TEST(WebServer, PageNeedsTheToken) {
   EXPECT_NE(server.health().detail.find("3 refused"), std::string::npos);
 }
 
+TEST(WebServer, ServesTheArPageTheReplayAndItsRecordingWithTheTokenOnly) {
+  WebOptions o = options();
+  o.recording = std::make_shared<const std::string>(R"({"cell":null,"frames":[]})");
+  WebServer server(o);
+  for (const char* path : {"/ar", "/replay", "/recording.json", "/ar.js", "/charts.js"}) {
+    auto none = httpRequest(server.port(), test::http::verb::get, path);
+    ASSERT_TRUE(none);
+    EXPECT_EQ(none->result_int(), 401) << path;
+    auto ok = httpRequest(server.port(), test::http::verb::get, path, bearer());
+    ASSERT_TRUE(ok);
+    EXPECT_EQ(ok->result_int(), 200) << path;
+    EXPECT_GT(ok->body().size(), 10u) << path;
+  }
+  auto missing = httpRequest(server.port(), test::http::verb::get, "/nothing.js", bearer());
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->result_int(), 404);
+  // A live monitor's server has no recording.
+  WebServer live(options());
+  auto none = httpRequest(live.port(), test::http::verb::get, "/recording.json", bearer());
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->result_int(), 404);
+}
+
 TEST(WebServer, QueryTokenBecomesAStrictHttpOnlyCookie) {
   WebServer server(options());
   auto first = httpRequest(server.port(), test::http::verb::get, "/?token=" + kToken);
