@@ -169,9 +169,11 @@
       ctx.strokeStyle = b.kind === 'stop' ? '#c92a2a' : '#333';
       ctx.lineWidth = 2;
       ctx.stroke();
-      // Labels alternate below and above, so that buttons side by side stay legible.
+      // Labels on three rows (below, above, further below), so that buttons side by side stay
+      // legible.
       ctx.fillStyle = '#111';
-      const dy = i % 2 ? -(r + 4) : r + 12;
+      const size = Math.max(9, 2 * s);
+      const dy = [r + size + 2, -(r + 4), r + 2 * size + 4][i % 3];
       ctx.fillText(b.name.toUpperCase(), x, y + dy);
     });
   }
