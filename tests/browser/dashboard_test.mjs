@@ -261,15 +261,33 @@ async function main() {
     const intrusion = intrusionFrame(m, status);
     check(intrusion !== null, 'frames.csv has a RUN -> HALT frame');
     if (intrusion) {
-      const seen = (await page.evaluate(() => window.cellguardDashboard.received))
-        .find((x) => x.frame >= intrusion.frame && x.state === 'HALT');
+      const received = await page.evaluate(() => window.cellguardDashboard.received);
+      const seen = received.find((x) => x.frame >= intrusion.frame && x.state === 'HALT');
+      // For the reader: how late the frames of the second before arrived against their
+      // timestamps (the simulator's lag plus the web path); not a check.
+      const offset = status.unix_time_s - status.time_s;
+      const before = received.filter((x) => x.frame < intrusion.frame && x.frame >= intrusion.frame - RATE_HZ)
+        .map((x) => x.at - (offset + x.time) * 1000).sort((p, q) => p - q);
+      if (before.length) {
+        console.log(`info: the second before, frames reached the page ${before[0].toFixed(0)}-` +
+                    `${before[before.length - 1].toFixed(0)} ms after their timestamps`);
+      }
       const delay = seen ? seen.at - intrusion.sentMs : Infinity;
       check(seen && seen.frame === intrusion.frame,
             `the page got the intrusion frame ${intrusion.frame} itself (${seen ? seen.frame : '-'})`);
-      check(delay < 200, `HALT on the page ${delay.toFixed(0)} ms after the monitor decided it` +
-            (seen ? ` (${(seen.sent - intrusion.sentMs).toFixed(0)} ms to leave the server)` : '') +
-            (intrusion.late ? `; the simulator fell behind real time (${intrusion.late} of ` +
-                              `${DURATION_S * RATE_HZ} frames): the machine is too busy` : ''));
+      if (!intrusion.late) {
+        check(delay < 200, `HALT on the page ${delay.toFixed(0)} ms after the monitor decided it` +
+              (seen ? ` (${(seen.sent - intrusion.sentMs).toFixed(0)} ms to leave the server)` : ''));
+      } else {
+        // A busy machine: the simulator fell behind real time, so frames.csv's timestamps (its
+        // schedule) are earlier than the frames' arrival. The reference is then the moment the
+        // monitor handed the snapshot over, right after its decision (the server's stamp).
+        const web = seen ? seen.at - seen.published : Infinity;
+        check(web < 200, `HALT on the page ${web.toFixed(0)} ms after the monitor handed over ` +
+              `the intrusion frame's snapshot (the simulator fell behind real time: ` +
+              `${intrusion.late} of ${DURATION_S * RATE_HZ} frames, so frames.csv's times are ` +
+              `${delay.toFixed(0)} ms early)`);
+      }
     }
     const events = fs.readFileSync(path.join(m.out, 'events.jsonl'), 'utf8').trim().split('\n')
       .map((l) => JSON.parse(l));

@@ -109,9 +109,11 @@ void WebServer::Impl::onTick() {
 
 void WebServer::Impl::takePending() {
   std::vector<std::shared_ptr<const UiFrame>> frames;
+  std::int64_t published_ms = 0;
   {
     std::lock_guard<std::mutex> lock(mutex);
     frames.swap(pending);
+    published_ms = pending_wall_ms;
     notify_posted.store(false);
   }
   if (frames.empty() || closed.load()) return;
@@ -137,7 +139,9 @@ void WebServer::Impl::takePending() {
     cell["danger_margin"] = options.danger_margin;
     cell_message = cell.dump();
   }
-  frame_body = frameMessage(latest).dump();
+  nlohmann::json body = frameMessage(latest);
+  body["published_ms"] = published_ms;  // the monitor handed it over: right after its decision
+  frame_body = body.dump();
   ++frame_seq;
   for (const auto& s : sessions) s->offer();
 }
@@ -231,8 +235,11 @@ std::string WebServer::url() const {
 void WebServer::publish(std::shared_ptr<const UiFrame> frame) {
   if (!frame || impl_->closed.load()) return;
   impl_->last_publish.store(frame->time);
+  const auto wall = std::chrono::system_clock::now().time_since_epoch();
+  const std::int64_t wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(wall).count();
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->pending_wall_ms = wall_ms;
     impl_->pending.push_back(std::move(frame));
     if (impl_->pending.size() > kMaxPending) impl_->pending.erase(impl_->pending.begin());
   }

@@ -44,6 +44,7 @@ struct WebServer::Impl : std::enable_shared_from_this<WebServer::Impl> {
   // Shared with the monitor loop's thread (publish, takeCommands, health).
   mutable std::mutex mutex;
   std::vector<std::shared_ptr<const UiFrame>> pending;  // newest last, bounded
+  std::int64_t pending_wall_ms = 0;  // when the newest of them was published [ms, wall clock]
   std::vector<perception::Command> commands;
   std::deque<std::string> refusal_log;
   std::atomic<bool> notify_posted{false};

@@ -130,7 +130,7 @@
   let drawPending = false;
   function onFrame(f) {
     dash.received.push({seq: f.seq, frame: f.frame, time: f.time, state: f.state, at: Date.now(),
-                        sent: f.sent_ms});
+                        sent: f.sent_ms, published: f.published_ms});
     if (dash.received.length > RECEIVED_KEPT) dash.received.splice(0, dash.received.length - RECEIVED_KEPT);
     dash.frame = f;
     showFigures(f);
