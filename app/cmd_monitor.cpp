@@ -8,6 +8,7 @@
 #include "app/live/live_loop.hpp"
 #include "app/ui/projector/projector_options.hpp"
 #include "app/ui/ui_feed.hpp"
+#include "app/ui/web/web_cli.hpp"
 #include "config/config_error.hpp"
 #include "config/separation_check.hpp"
 
@@ -32,6 +33,8 @@ struct MonitorArgs {
   bool quiet = false;
   bool video = false;
   ui::projector::ProjectorArgs projector;
+  std::string http;             // the web dashboard's address, empty: none
+  std::string http_token_file;  // its access token; empty: a random one
 };
 
 void installSignals() {
@@ -52,6 +55,8 @@ int runMonitor(const MonitorArgs& a) {
   std::vector<std::unique_ptr<ui::UiSink>> sinks;
   if (auto p = ui::projector::makeProjectorSink(a.projector, cell, false))
     sinks.push_back(std::move(p));
+  if (!a.http.empty())
+    sinks.push_back(ui::web::startDashboard(cell, a.http, a.http_token_file, std::cerr));
   ui::UiFeed views(cell, std::move(sinks));
   live::LiveOptions o;
   if (!views.empty()) o.views = &views;
@@ -117,6 +122,12 @@ void addMonitorCommand(CLI::App& app) {
                   "override a cell config value, e.g. --set live.ur.permit_bit=65");
   addAllowUndersizedFlag(*cmd, a->allow_undersized);
   cmd->add_flag("--quiet", a->quiet, "no progress line every second");
+  cmd->add_option("--http", a->http,
+                  "serve the web dashboard at HOST:PORT (PORT alone: on 127.0.0.1), e.g. "
+                  "127.0.0.1:8080; prints its address with the access token (docs/operator-ui.md)");
+  cmd->add_option("--http-token-file", a->http_token_file,
+                  "the dashboard's access token (first line of FILE) instead of a random one")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--video", a->video, "write the overlay video of the decisions (costs loop time)");
   ui::projector::addProjectorOptions(*cmd, a->projector, false);
   cmd->callback([a]() {

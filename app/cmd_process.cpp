@@ -6,6 +6,8 @@
 #include "app/commands.hpp"
 #include "app/run/process_dataset.hpp"
 #include "app/ui/projector/projector_options.hpp"
+#include "app/ui/ui_feed.hpp"
+#include "app/ui/web/web_cli.hpp"
 #include "config/config_error.hpp"
 
 namespace cellguard::app {
@@ -16,7 +18,18 @@ struct ProcessArgs {
   std::string joints;
   run::ProcessOptions options;
   ui::projector::ProjectorArgs projector;
+  std::string serve;            // --serve: the replay page's address after the run
+  std::string http_token_file;  // its access token; empty: a random one
+  double serve_for = 0.0;       // [s] how long to serve; 0: until Ctrl-C
 };
+
+// The cell the run will use (as processDataset loads it), for the replay's feed.
+config::CellConfig processCell(const ProcessArgs& a) {
+  if (a.options.config) return config::loadCellConfig(*a.options.config, a.options.sets);
+  const dataset::DatasetListing l = dataset::listDataset(a.dataset, a.options.list);
+  if (!l.info) throw std::invalid_argument(a.dataset + ": a plain folder needs --config");
+  return config::loadCellConfig(l.cell_file, a.options.sets);
+}
 
 geometry::JointVector parseJoints(const std::string& text) {
   geometry::JointVector q{};
@@ -43,18 +56,6 @@ void printSummary(const run::RunSummary& s, const std::string& out) {
   }
   std::cerr << "\nprocess: wrote " << out
             << "/{events.jsonl,frames.csv,summary.json,report.html}\n";
-}
-
-// The projected UI for every frame (--projector png:DIR); its feed needs the cell the run uses.
-std::unique_ptr<ui::UiFeed> projectorFeed(const ProcessArgs& a) {
-  if (a.projector.output.empty()) return nullptr;
-  const std::filesystem::path file =
-      a.options.config ? *a.options.config
-                       : dataset::listDataset(a.dataset, a.options.list).cell_file;
-  const config::CellConfig cell = config::loadCellConfig(file, a.options.sets);
-  std::vector<std::unique_ptr<ui::UiSink>> sinks;
-  sinks.push_back(ui::projector::makeProjectorSink(a.projector, cell, true));
-  return std::make_unique<ui::UiFeed>(cell, std::move(sinks));
 }
 
 }  // namespace
@@ -96,6 +97,14 @@ void addProcessCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--clouds", a->options.list.clouds, "read the dataset's clouds/ instead of depth/");
   ui::projector::addProjectorOptions(*cmd, a->projector, true);
+  cmd->add_option("--serve", a->serve,
+                  "after the run, serve its replay on the web dashboard at HOST:PORT (PORT "
+                  "alone: on 127.0.0.1) until Ctrl-C; prints the address with the token");
+  cmd->add_option("--http-token-file", a->http_token_file,
+                  "the --serve page's access token (first line of FILE) instead of a random one")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--serve-for", a->serve_for, "stop serving after S seconds (tests)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([a]() {
     try {
       if (!a->joints.empty()) a->options.robot_joints = parseJoints(a->joints);
@@ -104,12 +113,32 @@ void addProcessCommand(CLI::App& app) {
       throw CLI::RuntimeError(2);
     }
     try {
-      const std::unique_ptr<ui::UiFeed> views = projectorFeed(*a);
+      // The run's views: the projected UI of every frame (--projector png:DIR) and, with
+      // --serve, the snapshots kept for the dashboard's replay page.
+      std::optional<config::CellConfig> cell;
+      if (!a->projector.output.empty() || !a->serve.empty()) cell = processCell(*a);
+      std::vector<std::unique_ptr<ui::UiSink>> sinks;
+      ui::UiSink* projector = nullptr;
+      ui::web::RecordingSink* recording = nullptr;
+      if (!a->projector.output.empty()) {
+        sinks.push_back(ui::projector::makeProjectorSink(a->projector, *cell, true));
+        projector = sinks.back().get();
+      }
+      if (!a->serve.empty()) {
+        sinks.push_back(ui::web::makeRecording(*cell));
+        recording = static_cast<ui::web::RecordingSink*>(sinks.back().get());
+      }
+      std::unique_ptr<ui::UiFeed> feed;
+      if (!sinks.empty()) feed = std::make_unique<ui::UiFeed>(*cell, std::move(sinks));
       run::ProcessOptions options = a->options;
-      options.runner.views = views.get();
+      options.runner.views = feed.get();
       const run::RunSummary s = run::processDataset(a->dataset, options);
-      if (views) views->close();
+      if (projector) projector->close();  // its last PNGs written
       printSummary(s, a->options.runner.out.string());
+      if (recording) {
+        ui::web::serveRecording(*cell, *recording, a->serve, a->http_token_file, a->serve_for,
+                                std::cerr);
+      }
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
       throw CLI::RuntimeError(1);

@@ -6,3 +6,4 @@ target_include_directories(cellguard_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cellguard_ui PUBLIC cellguard_perception cellguard_config_types
                       PRIVATE cellguard_warnings)
 add_subdirectory(projector)
+add_subdirectory(web)
