@@ -93,16 +93,24 @@ function readCsv(file) {
 }
 
 // The first frame that turned RUN into HALT, and when its decision left [ms, wall clock].
+// How far the monitor ran behind the simulator's schedule in the second before frame `n`
+// [ms]: the least, over those frames, of the moment the monitor handed a snapshot over
+// (published_ms) minus its frame's timestamp. Near 0 while the simulator keeps up with real time.
+function lagBefore(received, n, offset) {
+  const lags = received.filter((x) => x.frame < n && x.frame >= n - RATE_HZ)
+    .map((x) => x.published - (offset + x.time) * 1000);
+  return lags.length ? Math.min(...lags) : 0;
+}
+
 // frames.csv's timestamps are the simulator's schedule: they are the times the frames arrived
-// only while the simulator keeps up with real time (`late`: it fell behind).
+// only while the simulator keeps up with real time.
 function intrusionFrame(m, status) {
   const rows = readCsv(path.join(m.out, 'frames.csv'));
-  const late = rows.length < 0.9 * DURATION_S * RATE_HZ ? rows.length : 0;
   const offset = status.unix_time_s - status.time_s;  // wall clock minus monitor clock [s]
   for (let i = 1; i < rows.length; ++i) {
     if (rows[i].state === 'HALT' && rows[i - 1].state === 'RUN') {
       const t = parseFloat(rows[i].timestamp) + parseFloat(rows[i].latency_ms) / 1000;
-      return {frame: parseInt(rows[i].index, 10), sentMs: (offset + t) * 1000, late};
+      return {frame: parseInt(rows[i].index, 10), sentMs: (offset + t) * 1000};
     }
   }
   return null;
@@ -275,7 +283,8 @@ async function main() {
       const delay = seen ? seen.at - intrusion.sentMs : Infinity;
       check(seen && seen.frame === intrusion.frame,
             `the page got the intrusion frame ${intrusion.frame} itself (${seen ? seen.frame : '-'})`);
-      if (!intrusion.late) {
+      const lag = lagBefore(received, intrusion.frame, offset);
+      if (lag < 100) {
         check(delay < 200, `HALT on the page ${delay.toFixed(0)} ms after the monitor decided it` +
               (seen ? ` (${(seen.sent - intrusion.sentMs).toFixed(0)} ms to leave the server)` : ''));
       } else {
@@ -284,9 +293,8 @@ async function main() {
         // monitor handed the snapshot over, right after its decision (the server's stamp).
         const web = seen ? seen.at - seen.published : Infinity;
         check(web < 200, `HALT on the page ${web.toFixed(0)} ms after the monitor handed over ` +
-              `the intrusion frame's snapshot (the simulator fell behind real time: ` +
-              `${intrusion.late} of ${DURATION_S * RATE_HZ} frames, so frames.csv's times are ` +
-              `${delay.toFixed(0)} ms early)`);
+              `the intrusion frame's snapshot (the machine is busy: the monitor ran ` +
+              `${lag.toFixed(0)} ms behind the simulator's schedule, which frames.csv's times are)`);
       }
     }
     const events = fs.readFileSync(path.join(m.out, 'events.jsonl'), 'utf8').trim().split('\n')
