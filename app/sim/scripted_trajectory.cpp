@@ -39,8 +39,8 @@ RobotMotionConfig resolveTrajectory(const config::ScenarioConfig& scenario,
     if (w.has_q) {
       wp.q = w.q;
     } else {
-      const auto q = solveToolDown(robot, w.tool, w.tool_yaw, prev,
-                                   {w.tool_tilt[0], w.tool_tilt[1]});
+      const auto q =
+          solveToolDown(robot, w.tool, w.tool_yaw, prev, {w.tool_tilt[0], w.tool_tilt[1]});
       if (!q) throw config::ConfigError(file, key(i, "tool"), "out of reach of the arm");
       wp.q = *q;
     }
