@@ -10,52 +10,19 @@
 // Exits 0 when every check passes, 1 on a failure, 77 (CTest's skip) when Chromium cannot start.
 import {spawn} from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
 import path from 'node:path';
 import {createRequire} from 'node:module';
 
 import {chromium} from 'playwright-core';
 
+import {check, findChromium, finish, freePort, parseArgs, sleep, until} from './support.mjs';
+
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
 const require = createRequire(import.meta.url);
 const IWER = fs.readFileSync(require.resolve('iwer/build/iwer.min.js'), 'utf8');
 
-const failures = [];
-function check(ok, what) {
-  console.log((ok ? 'ok   ' : 'FAIL ') + what);
-  if (!ok) failures.push(what);
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-async function until(what, fn, timeoutMs) {
-  const end = Date.now() + timeoutMs;
-  while (Date.now() < end) {
-    const v = await fn();
-    if (v) return v;
-    await sleep(30);
-  }
-  throw new Error('timed out waiting for ' + what);
-}
-
 function args() {
-  const a = {};
-  const argv = process.argv.slice(2);
-  for (let i = 0; i + 1 < argv.length; i += 2) a[argv[i].replace(/^--/, '')] = argv[i + 1];
-  if (!a.cellguard || !a.out) {
-    console.error('usage: ar_test.mjs --cellguard EXE --out DIR');
-    process.exit(2);
-  }
-  return a;
-}
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = net.createServer();
-    s.on('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const port = s.address().port;
-      s.close(() => resolve(port));
-    });
-  });
+  return parseArgs('ar_test.mjs --cellguard EXE --out DIR');
 }
 
 // The robot-to-room transform the test places the cell with (column-major 4x4): the robot
@@ -160,8 +127,7 @@ async function register(page, T) {
 
 async function main() {
   const a = args();
-  const exe = [process.env.CHROMIUM, '/usr/bin/chromium', '/usr/bin/chromium-browser']
-    .find((c) => c && fs.existsSync(c));
+  const exe = findChromium();
   if (!exe) {
     console.log('SKIP: no Chromium (/usr/bin/chromium; Debian package `chromium`, or set CHROMIUM)');
     process.exit(77);
@@ -241,12 +207,7 @@ async function main() {
     child.kill('SIGTERM');
     await browser.close();
   }
-  if (failures.length) {
-    console.error(log.split('\n').slice(-10).join('\n'));
-    console.error(`${failures.length} check(s) failed`);
-    process.exit(1);
-  }
-  console.log('all checks passed');
+  finish(log.split('\n').slice(-10).join('\n'));
 }
 
 main().catch((e) => {

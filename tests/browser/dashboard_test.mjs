@@ -13,58 +13,19 @@
 // Exits 0 when every check passes, 1 on a failure, 77 (CTest's skip) when Chromium cannot start.
 import {spawn, spawnSync} from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
 import path from 'node:path';
 
 import {chromium} from 'playwright-core';
+
+import {check, findChromium, finish, freePort, parseArgs, sleep, until} from './support.mjs';
 
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
 const DURATION_S = 14;  // the first intrusion halts the robot about 5 s in
 const RATE_HZ = 30;     // the scenario's camera
 
 function args() {
-  const a = {screenshot: ''};
-  const argv = process.argv.slice(2);
-  for (let i = 0; i + 1 < argv.length; i += 2) a[argv[i].replace(/^--/, '')] = argv[i + 1];
-  if (!a.cellguard || !a.out) {
-    console.error('usage: dashboard_test.mjs --cellguard EXE --out DIR [--screenshot PNG]');
-    process.exit(2);
-  }
-  return a;
-}
-
-const failures = [];
-function check(ok, what) {
-  console.log((ok ? 'ok   ' : 'FAIL ') + what);
-  if (!ok) failures.push(what);
-}
-
-function findChromium() {
-  const candidates = [process.env.CHROMIUM, '/usr/bin/chromium', '/usr/bin/chromium-browser'];
-  return candidates.find((c) => c && fs.existsSync(c));
-}
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = net.createServer();
-    s.on('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const port = s.address().port;
-      s.close(() => resolve(port));
-    });
-  });
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-async function until(what, fn, timeoutMs) {
-  const end = Date.now() + timeoutMs;
-  while (Date.now() < end) {
-    const v = await fn();
-    if (v) return v;
-    await sleep(20);
-  }
-  throw new Error('timed out waiting for ' + what);
+  return parseArgs('dashboard_test.mjs --cellguard EXE --out DIR [--screenshot PNG]',
+                   {screenshot: ''});
 }
 
 // The monitor, with its stderr collected; resolves `exited` with its exit code.
@@ -311,12 +272,7 @@ async function main() {
     if (m.child.exitCode === null) m.child.kill('SIGTERM');
     await browser.close();
   }
-  if (failures.length) {
-    console.error(m.log.split('\n').slice(-15).join('\n'));
-    console.error(`${failures.length} check(s) failed`);
-    process.exit(1);
-  }
-  console.log('all checks passed');
+  finish(m.log.split('\n').slice(-15).join('\n'));
 }
 
 main().catch((e) => {

@@ -16,26 +16,11 @@ import {pathToFileURL} from 'node:url';
 
 import {chromium} from 'playwright-core';
 
+import {check, findChromium, finish, parseArgs} from './support.mjs';
+
 function args() {
-  const a = {duration: '10', screenshot: ''};
-  const argv = process.argv.slice(2);
-  for (let i = 0; i + 1 < argv.length; i += 2) a[argv[i].replace(/^--/, '')] = argv[i + 1];
-  if (!a.cellguard || !a.out) {
-    console.error('usage: report_test.mjs --cellguard EXE --out DIR [--duration S] [--screenshot PNG]');
-    process.exit(2);
-  }
-  return a;
-}
-
-function findChromium() {
-  const candidates = [process.env.CHROMIUM, '/usr/bin/chromium', '/usr/bin/chromium-browser'];
-  return candidates.find((c) => c && fs.existsSync(c));
-}
-
-const failures = [];
-function check(ok, what) {
-  console.log((ok ? 'ok   ' : 'FAIL ') + what);
-  if (!ok) failures.push(what);
+  return parseArgs('report_test.mjs --cellguard EXE --out DIR [--duration S] [--screenshot PNG]',
+                   {duration: '10', screenshot: ''});
 }
 
 function runDemo(a) {
@@ -238,11 +223,7 @@ async function main() {
   } finally {
     await browser.close();
   }
-  if (failures.length) {
-    console.error(`${failures.length} check(s) failed`);
-    process.exit(1);
-  }
-  console.log('all checks passed');
+  finish();
 }
 
 main().catch((e) => {

@@ -1,9 +1,11 @@
 #include "tests/live/live_support.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace cellguard::test {
@@ -52,6 +54,20 @@ int runCommand(const std::string& command) {
   const int status = std::system(command.c_str());
   if (status == -1 || !WIFEXITED(status)) return -1;
   return WEXITSTATUS(status);
+}
+
+void expectCalibrationWithinLimits(const std::filesystem::path& report_json) {
+  const auto report = nlohmann::json::parse(std::ifstream(report_json));
+  ASSERT_TRUE(report.contains("truth")) << report.dump(2);
+  const nlohmann::json& t = report["truth"];
+  EXPECT_LT(t["fx_error_rel"].get<double>(), 0.005);
+  EXPECT_LT(t["fy_error_rel"].get<double>(), 0.005);
+  EXPECT_LT(t["cx_error_px"].get<double>(), 1.0);
+  EXPECT_LT(t["cy_error_px"].get<double>(), 1.0);
+  EXPECT_LT(t["camera_position_error_m"].get<double>(), 0.005);
+  EXPECT_LT(t["camera_rotation_error_deg"].get<double>(), 0.2);
+  EXPECT_TRUE(report["check"]["passed"].get<bool>());
+  EXPECT_GE(report["capture"]["views"].get<int>(), 15);
 }
 
 }  // namespace cellguard::test

@@ -49,4 +49,9 @@ std::vector<std::string> decisionRows(const std::filesystem::path& frames_csv);
 /// Runs a command line; returns its exit status (-1 when it could not run).
 int runCommand(const std::string& command);
 
+/// Checks the calibration wizard's report.json of the simulated calibration session against
+/// the limits: fx, fy within 0.5 %, cx, cy within 1 px, the camera within 5 mm and
+/// 0.2°, the check passed, at least 15 views.
+void expectCalibrationWithinLimits(const std::filesystem::path& report_json);
+
 }  // namespace cellguard::test

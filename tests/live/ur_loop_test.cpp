@@ -280,16 +280,7 @@ TEST(UrLoop, TheWizardReadsThePosesFromTheControllerAndRecoversTheTrueCamera) {
       std::to_string(dash) + " --auto --out " + (dir / "session").string() + " >" + log + " 2>&1");
   runCommand("sh -c '" + kill_fake_ur + "'");
   ASSERT_EQ(rc, 0) << lines(log).back();
-  const auto report = nlohmann::json::parse(std::ifstream(dir / "session" / "report.json"));
-  const nlohmann::json& t = report["truth"];
-  EXPECT_LT(t["fx_error_rel"].get<double>(), 0.005);
-  EXPECT_LT(t["fy_error_rel"].get<double>(), 0.005);
-  EXPECT_LT(t["cx_error_px"].get<double>(), 1.0);
-  EXPECT_LT(t["cy_error_px"].get<double>(), 1.0);
-  EXPECT_LT(t["camera_position_error_m"].get<double>(), 0.005);
-  EXPECT_LT(t["camera_rotation_error_deg"].get<double>(), 0.2);
-  EXPECT_TRUE(report["check"]["passed"].get<bool>());
-  EXPECT_GE(report["capture"]["views"].get<int>(), 15);
+  expectCalibrationWithinLimits(dir / "session" / "report.json");
 }
 
 }  // namespace

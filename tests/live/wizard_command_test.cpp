@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "tests/live/live_support.hpp"
 #include "tests/support/data.hpp"
@@ -16,19 +15,6 @@ const std::string kExe = CELLGUARD_EXE;
 
 std::string cell() { return sourcePath("config/cells/engine_assembly.yaml").string(); }
 std::string scenario() { return sourcePath("datasets/scenarios/calibration.yaml").string(); }
-
-void expectWithinLimits(const nlohmann::json& report) {
-  ASSERT_TRUE(report.contains("truth")) << report.dump(2);
-  const nlohmann::json& t = report["truth"];
-  EXPECT_LT(t["fx_error_rel"].get<double>(), 0.005);
-  EXPECT_LT(t["fy_error_rel"].get<double>(), 0.005);
-  EXPECT_LT(t["cx_error_px"].get<double>(), 1.0);
-  EXPECT_LT(t["cy_error_px"].get<double>(), 1.0);
-  EXPECT_LT(t["camera_position_error_m"].get<double>(), 0.005);
-  EXPECT_LT(t["camera_rotation_error_deg"].get<double>(), 0.2);
-  EXPECT_TRUE(report["check"]["passed"].get<bool>());
-  EXPECT_GE(report["capture"]["views"].get<int>(), 15);
-}
 
 TEST(WizardCommand, AutoOnASimulatedSessionRecoversTheTrueCameraAndWritesACellThatLoads) {
   const auto dir = freshDir("wizard_auto");
@@ -42,7 +28,7 @@ TEST(WizardCommand, AutoOnASimulatedSessionRecoversTheTrueCameraAndWritesACellTh
                         "report.json", "intrinsics/view_01.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "session" / f)) << f;
   }
-  expectWithinLimits(nlohmann::json::parse(std::ifstream(dir / "session" / "report.json")));
+  expectCalibrationWithinLimits(dir / "session" / "report.json");
   // The cell the wizard wrote is one `cellguard config` accepts, with the calibrated camera.
   EXPECT_EQ(runCommand(kExe + " config " + out + "/cell.yaml >" + (dir / "config.txt").string() +
                        " 2>&1"),
