@@ -28,11 +28,15 @@ class RecordingSink : public UiSink {
     h.connected = true;
     return h;
   }
-  void close() override { ++closed; }
+  void close() override {
+    ++closed;
+    if (closes) ++*closes;
+  }
 
   std::vector<std::shared_ptr<const UiFrame>> frames;
   std::vector<Command> outgoing;
   int closed = 0;
+  int* closes = nullptr;  ///< counts close() calls outside the sink, which the feed destroys
 
  private:
   double rate_;
@@ -132,12 +136,15 @@ TEST_F(UiFeedTest, OnlyStopIsTakenFromAView) {
 }
 
 TEST_F(UiFeedTest, ClosingTheFeedClosesEveryView) {
+  int closes = 0;
   {
     UiFeed feed = makeFeed(10.0);
+    recorder->closes = &closes;
     feed.close();
-    EXPECT_EQ(recorder->closed, 1);
+    EXPECT_EQ(closes, 1);
   }
-  EXPECT_EQ(recorder->closed, 2) << "close is idempotent for the view and runs at destruction";
+  EXPECT_EQ(closes, 2) << "the feed closes its views again when it is destroyed (close() is "
+                          "idempotent for a view)";
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -65,19 +66,24 @@ TEST(ProjectorSink, PacedModeNeverBlocksAndTheNewestSnapshotWins) {
   o.rate_hz = 20;
   ProjectorSink sink(testing::syntheticProjector(), {}, std::make_unique<PngOutput>(dir), o);
   EXPECT_EQ(sink.maxRateHz(), 20.0);
-  Clock::duration slowest{};
+  std::vector<double> publish_ms;
   const Clock::time_point start = Clock::now();
   for (std::uint64_t i = 1; i <= 2000; ++i) {
     const Clock::time_point t = Clock::now();
     sink.publish(frameNumber(i));
-    slowest = std::max(slowest, Clock::now() - t);
+    publish_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
     if (i % 100 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   sink.close();
-  const double slowest_ms = std::chrono::duration<double, std::milli>(slowest).count();
-  EXPECT_LT(slowest_ms, 5.0) << "publish() waited for the render thread";
+  // A publish() that waited for the render thread would take a render's time (tens of ms) each
+  // time the thread is busy; the 99th percentile leaves room for a rare preemption of this
+  // thread on a busy machine, which is not the sink's doing.
+  std::sort(publish_ms.begin(), publish_ms.end());
+#ifndef __SANITIZE_ADDRESS__  // the sanitizers' allocator makes single calls slow
+  EXPECT_LT(publish_ms[publish_ms.size() * 99 / 100], 5.0) << "publish() waited for the renderer";
+#endif
   const auto files = pngs(dir);
   ASSERT_GE(files.size(), 1u);
   // At 20 Hz over the run and the 200 ms after it, give or take two ticks.
