@@ -31,7 +31,8 @@ inline void addBoardOptions(CLI::App* cmd, calib::BoardChoice& b, bool charuco =
       ->capture_default_str();
 }
 
-/// Runs a step and turns the boundary exceptions into "error: ..." and exit code 1.
+/// Runs a step and turns the boundary exceptions (config, calibration, and a source or link that
+/// cannot be opened) into "error: ..." and exit code 1.
 template <class Fn>
 void guarded(Fn&& fn) {
   try {
@@ -40,6 +41,12 @@ void guarded(Fn&& fn) {
     std::cerr << "error: " << e.what() << "\n";
     throw CLI::RuntimeError(1);
   } catch (const calib::CalibrationError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    throw CLI::RuntimeError(1);
+  } catch (const CLI::Error&) {
+    throw;  // the command line's own errors and exit codes
+  } catch (const std::exception& e) {
+    // A live source or robot link that cannot be opened (an unknown form, a missing device).
     std::cerr << "error: " << e.what() << "\n";
     throw CLI::RuntimeError(1);
   }

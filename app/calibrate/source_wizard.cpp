@@ -1,6 +1,7 @@
 #include "app/calibrate/source_wizard.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -58,7 +59,12 @@ calib::BoardChoice chooseBoard(Session& s) {
     b.square = c.square;
   }
   b.size = ask(s, "board (inner corners COLSxROWS)", b.size);
-  b.square = std::stod(ask(s, "square side [m]", std::to_string(b.square)));
+  const std::string square = ask(s, "square side [m]", std::to_string(b.square));
+  char* end = nullptr;
+  b.square = std::strtod(square.c_str(), &end);
+  if (square.empty() || *end != '\0' || !(b.square > 0.0)) {
+    throw calib::CalibrationError("wizard: square side '" + square + "' is not a length > 0 [m]");
+  }
   return b;
 }
 

@@ -64,8 +64,9 @@ TEST(WebAuth, HttpAddressIsLoopbackUnlessGiven) {
   parseHttpAddress("9000", o);
   EXPECT_EQ(o.address, "127.0.0.1");
   EXPECT_EQ(o.port, 9000);
-  parseHttpAddress("0.0.0.0:8081", o);
-  EXPECT_EQ(o.address, "0.0.0.0");
+  // An address given explicitly is kept as given (here another loopback address).
+  parseHttpAddress("127.0.0.2:8081", o);
+  EXPECT_EQ(o.address, "127.0.0.2");
   EXPECT_EQ(o.port, 8081);
   EXPECT_THROW(parseHttpAddress("localhost:80", o), std::invalid_argument);
   EXPECT_THROW(parseHttpAddress("127.0.0.1:99999", o), std::invalid_argument);
