@@ -15,9 +15,7 @@ import {spawn, spawnSync} from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 
-import {chromium} from 'playwright-core';
-
-import {check, findChromium, finish, freePort, parseArgs, sleep, until} from './support.mjs';
+import {check, finish, freePort, launchBrowser, parseArgs, sleep, until} from './support.mjs';
 
 const ROOT = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..', '..');
 const DURATION_S = 14;  // the first intrusion halts the robot about 5 s in
@@ -185,20 +183,9 @@ async function replayChecks(a, browser, token, tokenFile) {
 
 async function main() {
   const a = args();
-  const exe = findChromium();
-  if (!exe) {
-    console.log('SKIP: no Chromium (/usr/bin/chromium; Debian package `chromium`, or set CHROMIUM)');
-    process.exit(77);
-  }
   fs.rmSync(a.out, {recursive: true, force: true});
   fs.mkdirSync(a.out, {recursive: true});
-  let browser;
-  try {
-    browser = await chromium.launch({executablePath: exe, args: ['--no-sandbox']});
-  } catch (e) {
-    console.log('SKIP: Chromium does not start: ' + e.message.split('\n')[0]);
-    process.exit(77);
-  }
+  const browser = await launchBrowser(['--no-sandbox']);
   const token = 'dashboardtest' + Math.random().toString(16).slice(2).padEnd(16, '0');
   const tokenFile = path.join(a.out, 'token.txt');
   fs.writeFileSync(tokenFile, token + '\n');

@@ -14,9 +14,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import {pathToFileURL} from 'node:url';
 
-import {chromium} from 'playwright-core';
-
-import {check, findChromium, finish, parseArgs} from './support.mjs';
+import {check, findChromium, finish, launchBrowser, parseArgs} from './support.mjs';
 
 function args() {
   return parseArgs('report_test.mjs --cellguard EXE --out DIR [--duration S] [--screenshot PNG]',
@@ -200,7 +198,7 @@ async function main() {
   const report = runDemo(a);
   const size = fs.statSync(report).size;
   check(size < 3e6, `report.html is small: ${(size / 1e6).toFixed(2)} MB`);
-  const browser = await chromium.launch({executablePath: exe, args: ['--no-sandbox']});
+  const browser = await launchBrowser();
   try {
     const page = await browser.newPage({viewport: {width: 1200, height: 1800}});
     const errors = [];

@@ -3,6 +3,8 @@
 import fs from 'node:fs';
 import net from 'node:net';
 
+import {chromium} from 'playwright-core';
+
 // `--key value` pairs over `defaults`; exits 2 with `usage` when --cellguard or --out is missing.
 export function parseArgs(usage, defaults = {}) {
   const a = {...defaults};
@@ -61,4 +63,20 @@ export async function until(what, fn, timeoutMs, stepMs = 20) {
     await sleep(stepMs);
   }
   throw new Error('timed out waiting for ' + what);
+}
+
+// Debian's headless Chromium with `args`, or exit 77 (a skip, saying why) when there is none or
+// it cannot start here.
+export async function launchBrowser(args = ['--no-sandbox']) {
+  const exe = findChromium();
+  if (!exe) {
+    console.log('SKIP: no Chromium (/usr/bin/chromium; Debian package `chromium`, or set CHROMIUM)');
+    process.exit(77);
+  }
+  try {
+    return await chromium.launch({executablePath: exe, args});
+  } catch (e) {
+    console.log('SKIP: Chromium cannot start here: ' + String(e.message || e).split('\n')[0]);
+    process.exit(77);
+  }
 }
