@@ -23,6 +23,7 @@ add_library(cellguard_sim
   sim/safety_chain.cpp
   sim/sim_dataset_writer.cpp
   sim/ir_image.cpp
+  sim/projector_light.cpp
 )
 target_include_directories(cellguard_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OpenCV_INCLUDE_DIRS}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -45,6 +46,9 @@ add_executable(cellguard
   calibrate/live_capture.cpp
   calibrate/board_capture.cpp
   calibrate/source_wizard.cpp
+  calibrate/wizard_feed.cpp
+  calibrate/wizard_projector.cpp
+  calibrate/projected_pattern.cpp
   cmd_process.cpp
   cmd_demo.cpp
   cmd_evaluate.cpp

@@ -1,5 +1,7 @@
 #include "calib/projector.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -10,9 +12,18 @@
 namespace cellguard::calib {
 namespace {
 
+// Whole projector pixels per square.
+double squarePx(const ProjectorPattern& p) { return std::max(1.0, std::round(p.square_px)); }
+
+// The first inner corner, on a pixel boundary (a half-integer in OpenCV's convention, where
+// pixel centres are integers), so that the drawn squares' edges lie exactly at the corners.
 Eigen::Vector2d firstCorner(const ProjectorPattern& p) {
-  if (p.first_corner_px.x() >= 0 && p.first_corner_px.y() >= 0) return p.first_corner_px;
-  return {(p.width - (p.cols - 1) * p.square_px) / 2, (p.height - (p.rows - 1) * p.square_px) / 2};
+  Eigen::Vector2d c = p.first_corner_px;
+  if (c.x() < 0 || c.y() < 0) {
+    const double sq = squarePx(p);
+    c = {(p.width - (p.cols - 1) * sq) / 2, (p.height - (p.rows - 1) * sq) / 2};
+  }
+  return {std::floor(c.x()) + 0.5, std::floor(c.y()) + 0.5};
 }
 
 // Projected corners, intersected with the printed board's plane, in the board frame (z = 0)
@@ -44,6 +55,10 @@ void checkViews(const std::vector<ProjectorView>& views, const ProjectorOptions&
       throw CalibrationError(v.name + ": printed board not found (" +
                              std::to_string(v.board_pixels.size()) + " of " + std::to_string(nb) +
                              " corners)");
+    if (!v.projector_pixels.empty() && v.projector_pixels.size() != v.pattern_pixels.size())
+      throw CalibrationError(v.name + ": " + std::to_string(v.projector_pixels.size()) +
+                             " projector corners for " + std::to_string(v.pattern_pixels.size()) +
+                             " seen");
     if (v.pattern_pixels.size() != np)
       throw CalibrationError(v.name + ": projected pattern not found (" +
                              std::to_string(v.pattern_pixels.size()) + " of " + std::to_string(np) +
@@ -71,20 +86,24 @@ Eigen::Matrix3d tableHomography(const geometry::Intrinsics& k, const Eigen::Isom
 std::vector<Eigen::Vector2d> patternCorners(const ProjectorPattern& p) {
   const Eigen::Vector2d first = firstCorner(p);
   std::vector<Eigen::Vector2d> out;
+  const double sq = squarePx(p);
   for (int r = 0; r < p.rows; ++r)
-    for (int c = 0; c < p.cols; ++c) out.push_back(first + p.square_px * Eigen::Vector2d(c, r));
+    for (int c = 0; c < p.cols; ++c) out.push_back(first + sq * Eigen::Vector2d(c, r));
   return out;
 }
 
 cv::Mat drawPattern(const ProjectorPattern& p) {
   cv::Mat img(p.height, p.width, CV_8UC1, cv::Scalar(255));
   const Eigen::Vector2d first = firstCorner(p);
+  const int sq = static_cast<int>(squarePx(p));
   for (int r = -1; r < p.rows; ++r)
     for (int c = -1; c < p.cols; ++c) {
       if (((r + c) & 1) != 0) continue;
-      const Eigen::Vector2d a = first + p.square_px * Eigen::Vector2d(c, r);
-      cv::rectangle(img, cv::Rect2d(a.x(), a.y(), p.square_px, p.square_px), cv::Scalar(0),
-                    cv::FILLED);
+      // The square's first pixel: its edge (a half-integer) plus half a pixel.
+      const Eigen::Vector2d a = first + sq * Eigen::Vector2d(c, r);
+      const cv::Rect square(static_cast<int>(std::lround(a.x() + 0.5)),
+                            static_cast<int>(std::lround(a.y() + 0.5)), sq, sq);
+      cv::rectangle(img, square, cv::Scalar(0), cv::FILLED);
     }
   return img;
 }
@@ -94,6 +113,9 @@ Eigen::Vector2d tableToProjector(const Eigen::Matrix3d& H, const Eigen::Vector2d
 }
 
 namespace {
+
+// The pattern's corners in projector pixels, per placement.
+using PatternPixels = std::vector<std::vector<Eigen::Vector2d>>;
 
 // The lifted points of every placement and the board poses the result needs.
 struct LiftedViews {
@@ -119,11 +141,11 @@ LiftedViews liftAll(const std::vector<ProjectorView>& views, const geometry::Int
 
 // One pose for all placements: PnP over every lifted point in the camera frame, started from
 // the first placement's estimate (projector <- board <- camera).
-Eigen::Isometry3d projectorFromCamera(const LiftedViews& l, const std::vector<Eigen::Vector2d>& pc,
-                                      size_t views, const cv::Mat& K, const cv::Mat& dist,
+Eigen::Isometry3d projectorFromCamera(const LiftedViews& l, const PatternPixels& pcs,
+                                      const cv::Mat& K, const cv::Mat& dist,
                                       const Eigen::Isometry3d& T_projector_board0) {
   std::vector<Eigen::Vector2d> all_pattern;
-  for (size_t i = 0; i < views; ++i) all_pattern.insert(all_pattern.end(), pc.begin(), pc.end());
+  for (const auto& pc : pcs) all_pattern.insert(all_pattern.end(), pc.begin(), pc.end());
   cv::Mat rvec, tvec;
   detail::toRvecTvec(T_projector_board0 * l.T_cb_first.inverse(), rvec, tvec);
   cv::solvePnP(detail::toCv(l.in_camera), detail::toCv(all_pattern), K, dist, rvec, tvec, true,
@@ -131,18 +153,37 @@ Eigen::Isometry3d projectorFromCamera(const LiftedViews& l, const std::vector<Ei
   return detail::toIsometry(rvec, tvec);
 }
 
-void viewErrors(const LiftedViews& l, const std::vector<Eigen::Vector2d>& pc,
+// All placements at once: their lifted points form one non-planar target in the camera frame
+// that the projector sees from one pose. Zhang's method above gives each placement its own
+// pose, which leaves the focal length weakly fixed when the placements tip little; refining the
+// intrinsics with that single pose uses everything the placements share.
+void refineJointly(const LiftedViews& l, const PatternPixels& pcs, const cv::Size& size, int flags,
+                   cv::Mat& K, cv::Mat& dist, Eigen::Isometry3d& T_projector_camera) {
+  std::vector<Eigen::Vector2d> all_pattern;
+  for (const auto& pc : pcs) all_pattern.insert(all_pattern.end(), pc.begin(), pc.end());
+  const std::vector<std::vector<cv::Point3f>> object{detail::toCv(l.in_camera)};
+  const std::vector<std::vector<cv::Point2f>> image{detail::toCv(all_pattern)};
+  std::vector<cv::Mat> rvecs, tvecs;
+  cv::Mat k = K.clone(), d = dist.clone();
+  cv::calibrateCamera(object, image, size, k, d, rvecs, tvecs,
+                      flags | cv::CALIB_USE_INTRINSIC_GUESS);
+  K = k, dist = d;
+  T_projector_camera = detail::toIsometry(rvecs[0], tvecs[0]);
+}
+
+void viewErrors(const LiftedViews& l, const PatternPixels& pcs,
                 const Eigen::Isometry3d& T_projector_camera, ProjectorResult& r) {
   double sum = 0;
-  const size_t n = pc.size(), views = l.in_board.size();
-  for (size_t i = 0; i < views; ++i) {
-    const std::vector<Eigen::Vector3d> pts(l.in_camera.begin() + static_cast<long>(i * n),
-                                           l.in_camera.begin() + static_cast<long>((i + 1) * n));
+  long at = 0;
+  for (const auto& pc : pcs) {
+    const long n = static_cast<long>(pc.size());
+    const std::vector<Eigen::Vector3d> pts(l.in_camera.begin() + at, l.in_camera.begin() + at + n);
+    at += n;
     const double e = reprojectionRms(pts, pc, T_projector_camera, r.intrinsics);
     r.view_rms_px.push_back(e);
     sum += e * e;
   }
-  r.rms_px = std::sqrt(sum / static_cast<double>(views));
+  r.rms_px = std::sqrt(sum / static_cast<double>(pcs.size()));
 }
 
 }  // namespace
@@ -152,9 +193,13 @@ ProjectorResult calibrateProjector(const std::vector<ProjectorView>& views,
                                    const Eigen::Isometry3d& T_robot_camera,
                                    const ProjectorOptions& o) {
   checkViews(views, o);
-  const std::vector<Eigen::Vector2d> pc = patternCorners(o.pattern);
+  PatternPixels pcs;
+  std::vector<std::vector<cv::Point2f>> pixels;
+  for (const auto& v : views) {
+    pcs.push_back(v.projector_pixels.empty() ? patternCorners(o.pattern) : v.projector_pixels);
+    pixels.push_back(detail::toCv(pcs.back()));
+  }
   const LiftedViews l = liftAll(views, camera, o);
-  const std::vector<std::vector<cv::Point2f>> pixels(views.size(), detail::toCv(pc));
   int flags = cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K3;
   if (!o.distortion) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2;
   cv::Mat K, dist, std_in, std_ex, per_view;
@@ -162,17 +207,22 @@ ProjectorResult calibrateProjector(const std::vector<ProjectorView>& views,
   const cv::Size size(o.pattern.width, o.pattern.height);
   cv::calibrateCamera(l.in_board, pixels, size, K, dist, rvecs, tvecs, std_in, std_ex, per_view,
                       flags);
+  Eigen::Isometry3d T_projector_camera =
+      projectorFromCamera(l, pcs, K, dist, detail::toIsometry(rvecs[0], tvecs[0]));
+  refineJointly(l, pcs, size, flags, K, dist, T_projector_camera);
   ProjectorResult r;
   r.intrinsics = detail::fromCv(K, dist, size);
-  const Eigen::Isometry3d T_projector_camera =
-      projectorFromCamera(l, pc, views.size(), K, dist, detail::toIsometry(rvecs[0], tvecs[0]));
   r.T_robot_projector = T_robot_camera * T_projector_camera.inverse();
-  viewErrors(l, pc, T_projector_camera, r);
-  const Eigen::Isometry3d T_rb = T_robot_camera * l.T_cb_table;
-  // The board's z axis points into the table; report the plane with its normal pointing up.
-  Eigen::Vector3d n = T_rb.linear().col(2);
-  if (n.z() < 0) n = -n;
-  r.table_plane << n, -n.dot(T_rb.translation());
+  viewErrors(l, pcs, T_projector_camera, r);
+  if (o.table_plane) {
+    r.table_plane = *o.table_plane;
+  } else {
+    const Eigen::Isometry3d T_rb = T_robot_camera * l.T_cb_table;
+    // The board's z axis points into the table; report the plane with its normal pointing up.
+    Eigen::Vector3d n = T_rb.linear().col(2);
+    if (n.z() < 0) n = -n;
+    r.table_plane << n, -n.dot(T_rb.translation());
+  }
   r.H_projector_table = tableHomography(r.intrinsics, r.T_robot_projector.inverse(), r.table_plane);
   return r;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,10 @@ struct ProjectorPattern {
   int height = 1080;      ///< projector image height [px]
   int cols = 9;           ///< inner corners along a row
   int rows = 6;           ///< inner corners along a column
-  double square_px = 80;  ///< square side [projector px]
-  /// Projector pixel of the first inner corner; the pattern is centred when negative.
+  double square_px = 80;  ///< square side [projector px], rounded to whole pixels
+  /// Projector pixel of the first inner corner; the pattern is centred when negative. Corners
+  /// lie between pixels (OpenCV's convention: pixel centres at integers), so this is moved down
+  /// to the nearest k + 0.5.
   Eigen::Vector2d first_corner_px{-1, -1};
 };
 
@@ -33,6 +36,10 @@ struct ProjectorView {
   std::string name;
   std::vector<Eigen::Vector2d> board_pixels;    ///< printed board corners in the camera [px]
   std::vector<Eigen::Vector2d> pattern_pixels;  ///< projected pattern corners in the camera [px]
+  /// Where those corners are in the projector's image [px] when this placement's pattern was
+  /// shown somewhere else than ProjectorOptions::pattern puts it (aimed at the board); empty:
+  /// patternCorners(options.pattern).
+  std::vector<Eigen::Vector2d> projector_pixels;
 };
 
 /// Options of the projector calibration.
@@ -41,6 +48,9 @@ struct ProjectorOptions {
   ProjectorPattern pattern;  ///< what the projector shows
   bool distortion = false;   ///< estimate k1, k2 (projectors rarely need it)
   size_t table_view = 0;     ///< the view whose board lies flat on the table
+  /// The table plane n·p + d = 0 in the robot frame (n.z > 0), e.g. fitted to a depth frame;
+  /// when given, the homography is for it and no view needs to lie flat on the table.
+  std::optional<Eigen::Vector4d> table_plane;
 };
 
 /// A projector calibrated as an inverse camera.

@@ -3,7 +3,9 @@
 // The calibrate steps as the command line and the wizard run them: files in, files and a
 // printed report out. Each throws CalibrationError or config::ConfigError naming the input.
 
+#include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -68,6 +70,9 @@ struct ProjectorStep {
   std::string camera, extrinsics, views, out, write_pattern, pattern = "9x6", size = "1920x1080";
   BoardChoice board;
   double pattern_square = 80;
+  /// The table plane (robot frame, n·p + d = 0, n.z > 0), e.g. fitted to a depth frame; when
+  /// set, no placement needs to lie flat on the table (ProjectorOptions::table_plane).
+  std::optional<Eigen::Vector4d> table_plane;
 };
 /// Writes the pattern (when write_pattern is set) and, when views is set, calibrates from
 /// views/board_<i>.png + pattern_<i>.png and writes OUT and OUT_pose.yaml.

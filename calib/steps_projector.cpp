@@ -1,3 +1,4 @@
+#include <fstream>
 #include <ostream>
 
 #include "calib/projector.hpp"
@@ -35,7 +36,18 @@ std::vector<ProjectorView> projectorViews(const fs::path& dir, const ProjectorOp
         detectChessboard(detail::readImage(p), {o.pattern.cols, o.pattern.rows, 1.0});
     if (!db.found) throw CalibrationError(b.string() + ": " + db.reason);
     if (!dp.found) throw CalibrationError(p.string() + ": " + dp.reason);
-    views.push_back({b.filename().string(), db.corners, dp.corners});
+    ProjectorView v{b.filename().string(), db.corners, dp.corners, {}};
+    // pattern_<i>.txt: the projector pixel of the first inner corner when the pattern was shown
+    // somewhere else than in the middle (aimed at the board by the wizard).
+    const fs::path t = dir / ("pattern_" + std::to_string(i) + ".txt");
+    if (fs::exists(t)) {
+      ProjectorPattern at = o.pattern;
+      std::ifstream in(t);
+      if (!(in >> at.first_corner_px.x() >> at.first_corner_px.y()))
+        throw CalibrationError(t.string() + ": expected the first corner's projector pixel X Y");
+      v.projector_pixels = patternCorners(at);
+    }
+    views.push_back(v);
   }
   return views;
 }
@@ -54,6 +66,7 @@ void runProjectorStep(const ProjectorStep& s, std::ostream& log) {
   if (s.camera.empty() || s.extrinsics.empty() || s.views.empty() || s.out.empty())
     throw CalibrationError("need --camera, --extrinsics, --views and --out");
   o.board = chessboardSpec(s.board);
+  o.table_plane = s.table_plane;
   const std::vector<ProjectorView> views = projectorViews(s.views, o);
   const ProjectorResult r =
       calibrateProjector(views, loadIntrinsics(s.camera), config::loadExtrinsics(s.extrinsics), o);

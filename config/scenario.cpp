@@ -2,7 +2,10 @@
 
 #include <map>
 #include <set>
+#include <stdexcept>
 
+#include "config/camera_file.hpp"
+#include "config/extrinsics_file.hpp"
 #include "config/yaml_io.hpp"
 
 namespace cellguard::config {
@@ -144,6 +147,27 @@ void describeFault(Reader& v, FaultConfig& f) {
   v.field("delay", f.delay, greaterThan(0), "s, age of the reported pose", f.type == "joint_delay");
 }
 
+void describeProjectorTruth(Reader& v, ProjectorTruthConfig& p) {
+  p.present = true;
+  std::string nominal;
+  v.field("nominal", nominal, nonEmpty(),
+          "the nominal projector's intrinsics file (its _pose.yaml beside it)", true);
+  p.nominal = std::filesystem::path(nominal).is_relative() ? v.baseDir() / nominal
+                                                           : std::filesystem::path(nominal);
+  v.field("position_offset", p.position_offset, {}, "m, the true projector's shift, robot frame");
+  v.field("rotation_offset_deg", p.rotation_offset_deg, between(-20, 20),
+          "deg, the true projector's turn about its own x, y, z axes");
+  v.field("fx_scale", p.fx_scale, between(0.5, 2.0), "true fx over the nominal");
+  v.field("fy_scale", p.fy_scale, between(0.5, 2.0), "true fy over the nominal");
+  v.field("cx_shift", p.cx_shift, between(-200, 200), "px, true cx minus the nominal");
+  v.field("cy_shift", p.cy_shift, between(-200, 200), "px, true cy minus the nominal");
+  v.field("gain", p.gain, greaterThan(0), "IR amplitude of full white at 1 m on albedo 1");
+  p.intrinsics = loadCameraFile(p.nominal).intrinsics;
+  std::filesystem::path pose = p.nominal;
+  pose.replace_filename(p.nominal.stem().string() + "_pose.yaml");
+  p.T_robot_projector = loadExtrinsicsFile(pose, "T_robot_projector").transform;
+}
+
 void describeCalibration(Reader& v, CalibrationConfig& c) {
   c.present = true;
   v.field("board_cols", c.board_cols, betweenInt(3, 40), "inner corners along the board's x");
@@ -168,6 +192,7 @@ void describeCalibration(Reader& v, CalibrationConfig& c) {
   v.field("fy_scale", c.fy_scale, between(0.5, 2.0), "true fy over the cell's");
   v.field("cx_shift", c.cx_shift, between(-100, 100), "px, true cx minus the cell's");
   v.field("cy_shift", c.cy_shift, between(-100, 100), "px, true cy minus the cell's");
+  v.section("projector", [&](Reader& r) { describeProjectorTruth(r, c.projector); });
 }
 
 void describeScenario(Reader& v, ScenarioConfig& s) {
@@ -258,23 +283,49 @@ ScenarioConfig parseScenario(const std::string& yaml_text, const std::string& fi
   return parseNode(root, file_label, base_dir);
 }
 
+namespace {
+
+// Moves a device by a position offset (robot frame) and a turn about its own axes (z, y, x).
+void offsetPose(Eigen::Isometry3d& T, const Eigen::Vector3d& position,
+                const Eigen::Vector3d& rotation_deg) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  T.translation() += position;
+  T.linear() = T.linear() * (Eigen::AngleAxisd(rotation_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(rotation_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(rotation_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
+                                .matrix();
+}
+
+}  // namespace
+
 geometry::CameraConfig trueCamera(const ScenarioConfig& scenario) {
   geometry::CameraConfig camera = scenario.cell.cameras.front();
   const CalibrationConfig& c = scenario.calibration;
   if (!c.present) return camera;
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  camera.T_robot_camera.translation() += c.camera_position_offset;
-  camera.T_robot_camera.linear() =
-      camera.T_robot_camera.linear() *
-      (Eigen::AngleAxisd(c.camera_rotation_offset_deg.z() * kDeg, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(c.camera_rotation_offset_deg.y() * kDeg, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(c.camera_rotation_offset_deg.x() * kDeg, Eigen::Vector3d::UnitX()))
-          .matrix();
+  offsetPose(camera.T_robot_camera, c.camera_position_offset, c.camera_rotation_offset_deg);
   camera.intrinsics.fx *= c.fx_scale;
   camera.intrinsics.fy *= c.fy_scale;
   camera.intrinsics.cx += c.cx_shift;
   camera.intrinsics.cy += c.cy_shift;
   return camera;
+}
+
+geometry::CameraConfig trueProjector(const ScenarioConfig& scenario) {
+  const ProjectorTruthConfig& p = scenario.calibration.projector;
+  if (!p.present) throw std::logic_error("trueProjector: the scenario has no projector");
+  geometry::CameraConfig c;
+  c.name = "projector";
+  c.intrinsics = p.intrinsics;
+  c.intrinsics.distortion = {};
+  c.intrinsics.fx *= p.fx_scale;
+  c.intrinsics.fy *= p.fy_scale;
+  c.intrinsics.cx += p.cx_shift;
+  c.intrinsics.cy += p.cy_shift;
+  c.T_robot_camera = p.T_robot_projector;
+  offsetPose(c.T_robot_camera, p.position_offset, p.rotation_offset_deg);
+  c.min_range = 0.1;
+  c.max_range = 10.0;
+  return c;
 }
 
 ScenarioConfig loadScenario(const std::filesystem::path& path) {

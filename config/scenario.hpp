@@ -109,6 +109,26 @@ struct BoardPlacementConfig {
   double duration = 1.0;                                   ///< [s] it lies there
 };
 
+/// A calibration scenario's projector as it really is: a nominal projector calibration (the files
+/// `cellguard calibrate projector` writes: intrinsics FILE and its FILE-stem_pose.yaml with
+/// T_robot_projector) moved and rescaled by offsets, as the camera is. The simulator lights the
+/// scene with what it shows (sim::ProjectorLight).
+struct ProjectorTruthConfig {
+  bool present = false;
+  std::filesystem::path nominal;    ///< key `nominal`, resolved against the scenario's folder
+  geometry::Intrinsics intrinsics;  ///< loaded from nominal
+  Eigen::Isometry3d T_robot_projector = Eigen::Isometry3d::Identity();  ///< loaded [m]
+  Eigen::Vector3d position_offset = Eigen::Vector3d::Zero();            ///< robot frame [m]
+  Eigen::Vector3d rotation_offset_deg = Eigen::Vector3d::Zero();        ///< about its own x, y, z
+  double fx_scale = 1.0;  ///< true fx = fx_scale × the nominal fx
+  double fy_scale = 1.0;
+  double cx_shift = 0.0;  ///< [px]
+  double cy_shift = 0.0;
+  /// Amplitude a full-white projector pixel gives on an albedo-1 surface facing the projector
+  /// 1 m away (the IR image's units).
+  double gain = 4000.0;
+};
+
 /// A calibration scenario: the printed board the camera sees in its IR image, and the truth the
 /// calibration must recover (the camera as it really is, against the cell file's nominal one).
 struct CalibrationConfig {
@@ -127,6 +147,7 @@ struct CalibrationConfig {
   double fy_scale = 1.0;
   double cx_shift = 0.0;  ///< true cx = the cell's cx + cx_shift [px]
   double cy_shift = 0.0;
+  ProjectorTruthConfig projector;  ///< section `projector:`; absent: no projector in the scene
 };
 
 /// A simulation scenario: a cell plus the script of robot and person actions and the faults.
@@ -152,6 +173,11 @@ struct ScenarioConfig {
 /// scenario's offsets (position in the robot frame, then rotation about the camera's own axes)
 /// with the true intrinsics. Without a calibration section, the cell's camera.
 geometry::CameraConfig trueCamera(const ScenarioConfig& scenario);
+
+/// The projector as it really is in a calibration scenario with a `projector:` section: the
+/// nominal one moved and rescaled like trueCamera (name "projector", no distortion, ranges
+/// 0.1-10 m). Throws std::logic_error when the scenario has no projector.
+geometry::CameraConfig trueProjector(const ScenarioConfig& scenario);
 
 /// Loads a scenario and its cell strictly. Throws ConfigError ("file: key.path: reason") for a
 /// missing file, bad YAML, unknown or missing keys, bad values, keys that do not apply to an

@@ -8,7 +8,10 @@
 #include <sstream>
 
 #include "app/calibrate/board_capture.hpp"
+#include "app/calibrate/wizard_feed.hpp"
+#include "app/calibrate/wizard_projector.hpp"
 #include "app/live/factory.hpp"
+#include "app/ui/projector/projector_calibration.hpp"
 #include "calib/calib_error.hpp"
 #include "config/cell_config.hpp"
 #include "config/extrinsics_file.hpp"
@@ -30,7 +33,18 @@ struct Session {
   std::optional<config::ScenarioConfig> scenario;  // a sim: source's, for the board and truth
   calib::BoardChoice board;
   nlohmann::json report = nlohmann::json::object();
+  std::string projector_size;  // WxH of the projector image
 };
+
+// --projector-size, else the simulated projector's, else 1920x1080.
+std::string projectorSize(const Session& s) {
+  if (!s.o.projector_size.empty()) return s.o.projector_size;
+  if (s.scenario && s.scenario->calibration.projector.present) {
+    const auto& k = s.scenario->calibration.projector.intrinsics;
+    return std::to_string(k.width) + "x" + std::to_string(k.height);
+  }
+  return "1920x1080";
+}
 
 std::string ask(Session& s, const std::string& question, const std::string& fallback) {
   s.out << question << " [" << fallback << "]: ";
@@ -80,38 +94,37 @@ void stepOnce(Session& s, int n, const std::string& title, const fs::path& done,
   step();
 }
 
-/// The joints: from a robot link that reads them when there is one, else the source's own.
-struct JointFeed {
-  std::vector<std::unique_ptr<live::RobotLink>> links;
-  live::RobotLink* reader = nullptr;
-  perception::RobotState latest;
-
-  void take(const std::vector<perception::RobotState>& readings) {
-    if (!readings.empty()) latest = readings.back();
-  }
-  /// The link's readings since the last poll (a simulated source then draws the arm there).
-  std::vector<perception::RobotState> poll() {
-    if (!reader) return {};
-    std::vector<perception::RobotState> r = reader->poll().joints;
-    take(r);
-    return r;
-  }
-};
-
+// Step 1: views of the board captured by themselves, and after each the projector's pattern on
+// it when there is a projector.
 void capture(Session& s) {
   s.out << "The robot holds the board under the camera (eye-to-hand). Move it through 15-30 "
            "poses over the whole image, tipped up to about 35 degrees, and hold each still for "
-           "half a second: views are captured by themselves.\n";
-  const calib::BoardSpec spec = calib::chessboardSpec(s.board);
-  live::MonitorClock clock;
-  std::unique_ptr<live::FrameSource> source = live::makeSource(s.o.source, s.cell, clock);
-  JointFeed joints;
-  joints.links = live::makeLinks(s.o.robots, s.cell, clock);
-  for (auto& l : joints.links) {
-    if (l->providesJoints()) joints.reader = l.get();
+           "a second: views are captured by themselves.\n";
+  WizardFeed feed(s.o.source, s.o.robots, s.cell);
+  std::string why;
+  std::unique_ptr<PatternScreen> screen =
+      makePatternScreen(s.o.projector, s.projector_size, feed, why);
+  std::optional<ProjectedCapture> projected;
+  if (screen) {
+    calib::ProjectorPattern pattern;
+    calib::BoardSpec corners;
+    if (!calib::parseBoardSize(s.o.pattern, corners))
+      throw calib::CalibrationError("--pattern takes COLSxROWS, e.g. 5x4, not '" + s.o.pattern +
+                                    "'");
+    pattern.cols = corners.cols;
+    pattern.rows = corners.rows;
+    pattern.square_px = s.o.pattern_square;
+    projected.emplace(*screen, pattern, calib::chessboardSpec(s.board), s.cell.cameras.front(),
+                      s.cell.workspace.table_height, s.o.out / "projector");
+    s.out << "The projector shows a " << s.o.pattern << " pattern (" << s.o.pattern_square
+          << " px squares) on the board after each view: first in the middle of its image (bring "
+             "the board under it, tipped different ways, for the first three), then aimed at "
+             "the board wherever it is.\n";
+  } else {
+    s.out << "Projector: " << why << "; its step is skipped.\n";
   }
   CaptureOptions co;
-  co.board = spec;
+  co.board = calib::chessboardSpec(s.board);
   co.max_views = s.o.max_views;
   BoardCapture capture(co);
   const geometry::RobotModel robot(s.cell.robot);
@@ -120,24 +133,20 @@ void capture(Session& s) {
   std::vector<config::RobotPose> poses;
   perception::DepthFrame frame, last_frame;
   perception::RobotState last_frame_joints;
-  std::vector<perception::RobotState> readings;
   double first = -1.0, last_status = -1e9;
   const auto& k = s.cell.cameras.front().intrinsics;
-  for (;;) {
-    readings.clear();
-    const live::SourceStatus st = source->next(clock.now() + 1.0, frame, readings);
-    if (!joints.reader) joints.take(readings);
-    if (const auto r = joints.poll(); !r.empty()) source->followRobot(r);
+  for (bool more = true; more;) {
+    const live::SourceStatus st = feed.next(frame);
     if (st == live::SourceStatus::kEnd) break;
     if (st != live::SourceStatus::kFrame) continue;
     if (first < 0.0) first = frame.timestamp;
-    if (source->amplitude().empty()) {
-      throw calib::CalibrationError("wizard: " + source->health().name +
+    if (feed.amplitude().empty()) {
+      throw calib::CalibrationError("wizard: " + feed.source().health().name +
                                     " delivers no amplitude (IR) image to find the board in");
     }
-    const cv::Mat picture = amplitudePicture(source->amplitude(), k.width, k.height);
+    const cv::Mat picture = amplitudePicture(feed.amplitude(), k.width, k.height);
     std::string status;
-    if (const auto v = capture.offer(picture, frame.timestamp, joints.latest, status)) {
+    if (const auto v = capture.offer(picture, frame.timestamp, feed.joints(), status)) {
       char name[32];
       std::snprintf(name, sizeof name, "view_%02zu.png", capture.views().size());
       cv::imwrite((views / name).string(), v->image);
@@ -153,17 +162,22 @@ void capture(Session& s) {
       poses.push_back(p);
       s.out << "  " << status << " at " << std::fixed << std::setprecision(1)
             << frame.timestamp - first << " s\n";
+      if (projected) {
+        more = projected->capture(feed, *v, std::vector<std::uint16_t>(feed.amplitude()),
+                                  frame.timestamp, status);
+        s.out << "  " << status << "\n";
+      }
     } else if (frame.timestamp - last_status >= 5.0) {
       last_status = frame.timestamp;
       s.out << "  " << std::fixed << std::setprecision(1) << frame.timestamp - first << " s, "
             << capture.views().size() << " views: " << status << "\n";
     }
     last_frame = frame;
-    last_frame_joints = joints.latest;
+    last_frame_joints = feed.joints();
     if (capture.full()) break;
     if (s.o.capture_seconds > 0.0 && frame.timestamp - first >= s.o.capture_seconds) break;
   }
-  for (auto& l : joints.links) l->close();
+  feed.close();
   if (poses.size() < 3) {
     throw calib::CalibrationError("wizard: only " + std::to_string(poses.size()) +
                                   " views captured; need at least 3 (is the board in view?)");
@@ -178,8 +192,11 @@ void capture(Session& s) {
     return j.str();
   }() << "\n";
   config::saveRobotPoses(s.o.out / "poses.yaml", poses);
-  s.out << "captured " << poses.size() << " views in " << views.string() << "\n";
-  s.report["capture"] = {{"views", poses.size()}};
+  s.out << "captured " << poses.size() << " views in " << views.string();
+  if (projected) s.out << " and " << projected->placements() << " projector placements";
+  s.out << "\n";
+  s.report["capture"] = {{"views", poses.size()},
+                         {"projector_placements", projected ? projected->placements() : 0}};
 }
 
 std::vector<double> readJoints(const fs::path& file) {
@@ -207,6 +224,57 @@ bool check(Session& s) {
   return pass;
 }
 
+std::vector<double> readJoints(const fs::path& file);
+
+geometry::JointVector checkJoints(Session& s) {
+  const std::vector<double> q = readJoints(s.o.out / "check_joints.txt");
+  geometry::JointVector v;
+  std::copy(q.begin(), q.end(), v.begin());
+  return v;
+}
+
+geometry::CameraConfig calibratedCamera(Session& s) {
+  geometry::CameraConfig c = s.cell.cameras.front();
+  c.intrinsics = calib::loadIntrinsics(s.o.out / "camera.yaml");
+  c.T_robot_camera = config::loadExtrinsics(s.o.out / "extrinsics.yaml");
+  return c;
+}
+
+// Step 4: the projector as an inverse camera from the placements step 1 saved, the table plane
+// from the depth camera; then the zone border as the operator UI will draw it, for a person to
+// look at (check_projector.png, also shown on the projector).
+void projector(Session& s) {
+  const fs::path dir = s.o.out / "projector";
+  int placements = 0;
+  while (fs::exists(dir / ("board_" + std::to_string(placements + 1) + ".png"))) ++placements;
+  if (placements < 3) {
+    s.out << "  skipped: " << placements
+          << " placements with the pattern on the board (need 3, tipped different ways)\n";
+    s.report["projector"] = {{"skipped", true}, {"placements", placements}};
+    return;
+  }
+  calib::ProjectorStep a;
+  a.camera = (s.o.out / "camera.yaml").string();
+  a.extrinsics = (s.o.out / "extrinsics.yaml").string();
+  a.views = dir.string();
+  a.out = (s.o.out / "projector.yaml").string();
+  a.board = s.board;
+  a.pattern = s.o.pattern;
+  a.pattern_square = s.o.pattern_square;
+  a.size = s.projector_size;
+  a.table_plane = measuredTablePlane(s.o.out / "check_depth.png", calibratedCamera(s),
+                                     s.cell.workspace.table_height);
+  calib::runProjectorStep(a, s.out);
+  const calib::ProjectorResult r = ui::projector::loadProjectorCalibration(a.out);
+  const cv::Mat check = projectorCheckImage(r, s.cell, checkJoints(s));
+  cv::imwrite((s.o.out / "check_projector.png").string(), check);
+  s.out << "  wrote check_projector.png: the danger zone's border as the projector will draw it "
+           "for the robot where it stands now; look that it lies where you expect it\n";
+  s.report["projector"] = {{"placements", placements}, {"rms_px", r.rms_px},
+                           {"fx", r.intrinsics.fx},    {"fy", r.intrinsics.fy},
+                           {"cx", r.intrinsics.cx},    {"cy", r.intrinsics.cy}};
+}
+
 void truth(Session& s) {
   if (!s.scenario || !s.scenario->calibration.present) return;
   const geometry::CameraConfig t = config::trueCamera(*s.scenario);
@@ -222,12 +290,27 @@ void truth(Session& s) {
       {"camera_rotation_error_deg", rot * 180.0 / kPi},
       {"projector_border_error_px", nullptr},
   };
+  if (s.scenario->calibration.projector.present && fs::exists(s.o.out / "projector.yaml")) {
+    const calib::ProjectorResult r =
+        ui::projector::loadProjectorCalibration(s.o.out / "projector.yaml");
+    const BorderError e =
+        borderError(r, config::trueProjector(*s.scenario), s.cell.workspace.table_height,
+                    dangerBorder(s.cell, checkJoints(s)));
+    s.report["truth"]["projector_border_error_px"] = e.max_px;
+    s.report["truth"]["projector_border_rms_px"] = e.rms_px;
+  }
 }
 
 }  // namespace
 
 bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostream& out) {
-  Session s{o, in, out, config::loadCellConfig(o.cell), simScenario(o.source), {}, {}};
+  Session s{o, in, out, config::loadCellConfig(o.cell), simScenario(o.source), {}, {}, {}};
+  s.projector_size = projectorSize(s);
+  // A resumed session keeps what the steps done before reported.
+  if (std::ifstream prior(o.out / "report.json"); prior) {
+    s.report = nlohmann::json::parse(prior, nullptr, false);
+    if (!s.report.is_object()) s.report = nlohmann::json::object();
+  }
   fs::create_directories(o.out);
   out << "Calibration of " << s.cell.cameras.front().name << " (" << o.cell.string() << ") from "
       << o.source << " in " << o.out.string() << (o.automatic ? " (--auto)" : "") << "\n";
@@ -254,8 +337,7 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
     a.refine_intrinsics = (o.out / "camera.yaml").string();
     calib::runExtrinsicsStep(a, out);
   });
-  out << "Step 4/5: projector skipped (not part of this session)\n";
-  s.report["projector"] = {{"skipped", true}};
+  stepOnce(s, 4, "projector", o.out / "projector.yaml", [&] { projector(s); });
   bool pass = true;
   stepOnce(s, 5, "check on a depth frame", o.out / "check.txt", [&] { pass = check(s); });
   std::ofstream(o.out / "cell.yaml")

@@ -35,7 +35,8 @@ void addWizardCommand(CLI::App* parent) {
       "Calibrate a cell's camera in one guided session. With CELL and --source: views of the "
       "board the robot holds are captured from the source's IR images by themselves, each with "
       "the robot's pose from its joints (the source's, or --robot's), then intrinsics, "
-      "camera-to-robot pose and a check follow, and DIR gets the calibration files, cell.yaml "
+      "camera-to-robot pose, the projector (when there is one: --projector, or the simulated "
+      "cell's) and a check follow, and DIR gets the calibration files, cell.yaml "
       "(the cell using them) and report.json; run it again to resume. Without --source: the "
       "terminal walk through folders of image files (--session, --live DEVICE).");
   cmd->add_option("CELL", a->cell, "cell config whose first camera is calibrated (with --source)");
@@ -57,6 +58,17 @@ void addWizardCommand(CLI::App* parent) {
   cmd->add_option("--max-views", a->source.max_views, "views to capture at most")
       ->capture_default_str()
       ->check(CLI::Range(3, 200));
+  cmd->add_option("--projector", a->source.projector,
+                  "where to show the projector's pattern: png:DIR, a monitor index or name (a "
+                  "full-screen window), or window; a sim: calibration scenario's projector is "
+                  "lit by itself");
+  cmd->add_option("--projector-size", a->source.projector_size,
+                  "projector resolution WxH; default: the simulated projector's, else 1920x1080");
+  cmd->add_option("--pattern", a->source.pattern, "inner corners of the projected chessboard")
+      ->capture_default_str();
+  cmd->add_option("--pattern-square", a->source.pattern_square, "its squares [projector px]")
+      ->capture_default_str()
+      ->check(CLI::Range(8.0, 400.0));
   cmd->add_option("--session", a->files.session, "session folder (without --source)")
       ->capture_default_str();
   cmd->add_option("--live", a->live, "camera for cv::VideoCapture: index (0) or path/URL");

@@ -47,6 +47,8 @@ class SimSource : public FrameSource {
   const std::vector<std::uint16_t>& amplitude() const override { return ir_; }
 
   const sim::Simulator& simulator() const { return *sim_; }
+  /// The calibration scenario's projector (what it shows lights the next frames); null without.
+  sim::ProjectorLight* projector() { return sim_->projector(); }
 
  private:
   bool nextCycle();

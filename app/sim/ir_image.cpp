@@ -89,7 +89,7 @@ float PrintedBoard::albedoAt(double x, double y) const {
 
 void renderIr(const RenderImage& render, const geometry::PinholeCamera& camera, const Scene& scene,
               const std::vector<PrintedBoard>& boards, const IrConfig& config, std::mt19937& rng,
-              std::vector<std::uint16_t>& out) {
+              std::vector<std::uint16_t>& out, const ProjectorLight* projector) {
   const size_t n = render.depth.size();
   out.assign(n, 0);
   // Per object id: its albedo, or the board it is printed with.
@@ -123,8 +123,9 @@ void renderIr(const RenderImage& render, const geometry::PinholeCamera& camera, 
       }
     }
     const double range2 = (p - o).squaredNorm();
+    const double lit = projector ? a * projector->light(render, camera, i) : 0.0;
     const double value = config.ambient +
-                         config.gain * a * render.cos_incidence[i] / std::max(range2, 0.04) +
+                         config.gain * a * render.cos_incidence[i] / std::max(range2, 0.04) + lit +
                          noise(rng);
     out[i] = static_cast<std::uint16_t>(std::clamp(std::lround(value), 0L, 65535L));
   }

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "app/sim/projector_light.hpp"
 #include "app/sim/renderer.hpp"
 #include "app/sim/scene.hpp"
 #include "geometry/camera.hpp"
@@ -47,10 +48,11 @@ struct IrConfig {
 
 /// Renders the amplitude ("IR") image a Kinect V2-like camera delivers beside its depth, with the
 /// same pixels: albedo x |cos incidence| / depth^2 x gain plus noise, 0 where nothing is hit,
-/// printed boards drawn from their squares. `render` is the exact render of `scene` from
-/// `camera`. Deterministic for a given `rng` state.
+/// printed boards drawn from their squares, plus albedo x the light of `projector` when one is
+/// given (prepared for this scene). `render` is the exact render of `scene` from `camera`.
+/// Deterministic for a given `rng` state.
 void renderIr(const RenderImage& render, const geometry::PinholeCamera& camera, const Scene& scene,
               const std::vector<PrintedBoard>& boards, const IrConfig& config, std::mt19937& rng,
-              std::vector<std::uint16_t>& out);
+              std::vector<std::uint16_t>& out, const ProjectorLight* projector = nullptr);
 
 }  // namespace cellguard::sim

@@ -34,6 +34,10 @@ Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& o
   if (scenario_.calibration.present) {
     true_camera_ = std::make_unique<geometry::PinholeCamera>(config::trueCamera(scenario_));
     renderer_ = std::make_unique<Renderer>(*true_camera_);
+    if (scenario_.calibration.projector.present) {
+      projector_ = std::make_unique<ProjectorLight>(config::trueProjector(scenario_),
+                                                    scenario_.calibration.projector.gain);
+    }
   }
   const double cs = grid_.cellSize();
   capability_cells_ =
@@ -285,7 +289,9 @@ void Simulator::renderDepth(double t, SimFrame& frame) {
   }
   if (board_) {
     std::vector<PrintedBoard> boards{*board_};
-    renderIr(render_, renderer->camera(), scene_, boards, ir_, ir_rng_, frame.ir);
+    const ProjectorLight* light = projector_ && projector_->lit() ? projector_.get() : nullptr;
+    if (light) projector_->prepare(scene_);
+    renderIr(render_, renderer->camera(), scene_, boards, ir_, ir_rng_, frame.ir, light);
   }
   frame.delivered = !faultActive("dropped_frames", t);
   if (frame.delivered)

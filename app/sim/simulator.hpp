@@ -106,6 +106,9 @@ class Simulator {
   const geometry::PinholeCamera& renderCamera() const {
     return true_camera_ ? *true_camera_ : *camera_;
   }
+  /// A calibration scenario's projector (config::trueProjector): what it is shown lights the
+  /// following frames' IR images. Null when the scenario has none.
+  ProjectorLight* projector() { return projector_.get(); }
   /// A calibration scenario's printed board where it was in the last step; none otherwise.
   const std::optional<PrintedBoard>& board() const { return board_; }
   const geometry::RobotModel& robotModel() const { return model_; }
@@ -170,6 +173,7 @@ class Simulator {
   Scene scene_;
   RenderImage render_;
   std::optional<PrintedBoard> board_;
+  std::unique_ptr<ProjectorLight> projector_;
   IrConfig ir_;
   std::mt19937 ir_rng_;  // its own stream: the depth noise stays as without an IR image
 };

@@ -1,14 +1,15 @@
 # A calibration session in simulation: the robot holds a printed chessboard up to the ceiling
-# camera at 24 poses (a 4 x 3 grid over its reach, each place twice, tipped by 0.35 and
-# 0.55 rad), each still for a second, so that the wizard can calibrate the depth camera's
-# intrinsics from the IR (amplitude) images and the camera-to-robot pose from the
-# robot's poses. The camera as it really is differs from the cell file's nominal camera by a few
-# centimetres, a fraction of a degree and half a percent of focal length: the truth the
-# calibration must recover (calibration: below; the simulator renders from it).
+# camera at 30 poses (six under the projector, then a 4 x 3 grid over its reach, each place
+# twice, tipped by 0.35 and 0.55 rad), each still for a second, so that the wizard can calibrate
+# the depth camera's intrinsics from the IR (amplitude) images, the camera-to-robot pose from the
+# robot's poses, and the projector from its pattern on the board. The camera and the projector
+# as they really are differ from the cell's nominal ones by a few centimetres, a fraction of a
+# degree and about a percent of focal length: the truth the calibration must recover
+# (calibration: below; the simulator renders and lights the scene from it).
 name: calibration
 cell: ../../config/cells/engine_assembly.yaml
 seed: 11
-duration: 73                 # [s] 24 poses x 3 s, and the start
+duration: 92                 # [s] 30 poses x 3 s, and the start
 mode: open_loop
 
 table:
@@ -20,6 +21,15 @@ table:
 robot:
   start: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
   trajectory:
+    # First under the projector, tipped six ways: its pattern, shown in the middle of its image
+    # until three placements calibrate it roughly, lands on the board's print.
+    - {tool: [0.02, 0.35, 0.62], tool_yaw: 0.0, tool_tilt: [3.5416, 0.0], duration: 2.0, dwell: 1.0}
+    - {tool: [0.02, 0.35, 0.66], tool_yaw: 0.1, tool_tilt: [2.7416, 0.0], duration: 2.0, dwell: 1.0}
+    - {tool: [0.02, 0.35, 0.60], tool_yaw: -0.1, tool_tilt: [3.1416, 0.40], duration: 2.0, dwell: 1.0}
+    - {tool: [0.02, 0.35, 0.70], tool_yaw: 0.05, tool_tilt: [3.1416, -0.40], duration: 2.0, dwell: 1.0}
+    - {tool: [0.02, 0.35, 0.60], tool_yaw: 1.57, tool_tilt: [3.3916, 0.25], duration: 2.0, dwell: 1.0}
+    - {tool: [0.02, 0.35, 0.74], tool_yaw: -1.57, tool_tilt: [2.8416, -0.30], duration: 2.0, dwell: 1.0}
+    # Then over the camera's whole image (the projector's pattern follows the board).
     - {tool: [-0.45, 0.15, 0.71], tool_yaw: 1.21, tool_tilt: [3.2957, -0.53], duration: 2.0, dwell: 1.0}
     - {tool: [-0.45, 0.15, 0.79], tool_yaw: 1.20, tool_tilt: [3.4507, -0.16], duration: 2.0, dwell: 1.0}
     - {tool: [-0.15, 0.15, 0.56], tool_yaw: -0.17, tool_tilt: [3.6571, -0.19], duration: 2.0, dwell: 1.0}
@@ -60,3 +70,13 @@ calibration:
   fy_scale: 0.995
   cx_shift: 2.3              # [px]
   cy_shift: -1.6             # [px]
+  # The projector as it really is: the cell's nominal one moved and rescaled.
+  projector:
+    nominal: ../../config/cells/engine_assembly_projector.yaml
+    position_offset: [0.03, -0.02, 0.015]       # [m]
+    rotation_offset_deg: [0.5, -0.7, 0.4]       # [deg] about its own x, y, z axes
+    fx_scale: 1.01
+    fy_scale: 1.008
+    cx_shift: 6.0                               # [px]
+    cy_shift: -5.0                              # [px]
+    gain: 8000.0

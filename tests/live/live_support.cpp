@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -66,6 +67,14 @@ void expectCalibrationWithinLimits(const std::filesystem::path& report_json) {
   EXPECT_LT(t["cy_error_px"].get<double>(), 1.0);
   EXPECT_LT(t["camera_position_error_m"].get<double>(), 0.005);
   EXPECT_LT(t["camera_rotation_error_deg"].get<double>(), 0.2);
+  // The projector: calibrated from placements spread over its image, its table homography puts
+  // Z_d's border within 2 projector pixels of where the true projector lights it.
+  ASSERT_TRUE(t["projector_border_error_px"].is_number()) << report.dump(2);
+  EXPECT_LT(t["projector_border_error_px"].get<double>(), 2.0);
+  EXPECT_GE(report["projector"]["placements"].get<int>(), 10);
+  const std::filesystem::path dir = report_json.parent_path();
+  for (const char* f : {"projector.yaml", "projector_pose.yaml", "check_projector.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   EXPECT_TRUE(report["check"]["passed"].get<bool>());
   EXPECT_GE(report["capture"]["views"].get<int>(), 15);
 }

@@ -1,6 +1,7 @@
 // `cellguard calibrate wizard` end to end on a simulated calibration session: the views are
 // captured by themselves from the IR images, the poses come from the joints, and the result
-// lands within the stated limits of the scenario's true camera.
+// lands within the stated limits of the scenario's true camera; the projector shows its pattern on
+// the board after each view and is calibrated within 2 projector pixels of the true one.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -48,7 +49,7 @@ TEST(WizardCommand, AutoOnASimulatedSessionRecoversTheTrueCameraAndWritesACellTh
             0);
   int done = 0;
   for (const auto& l : lines(log)) done += l.find("already done") != std::string::npos ? 1 : 0;
-  EXPECT_EQ(done, 4);
+  EXPECT_EQ(done, 5);
 }
 
 TEST(WizardCommand, ASourceWithoutAnIrImageIsRefusedSayingSo) {

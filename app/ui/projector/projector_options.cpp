@@ -38,6 +38,21 @@ void addProjectorOptions(CLI::App& cmd, ProjectorArgs& a, bool offline) {
       ->expected(2);
 }
 
+std::unique_ptr<ProjectorOutput> makeProjectorOutput(const std::string& output, int width,
+                                                     int height) {
+  if (output.rfind("png:", 0) == 0) {
+    if (output.size() <= 4) throw std::invalid_argument("--projector png:DIR needs a folder");
+    auto png = std::make_unique<PngOutput>(output.substr(4));
+    png->open();  // a folder that cannot be made stops the command here, naming it
+    return png;
+  }
+  if (!haveWindowOutput())
+    throw std::invalid_argument("--projector " + output +
+                                ": this cellguard was built without GLFW (Debian "
+                                "libglfw3-dev), so it has no projector window; use png:DIR");
+  return makeWindowOutput(output, width, height);
+}
+
 std::unique_ptr<UiSink> makeProjectorSink(const ProjectorArgs& a, const config::CellConfig& cell,
                                           bool every_frame) {
   if (a.output.empty()) return nullptr;
@@ -54,21 +69,9 @@ std::unique_ptr<UiSink> makeProjectorSink(const ProjectorArgs& a, const config::
   SinkOptions options;
   options.name = "projector:" + a.output;
   options.rate_hz = a.rate_hz;
-  std::unique_ptr<ProjectorOutput> output;
-  if (a.output.rfind("png:", 0) == 0) {
-    if (a.output.size() <= 4) throw std::invalid_argument("--projector png:DIR needs a folder");
-    auto png = std::make_unique<PngOutput>(a.output.substr(4));
-    png->open();  // a folder that cannot be made stops the command here, naming it
-    output = std::move(png);
-    options.every_frame = every_frame;
-  } else {
-    if (!haveWindowOutput())
-      throw std::invalid_argument("--projector " + a.output +
-                                  ": this cellguard was built without GLFW (Debian "
-                                  "libglfw3-dev), so it has no projector window; use png:DIR");
-    output =
-        makeWindowOutput(a.output, calibration.intrinsics.width, calibration.intrinsics.height);
-  }
+  std::unique_ptr<ProjectorOutput> output =
+      makeProjectorOutput(a.output, calibration.intrinsics.width, calibration.intrinsics.height);
+  if (a.output.rfind("png:", 0) == 0) options.every_frame = every_frame;
   std::cerr << "projector: " << a.output << " at " << calibration.intrinsics.width << "x"
             << calibration.intrinsics.height << " from " << a.calibration
             << (options.every_frame ? ", every frame" : "") << "\n";

@@ -24,6 +24,14 @@ struct ProjectorArgs {
 /// renders every frame, not at a rate).
 void addProjectorOptions(CLI::App& cmd, ProjectorArgs& args, bool offline);
 
+class ProjectorOutput;
+
+/// The output `--projector OUTPUT` names: png:DIR (created; throws std::runtime_error when it
+/// cannot be) or a full-screen window of width × height on a monitor (an index, a name or
+/// "window"; opened by its first user; std::invalid_argument without GLFW in this build).
+std::unique_ptr<ProjectorOutput> makeProjectorOutput(const std::string& output, int width,
+                                                     int height);
+
 /// The sink the options ask for, or null without --projector. `every_frame` for offline runs
 /// (png:DIR renders every snapshot). Throws config::ConfigError for a missing or bad
 /// calibration (naming the file and key, or saying that --projector-calibration is needed),
