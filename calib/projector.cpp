@@ -55,14 +55,14 @@ void checkViews(const std::vector<ProjectorView>& views, const ProjectorOptions&
       throw CalibrationError(v.name + ": printed board not found (" +
                              std::to_string(v.board_pixels.size()) + " of " + std::to_string(nb) +
                              " corners)");
-    if (!v.projector_pixels.empty() && v.projector_pixels.size() != v.pattern_pixels.size())
-      throw CalibrationError(v.name + ": " + std::to_string(v.projector_pixels.size()) +
-                             " projector corners for " + std::to_string(v.pattern_pixels.size()) +
-                             " seen");
     if (v.pattern_pixels.size() != np)
       throw CalibrationError(v.name + ": projected pattern not found (" +
                              std::to_string(v.pattern_pixels.size()) + " of " + std::to_string(np) +
                              " corners)");
+    if (!v.projector_pixels.empty() && v.projector_pixels.size() != v.pattern_pixels.size())
+      throw CalibrationError(v.name + ": " + std::to_string(v.projector_pixels.size()) +
+                             " projector corners for " + std::to_string(v.pattern_pixels.size()) +
+                             " seen");
   }
   if (o.table_view >= views.size()) throw CalibrationError("table_view is not one of the views");
 }

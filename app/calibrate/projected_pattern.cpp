@@ -52,7 +52,8 @@ cv::Mat projectedPicture(const std::vector<std::uint16_t>& dark,
   for (size_t i = 0; i < n; ++i) {
     const double light = double(shown[i]) + double(inverse[i]) - 2.0 * double(dark[i]);
     const double ratio = light < min_light ? 0.0 : (double(shown[i]) - double(inverse[i])) / light;
-    out.data[i] = static_cast<std::uint8_t>(std::lround(128.0 + 100.0 * std::clamp(ratio, -1.2, 1.2)));
+    out.data[i] =
+        static_cast<std::uint8_t>(std::lround(128.0 + 100.0 * std::clamp(ratio, -1.2, 1.2)));
   }
   return out;
 }
@@ -71,9 +72,10 @@ bool patternOnPrint(const std::vector<Eigen::Vector2d>& board, const calib::Boar
   const cv::Mat H = cv::findHomography(plane, image);
   if (H.empty()) return false;
   // The print's outline: one square beyond the outer inner corners, in square units.
-  const std::vector<cv::Point2f> corners = {
-      {-1.f, -1.f}, {float(spec.cols), -1.f}, {float(spec.cols), float(spec.rows)},
-      {-1.f, float(spec.rows)}};
+  const std::vector<cv::Point2f> corners = {{-1.f, -1.f},
+                                            {float(spec.cols), -1.f},
+                                            {float(spec.cols), float(spec.rows)},
+                                            {-1.f, float(spec.rows)}};
   std::vector<cv::Point2f> outline;
   cv::perspectiveTransform(corners, outline, H);
   for (const auto& p : pattern) {

@@ -6,7 +6,8 @@ namespace cellguard::app::calibrate {
 
 WizardFeed::WizardFeed(const std::string& source, const std::vector<std::string>& robots,
                        const config::CellConfig& cell)
-    : source_(live::makeSource(source, cell, clock_)), links_(live::makeLinks(robots, cell, clock_)) {
+    : source_(live::makeSource(source, cell, clock_)),
+      links_(live::makeLinks(robots, cell, clock_)) {
   for (auto& l : links_) {
     if (l->providesJoints()) reader_ = l.get();
   }

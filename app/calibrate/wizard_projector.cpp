@@ -20,9 +20,8 @@ namespace cellguard::app::calibrate {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<PatternScreen> makePatternScreen(const std::string& output,
-                                                 const std::string& size, WizardFeed& feed,
-                                                 std::string& why) {
+std::unique_ptr<PatternScreen> makePatternScreen(const std::string& output, const std::string& size,
+                                                 WizardFeed& feed, std::string& why) {
   auto* sim_source = dynamic_cast<live::SimSource*>(&feed.source());
   sim::ProjectorLight* sim = sim_source ? sim_source->projector() : nullptr;
   if (output.empty() && !sim) {
@@ -33,8 +32,8 @@ std::unique_ptr<PatternScreen> makePatternScreen(const std::string& output,
   if (sim) wh = {sim->config().intrinsics.width, sim->config().intrinsics.height, 1.0};
   if (!size.empty() && !calib::parseBoardSize(size, wh))
     throw std::invalid_argument("--projector-size takes WxH, e.g. 1920x1080, not '" + size + "'");
-  if (sim && (wh.cols != sim->config().intrinsics.width ||
-              wh.rows != sim->config().intrinsics.height)) {
+  if (sim &&
+      (wh.cols != sim->config().intrinsics.width || wh.rows != sim->config().intrinsics.height)) {
     throw std::invalid_argument("--projector-size " + size + ": the simulated projector is " +
                                 std::to_string(sim->config().intrinsics.width) + "x" +
                                 std::to_string(sim->config().intrinsics.height));
@@ -67,8 +66,8 @@ calib::ProjectorPattern ProjectedCapture::aimed(const std::vector<Eigen::Vector2
       calib::solveTargetPose(calib::boardPoints(board_), board, camera_.intrinsics);
   const Eigen::Vector3d centre(0.5 * (board_.cols - 1) * board_.square,
                                0.5 * (board_.rows - 1) * board_.square, 0.0);
-  const Eigen::Vector3d in_projector = guess_->T_robot_projector.inverse() * camera_.T_robot_camera *
-                                       pose.T_camera_target * centre;
+  const Eigen::Vector3d in_projector =
+      guess_->T_robot_projector.inverse() * camera_.T_robot_camera * pose.T_camera_target * centre;
   if (in_projector.z() <= 0.0) return p;
   const Eigen::Vector2d at = calib::projectPoint(guess_->intrinsics, in_projector);
   const Eigen::Vector2d half = 0.5 * p.square_px * Eigen::Vector2d(p.cols - 1, p.rows - 1);
@@ -144,12 +143,13 @@ bool ProjectedCapture::capture(WizardFeed& feed, const CapturedView& view,
       !cv::imwrite((dir_ / ("pattern_" + k + ".png")).string(), picture)) {
     throw calib::CalibrationError(dir_.string() + ": cannot write the projector views");
   }
-  placements_.push_back({"placement " + k, view.corners, d.corners, calib::patternCorners(pattern)});
+  placements_.push_back(
+      {"placement " + k, view.corners, d.corners, calib::patternCorners(pattern)});
   refineGuess();
   char buf[96];
   const Eigen::Vector2d first = placements_.back().projector_pixels.front();
-  std::snprintf(buf, sizeof buf, "projector: placement %d, first corner at (%.1f, %.1f) px",
-                saved_, first.x(), first.y());
+  std::snprintf(buf, sizeof buf, "projector: placement %d, first corner at (%.1f, %.1f) px", saved_,
+                first.x(), first.y());
   status = buf;
   return true;
 }

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -22,9 +22,8 @@ namespace cellguard::app::calibrate {
 /// 1920x1080), and the simulated cell's projector when the source is a simulation that has one.
 /// Null when there is neither, with `why` saying so. Throws like ui::projector::makeProjectorOutput
 /// and std::invalid_argument for a bad size.
-std::unique_ptr<PatternScreen> makePatternScreen(const std::string& output,
-                                                 const std::string& size, WizardFeed& feed,
-                                                 std::string& why);
+std::unique_ptr<PatternScreen> makePatternScreen(const std::string& output, const std::string& size,
+                                                 WizardFeed& feed, std::string& why);
 
 /// The projector's half of each captured view: with the board still, the screen shows the
 /// pattern, then its inverse, then goes dark; the camera's images of the three give the pattern
@@ -48,7 +47,7 @@ class ProjectedCapture {
                double time, std::string& status);
   int placements() const { return saved_; }
 
-  double settle = 0.1;     ///< [s] from showing an image to the first frame that counts
+  double settle = 0.1;      ///< [s] from showing an image to the first frame that counts
   double still_rad = 2e-3;  ///< [rad] largest joint motion while the three images are taken
 
  private:

@@ -8,7 +8,7 @@
 namespace cellguard::sim {
 namespace {
 
-constexpr int kShadowScale = 4;      // the shadow map has a quarter of the projector's pixels
+constexpr int kShadowScale = 4;       // the shadow map has a quarter of the projector's pixels
 constexpr double kShadowBias = 0.01;  // [m] a surface this much behind the map's is still lit
 
 geometry::CameraConfig shadowConfig(const geometry::CameraConfig& c) {
@@ -101,9 +101,10 @@ double ProjectorLight::light(const RenderImage& render, const geometry::PinholeC
   // The pixel's footprint from its right and lower neighbours on the same surface: the shown
   // image averaged over it (4 x 4 samples), and the surface normal for the incidence.
   const size_t w = static_cast<size_t>(render.width);
-  const bool right = (i + 1) % w != 0 && render.id[i + 1] == render.id[i] && render.depth[i + 1] > 0;
-  const bool down = i + w < render.depth.size() && render.id[i + w] == render.id[i] &&
-                    render.depth[i + w] > 0;
+  const bool right =
+      (i + 1) % w != 0 && render.id[i + 1] == render.id[i] && render.depth[i + 1] > 0;
+  const bool down =
+      i + w < render.depth.size() && render.id[i + w] == render.id[i] && render.depth[i + w] > 0;
   Eigen::Vector2d cu, cv;
   if (!right || !down || !toPixel(point(i + 1), cu) || !toPixel(point(i + w), cv)) {
     return gain_ * shownAt(c) * render.cos_incidence[i] / d2;

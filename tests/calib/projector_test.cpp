@@ -98,7 +98,8 @@ ProjectorOptions options() {
 }
 
 // Renders one placement (plate pose in the robot frame) and detects both patterns.
-ProjectorView render(const Truth& t, const Eigen::Isometry3d& plate, int i, std::mt19937& rng) {
+ProjectorView render(const Truth& t, const Eigen::Isometry3d& plate, int i, std::mt19937& rng,
+                     const ProjectorPattern& pattern = options().pattern) {
   const cv::Size cam_size(640, 480);
   // Board-image pixel -> plate metres: the first inner corner sits two squares in.
   Eigen::Matrix3d s;
@@ -108,16 +109,18 @@ ProjectorView render(const Truth& t, const Eigen::Isometry3d& plate, int i, std:
   cv::warpPerspective(boardImage(), board_view, toCv(h_cam * s), cam_size, cv::INTER_AREA,
                       cv::BORDER_CONSTANT, cv::Scalar(90));
   const Eigen::Matrix3d h_proj = planeToImage(t.projector, t.T_robot_projector, plate);
-  cv::warpPerspective(drawPattern(options().pattern), pattern_view, toCv(h_cam * h_proj.inverse()),
-                      cam_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(60));
+  cv::warpPerspective(drawPattern(pattern), pattern_view, toCv(h_cam * h_proj.inverse()), cam_size,
+                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(60));
   ProjectorView v;
   v.name = "placement" + std::to_string(i);
   const Detection b = detectChessboard(finish(board_view, rng), kBoard);
-  const Detection p = detectChessboard(finish(pattern_view, rng), {9, 6, 1.0});
+  const Detection p =
+      detectChessboard(finish(pattern_view, rng), {pattern.cols, pattern.rows, 1.0});
   EXPECT_TRUE(b.found) << v.name << " board: " << b.reason;
   EXPECT_TRUE(p.found) << v.name << " pattern: " << p.reason;
   v.board_pixels = b.corners;
   v.pattern_pixels = p.corners;
+  v.projector_pixels = patternCorners(pattern);
   return v;
 }
 
@@ -164,6 +167,73 @@ TEST(Projector, RoundTripRecoversIntrinsicsPoseAndTableHomography) {
       r.intrinsics.fx, t.projector.fx, r.intrinsics.fy, r.intrinsics.cx, r.intrinsics.cy,
       (r.T_robot_projector.translation() - t.T_robot_projector.translation()).norm() * 1e3,
       rotationDifferenceDeg(r.T_robot_projector, t.T_robot_projector), r.rms_px);
+}
+
+// The wizard's way: each placement's pattern shown somewhere else in the projector's image (aimed
+// at the board), none of the plates flat on the table, and the table plane measured by the depth
+// camera instead.
+TEST(Projector, AimedPatternsAndAMeasuredTablePlaneNeedNoFlatPlacement) {
+  const Truth t;
+  std::mt19937 rng(9);
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> plates = {
+      {{0.33, -0.1, 0.08}, {0.35, 0, 0}},
+      {{0.36, -0.14, 0.08}, {-0.35, 0, 0.1}},
+      {{0.34, -0.12, 0.1}, {0, 0.35, 0}},
+      {{0.37, -0.1, 0.06}, {0, -0.35, -0.1}},
+      {{0.35, -0.13, 0.12}, {0.25, 0.25, 0.2}}};
+  const std::vector<Eigen::Vector2d> firsts = {
+      {480.5, 290.5}, {560.5, 330.5}, {520.5, 270.5}, {500.5, 340.5}, {540.5, 300.5}};
+  std::vector<ProjectorView> views;
+  for (size_t i = 0; i < plates.size(); ++i) {
+    Eigen::Isometry3d plate = Eigen::Isometry3d::Identity();
+    plate.translation() = plates[i].first;
+    plate.linear() = rotationFromVector(plates[i].second);
+    ProjectorPattern pattern = options().pattern;
+    pattern.cols = 5;
+    pattern.rows = 4;
+    pattern.first_corner_px = firsts[i];
+    views.push_back(render(t, plate, static_cast<int>(i), rng, pattern));
+    ASSERT_EQ(views.back().projector_pixels.front(), firsts[i]);
+  }
+  ProjectorOptions o = options();
+  o.pattern.cols = 5;
+  o.pattern.rows = 4;
+  o.table_plane = Eigen::Vector4d(0, 0, 1, 0);
+  const ProjectorResult r = calibrateProjector(views, camera(), t.T_robot_camera, o);
+  EXPECT_NEAR(r.intrinsics.fx, t.projector.fx, 0.01 * t.projector.fx);
+  EXPECT_NEAR(r.intrinsics.fy, t.projector.fy, 0.01 * t.projector.fy);
+  EXPECT_EQ(r.table_plane, *o.table_plane);
+  for (const Eigen::Vector2d& xy : {Eigen::Vector2d(0.3, -0.1), Eigen::Vector2d(0.5, 0.1)}) {
+    const Eigen::Vector3d p_proj =
+        t.T_robot_projector.inverse() * Eigen::Vector3d(xy.x(), xy.y(), 0);
+    EXPECT_LT(
+        (tableToProjector(r.H_projector_table, xy) - projectPoint(t.projector, p_proj)).norm(),
+        3.0);
+  }
+  std::printf("aimed: fx %.2f fy %.2f cx %.2f cy %.2f (true %.0f, %.0f, %.0f), rms %.3f px\n",
+              r.intrinsics.fx, r.intrinsics.fy, r.intrinsics.cx, r.intrinsics.cy, t.projector.fx,
+              t.projector.cx, t.projector.cy, r.rms_px);
+}
+
+// The pattern's corners lie on pixel boundaries, where its drawn squares change colour.
+TEST(Projector, PatternCornersLieOnTheDrawnSquaresEdges) {
+  ProjectorPattern p;
+  p.width = 640;
+  p.height = 480;
+  p.cols = 5;
+  p.rows = 4;
+  p.square_px = 40;
+  p.first_corner_px = {100.2, 80.9};
+  const std::vector<Eigen::Vector2d> c = patternCorners(p);
+  EXPECT_EQ(c.front(), Eigen::Vector2d(100.5, 80.5));
+  const cv::Mat img = drawPattern(p);
+  // Around corner (0, 0), pixel centres at +-0.5 px: the four squares alternate.
+  const int u = 101, v = 81;  // the pixel right of and below the corner (100.5, 80.5)
+  EXPECT_NE(img.at<std::uint8_t>(v, u), img.at<std::uint8_t>(v, u - 1));
+  EXPECT_NE(img.at<std::uint8_t>(v, u), img.at<std::uint8_t>(v - 1, u));
+  EXPECT_EQ(img.at<std::uint8_t>(v, u), img.at<std::uint8_t>(v - 1, u - 1));
+  EXPECT_EQ(img.at<std::uint8_t>(v, u + 39), img.at<std::uint8_t>(v, u));
+  EXPECT_NE(img.at<std::uint8_t>(v, u + 40), img.at<std::uint8_t>(v, u));
 }
 
 TEST(Projector, MissingPatternAndTooFewPlacementsAreErrors) {
