@@ -55,8 +55,10 @@ int runMonitor(const MonitorArgs& a) {
   std::vector<std::unique_ptr<ui::UiSink>> sinks;
   if (auto p = ui::projector::makeProjectorSink(a.projector, cell, false))
     sinks.push_back(std::move(p));
-  if (!a.http.empty())
-    sinks.push_back(ui::web::startDashboard(cell, a.http, a.http_token_file, std::cerr));
+  if (!a.http.empty())  // the AR page's registration markers: the ones the projector shows
+    sinks.push_back(
+        ui::web::startDashboard(cell, a.http, a.http_token_file, std::cerr,
+                                ui::projector::registrationMarkersFor(a.projector, cell)));
   ui::UiFeed views(cell, std::move(sinks));
   live::LiveOptions o;
   if (!views.empty()) o.views = &views;

@@ -125,7 +125,8 @@ void addProcessCommand(CLI::App& app) {
         projector = sinks.back().get();
       }
       if (!a->serve.empty()) {
-        sinks.push_back(ui::web::makeRecording(*cell));
+        sinks.push_back(ui::web::makeRecording(
+            *cell, ui::projector::registrationMarkersFor(a->projector, *cell)));
         recording = static_cast<ui::web::RecordingSink*>(sinks.back().get());
       }
       std::unique_ptr<ui::UiFeed> feed;

@@ -1,7 +1,9 @@
 // The AR view (/ar) in headless Chromium with the npm `iwer` WebXR emulator (issue 16): runs
 // `cellguard monitor` on sim:intrusions with --http, opens /ar with the token, enters an
-// immersive-ar session, registers the view by "touching" the four markers with the emulated
-// controller at the places a known robot-to-room transform puts them, and checks that the
+// immersive-ar session, registers the view by "touching" the four markers the server sends
+// (with the engine cell's nominal projector calibration: the points that projector shows, under
+// its image's corners 20 % in) with the emulated controller at the places a known
+// robot-to-room transform puts them, and checks that the
 // solved transform is that one (small residual), that live frames arrive and are drawn, and
 // that the fence drawn in the room lies on the danger zone mask's border within one cell.
 //
@@ -38,6 +40,31 @@ function trueTransform() {
       return [0, 1, 2].map((k) => m[0][k] * d[0] + m[1][k] * d[1] + m[2][k] * d[2]);
     },
   };
+}
+
+// The table homography of the engine cell's nominal projector, from its pose file (row-major).
+function projectorHomography() {
+  const text = fs.readFileSync(path.join(ROOT, 'config/cells/engine_assembly_projector_pose.yaml'), 'utf8');
+  const block = text.slice(text.indexOf('H_projector_table'));
+  return block.match(/data: \[([^\]]*)\]/)[1].split(',').map(Number);
+}
+
+// The markers are the server's, and lie under the projector's pixels 20 % in from its corners.
+function markerChecks(m) {
+  check(Array.isArray(m.server) && m.server.length === 4, `the server sends 4 markers`);
+  if (!Array.isArray(m.server)) return;
+  const same = m.server.every((s, i) => m.page[i] && m.page[i][0] === s.x && m.page[i][1] === s.y &&
+                                        m.page[i][2] === s.z);
+  check(same && m.page.length === 4, 'the page registers with the server\'s markers');
+  const H = projectorHomography();
+  const want = [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]].map(([u, v]) => [u * 1920, v * 1080]);
+  let worst = 0;
+  m.server.forEach((s, i) => {
+    const w = H[6] * s.x + H[7] * s.y + H[8];
+    const px = [(H[0] * s.x + H[1] * s.y + H[2]) / w, (H[3] * s.x + H[4] * s.y + H[5]) / w];
+    worst = Math.max(worst, Math.hypot(px[0] - want[i][0], px[1] - want[i][1]));
+  });
+  check(worst < 0.5, `the markers lie under the projector's inset corners (${worst.toFixed(3)} px off)`);
 }
 
 function decodeRuns(runs, n) {
@@ -93,6 +120,7 @@ function fenceChecks(cell, frame, feet) {
 async function register(page, T) {
   const markers = await until('the markers', () => page.evaluate(
     () => window.cellguardAR.markers.length && window.cellguardAR.markers), 10000);
+  markerChecks({page: markers, server: await page.evaluate(() => window.cellguardAR.cell.markers)});
   for (const m of markers) {
     const p = T.apply(m);
     await page.evaluate((q) => window.iwerDevice.controllers.right.position.set(q[0], q[1], q[2]), p);
@@ -135,7 +163,9 @@ async function main() {
   const child = spawn(a.cellguard, ['monitor', path.join(ROOT, 'config/cells/engine_assembly.yaml'),
                                     '--source', 'sim:' + path.join(ROOT, 'datasets/scenarios/intrusions.yaml'),
                                     '--duration', '40', '--out', path.join(a.out, 'monitor'), '--quiet',
-                                    '--http', '127.0.0.1:' + port, '--http-token-file', tokenFile],
+                                    '--http', '127.0.0.1:' + port, '--http-token-file', tokenFile,
+                                    '--projector-calibration',
+                                    path.join(ROOT, 'config/cells/engine_assembly_projector.yaml')],
                       {stdio: ['ignore', 'pipe', 'pipe']});
   let log = '';
   child.stderr.on('data', (d) => (log += d));

@@ -63,6 +63,10 @@ Eigen::Matrix3d tableHomography(const geometry::Intrinsics& k,
   return h / h(2, 2);
 }
 
+ProjectorImage projectorImage(const calib::ProjectorResult& c) {
+  return {c.intrinsics.width, c.intrinsics.height, c.H_projector_table};
+}
+
 std::filesystem::path projectorPoseFile(const std::filesystem::path& file) {
   std::filesystem::path p = file;
   p.replace_filename(file.stem().string() + "_pose.yaml");

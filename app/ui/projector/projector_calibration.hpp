@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "app/ui/registration_markers.hpp"
 #include "calib/projector.hpp"
 #include "geometry/camera.hpp"
 
@@ -39,6 +40,9 @@ class ProjectorModel {
 /// undistorted projector with `intrinsics` at `T_robot_projector` (normalised so H(2, 2) = 1).
 Eigen::Matrix3d tableHomography(const geometry::Intrinsics& intrinsics,
                                 const Eigen::Isometry3d& T_robot_projector, double table_height);
+
+/// The image size and table homography of a calibration, as ui::registrationMarkers takes them.
+ProjectorImage projectorImage(const calib::ProjectorResult& calibration);
 
 /// Loads what `cellguard calibrate projector --out FILE` writes: FILE (the projector's intrinsics,
 /// OpenCV YAML, with image_width / image_height) and its sibling FILE-stem + "_pose.yaml"

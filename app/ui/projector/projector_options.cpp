@@ -38,6 +38,24 @@ void addProjectorOptions(CLI::App& cmd, ProjectorArgs& a, bool offline) {
       ->expected(2);
 }
 
+namespace {
+
+std::vector<Eigen::Vector3d> markersOf(const calib::ProjectorResult* calibration,
+                                       const config::CellConfig& cell) {
+  const ProjectorImage image = calibration ? projectorImage(*calibration) : ProjectorImage{};
+  return registrationMarkers(cell.workspace.grid, cell.workspace.table_height,
+                             calibration ? &image : nullptr);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> registrationMarkersFor(const ProjectorArgs& a,
+                                                    const config::CellConfig& cell) {
+  if (a.calibration.empty()) return markersOf(nullptr, cell);
+  const calib::ProjectorResult calibration = loadProjectorCalibration(a.calibration);
+  return markersOf(&calibration, cell);
+}
+
 std::unique_ptr<UiSink> makeProjectorSink(const ProjectorArgs& a, const config::CellConfig& cell,
                                           bool every_frame) {
   if (a.output.empty()) return nullptr;
@@ -48,6 +66,7 @@ std::unique_ptr<UiSink> makeProjectorSink(const ProjectorArgs& a, const config::
                               "--out FILE` makes one");
   const calib::ProjectorResult calibration = loadProjectorCalibration(a.calibration);
   RenderOptions render;
+  render.markers = markersOf(&calibration, cell);
   if (a.status_at.size() >= 2) render.status_at = {a.status_at[0], a.status_at[1]};
   if (a.status_at.size() == 3) render.status_height = a.status_at[2];
   if (a.operator_side.size() == 2) render.operator_side = {a.operator_side[0], a.operator_side[1]};

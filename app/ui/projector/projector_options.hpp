@@ -1,6 +1,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,7 +25,16 @@ struct ProjectorArgs {
 /// renders every frame, not at a rate).
 void addProjectorOptions(CLI::App& cmd, ProjectorArgs& args, bool offline);
 
-/// The sink the options ask for, or null without --projector. `every_frame` for offline runs
+/// The AR view's registration markers [m, robot frame] for this run (ui::registrationMarkers):
+/// under the projector's image corners when --projector-calibration is given (with or without
+/// --projector), else around the robot base. The projector sink draws exactly these; pass them
+/// to the web dashboard. Throws like makeProjectorSink for a bad calibration, and
+/// std::invalid_argument when the projector lights too little of the grid.
+std::vector<Eigen::Vector3d> registrationMarkersFor(const ProjectorArgs& args,
+                                                    const config::CellConfig& cell);
+
+/// The sink the options ask for, or null without --projector. It draws the registration
+/// markers of registrationMarkersFor(args, cell). `every_frame` for offline runs
 /// (png:DIR renders every snapshot). Throws config::ConfigError for a missing or bad
 /// calibration (naming the file and key, or saying that --projector-calibration is needed),
 /// std::invalid_argument for a bad option value.

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "app/ui/projector/table_contours.hpp"
 #include "app/ui/projector/table_text.hpp"
@@ -135,6 +136,7 @@ double ProjectorRenderer::dangerCentreOffset(const geometry::GridConfig& g) cons
 cv::Mat ProjectorRenderer::render(const UiFrame& frame) const {
   cv::Mat image(model_.height(), model_.width(), CV_8UC3, cv::Scalar(0, 0, 0));
   drawRegions(image, frame);
+  drawMarkers(image);
   drawZones(image, frame);
   drawButtons(image, frame);
   drawStatus(image, frame);
@@ -216,6 +218,27 @@ void ProjectorRenderer::drawButtons(cv::Mat& image, const UiFrame& f) const {
                      [](unsigned char ch) { return std::toupper(ch); });
       drawTableText(image, model_, w, word, colour);
     }
+  }
+}
+
+void ProjectorRenderer::drawMarkers(cv::Mat& image) const {
+  const Eigen::Vector2d towards = options_.operator_side;
+  const Eigen::Vector2d right(-towards.y(), towards.x());
+  const cv::Scalar white(255, 255, 255);
+  const double arm = options_.marker_size / 2;
+  for (size_t i = 0; i < options_.markers.size(); ++i) {
+    const Eigen::Vector2d c = options_.markers[i].head<2>();
+    // A symmetric cross-hair and ring, so that the lit pixels' centre is the marker's point;
+    // thin lines, so that the ring stays open at a projector's few pixels per centimetre.
+    for (const Eigen::Vector2d& d : {right, towards})
+      cv::line(image, fixedPoint(model_.table(c - arm * d)), fixedPoint(model_.table(c + arm * d)),
+               white, 1, cv::LINE_AA, kShift);
+    cv::polylines(image, diskPolygon(model_, c, 0.8 * arm), true, white, 1, cv::LINE_AA, kShift);
+    // The number (as tall as the cross-hair) beyond its upper right, as the operator reads it.
+    const double gap = arm + 0.7 * options_.marker_size;
+    TextPlacement number{Eigen::Vector3d(0, 0, 0), right, options_.marker_size, true};
+    number.centre.head<2>() = c + gap * right - gap * towards;
+    drawTableText(image, model_, std::to_string(i + 1), number, white);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "app/ui/projector/projector_calibration.hpp"
 #include "app/ui/ui_frame.hpp"
@@ -27,16 +28,21 @@ struct RenderOptions {
   /// upright for a person there (default +y, the engine cell's operator side).
   Eigen::Vector2d operator_side{0.0, 1.0};
   double label_letter = 0.022;  ///< [m] letter height of the buttons' names and looks
+  /// [m, robot frame] The AR view's registration markers (ui::registrationMarkers), drawn in
+  /// white as cross-hairs numbered 1..N at their table points (x, y; z is the table's); empty:
+  /// none.
+  std::vector<Eigen::Vector3d> markers;
+  double marker_size = 0.03;  ///< [m] span of a marker's cross-hair and its number's height
 };
 
 /// Draws one UiFrame in projector pixels: a black image (a projector adds light) of the
 /// calibration's size with the danger zone's red border (around Z_d ∪ Z_r: Z_d is the ring
 /// around the robot zone), the robot zone's outline, the confirm
-/// regions, the buttons and the status strip. Table geometry goes through the calibration's
-/// homography (contours computed on the table, their points projected, lines drawn directly in
-/// projector pixels); the status strip at status_height uses the full projection. Not thread
-/// safe: one renderer per thread. Never throws for any frame (an empty or mismatched mask draws
-/// nothing of that zone).
+/// regions, the buttons, the registration markers and the status strip. Table geometry goes through
+/// the calibration's homography (contours computed on the table, their points projected, lines
+/// drawn directly in projector pixels); the status strip at status_height uses the full projection.
+/// Not thread safe: one renderer per thread. Never throws for any frame (an empty or mismatched
+/// mask draws nothing of that zone).
 class ProjectorRenderer {
  public:
   ProjectorRenderer(const calib::ProjectorResult& calibration, RenderOptions options = {});
@@ -64,6 +70,7 @@ class ProjectorRenderer {
   void drawZones(cv::Mat& image, const UiFrame& frame) const;
   void drawRegions(cv::Mat& image, const UiFrame& frame) const;
   void drawButtons(cv::Mat& image, const UiFrame& frame) const;
+  void drawMarkers(cv::Mat& image) const;
   void drawStatus(cv::Mat& image, const UiFrame& frame) const;
 
   ProjectorModel model_;

@@ -74,6 +74,13 @@ nlohmann::json cellMessage(const UiFrame& f) {
           {"buttons", buttons}};
 }
 
+nlohmann::json markersJson(const std::vector<Eigen::Vector3d>& markers) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Eigen::Vector3d& m : markers)
+    out.push_back({{"x", m.x()}, {"y", m.y()}, {"z", m.z()}});
+  return out;
+}
+
 nlohmann::json healthJson(const live::LinkHealth& h) {
   return {{"name", h.name},       {"connected", h.connected},       {"detail", h.detail},
           {"rate_hz", h.rate_hz}, {"last_message", h.last_message}, {"reconnects", h.reconnects}};

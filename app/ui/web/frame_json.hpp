@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -28,6 +29,10 @@ std::string base64(const std::vector<std::uint8_t>& bytes);
 /// What does not change during a connection: {"type":"cell", grid, table_height, buttons: [{name,
 /// kind, x, y, radius}]}. Sent once when a client connects (and again if the grid changed).
 nlohmann::json cellMessage(const UiFrame& frame);
+
+/// The AR view's registration markers as the cell message carries them ("markers"): [{x, y, z}]
+/// [m, robot frame], in their numbering's order (ui::registrationMarkers).
+nlohmann::json markersJson(const std::vector<Eigen::Vector3d>& markers);
 
 /// One snapshot without its events: {"type":"frame", seq, frame, time, state, reasons, ...,
 /// masks: {danger, robot, changes, hidden: run lengths}, heights: {below, step, data},

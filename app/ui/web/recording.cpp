@@ -17,6 +17,7 @@ void RecordingSink::publish(std::shared_ptr<const UiFrame> frame) {
     cell["name"] = options_.cell_name;
     cell["robot_margin"] = options_.robot_margin;
     cell["danger_margin"] = options_.danger_margin;
+    cell["markers"] = markersJson(options_.markers);
     cell_ = cell.dump();
   }
   nlohmann::json j = frameMessage(*frame);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,8 +21,9 @@ class RecordingSink : public UiSink {
     std::size_t max_frames = 3000;  ///< when reached, every other eventless snapshot is dropped
                                     ///< and the period doubles (a long run stays bounded)
     std::string cell_name;
-    double robot_margin = 0.10;   ///< ω [m]
-    double danger_margin = 0.25;  ///< Δω [m]
+    double robot_margin = 0.10;            ///< ω [m]
+    double danger_margin = 0.25;           ///< Δω [m]
+    std::vector<Eigen::Vector3d> markers;  ///< [m] the AR registration markers of the run
   };
   explicit RecordingSink(Options options);
 

@@ -4,6 +4,7 @@
 
 #include <boost/asio/ip/address.hpp>
 #include <chrono>
+#include <cstdio>
 #include <ostream>
 
 #include "app/ui/web/web_auth.hpp"
@@ -33,16 +34,29 @@ void warnIfOpen(const WebOptions& o, std::ostream& log) {
 }  // namespace
 
 std::unique_ptr<WebServer> startDashboard(const config::CellConfig& cell, const std::string& http,
-                                          const std::string& token_file, std::ostream& log) {
-  const WebOptions o = optionsFor(cell, http, token_file);
+                                          const std::string& token_file, std::ostream& log,
+                                          const std::vector<Eigen::Vector3d>& markers) {
+  WebOptions o = optionsFor(cell, http, token_file);
+  o.markers = markers;
   auto server = std::make_unique<WebServer>(o);
   log << "dashboard: " << server->url() << (token_file.empty() ? "" : " (token from file)") << "\n";
+  if (!markers.empty()) {
+    log << "dashboard: AR registration markers at (x, y) [m]:";
+    char text[48];
+    for (std::size_t i = 0; i < markers.size(); ++i) {
+      std::snprintf(text, sizeof text, " %zu (%.3f, %.3f)", i + 1, markers[i].x(), markers[i].y());
+      log << text;
+    }
+    log << "\n";
+  }
   warnIfOpen(o, log);
   return server;
 }
 
-std::unique_ptr<RecordingSink> makeRecording(const config::CellConfig& cell) {
+std::unique_ptr<RecordingSink> makeRecording(const config::CellConfig& cell,
+                                             const std::vector<Eigen::Vector3d>& markers) {
   RecordingSink::Options o;
+  o.markers = markers;
   o.cell_name = cell.name;
   o.robot_margin = cell.zones.robot_margin;
   o.danger_margin = cell.zones.danger_margin;

@@ -137,6 +137,7 @@ void WebServer::Impl::takePending() {
     cell["name"] = options.cell_name;
     cell["robot_margin"] = options.robot_margin;
     cell["danger_margin"] = options.danger_margin;
+    cell["markers"] = markersJson(options.markers);
     cell_message = cell.dump();
   }
   nlohmann::json body = frameMessage(latest);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -27,6 +28,9 @@ struct WebOptions {
   std::string cell_name;
   double robot_margin = 0.10;   ///< ω [m]: the distance plot's Z_r edge
   double danger_margin = 0.25;  ///< Δω [m]: Z_d's width beyond it
+  /// [m, robot frame] The AR view's registration markers (ui::registrationMarkers: the points
+  /// the projector shows), sent in the cell message; empty: the page places its own.
+  std::vector<Eigen::Vector3d> markers;
   /// A recorded run (RecordingSink::document()) served at /recording.json for the replay page
   /// /replay; null: none (a live monitor).
   std::shared_ptr<const std::string> recording;

@@ -25,6 +25,7 @@ TEST(RecordingSink, KeepsOneSnapshotPerPeriodAndEveryOneWithEvents) {
   RecordingSink::Options o;
   o.period_s = 0.1;
   o.cell_name = "cell";
+  o.markers = {{0.1, 0.2, 0.0}, {0.5, 0.2, 0.0}, {0.5, 0.6, 0.0}};
   RecordingSink rec(o);
   for (int i = 0; i < 30; ++i) rec.publish(snapshot(i / 30.0, i == 7));  // 1 s at 30 Hz
   // 0, 0.1, ..., 0.9 s: ten, and frame 7's event (0.233 s) between them.
@@ -33,6 +34,8 @@ TEST(RecordingSink, KeepsOneSnapshotPerPeriodAndEveryOneWithEvents) {
   const nlohmann::json doc = nlohmann::json::parse(rec.document());
   EXPECT_EQ(doc["cell"]["name"], "cell");
   EXPECT_EQ(doc["cell"]["grid"]["width"], 4);
+  ASSERT_EQ(doc["cell"]["markers"].size(), 3u);
+  EXPECT_EQ(doc["cell"]["markers"][2]["y"], 0.6);
   ASSERT_EQ(doc["frames"].size(), rec.frames());
   int events = 0;
   for (const auto& f : doc["frames"]) events += static_cast<int>(f["events"].size());

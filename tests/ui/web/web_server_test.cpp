@@ -225,6 +225,23 @@ TEST(WebServer, WebSocketNeedsTheTokenAndTheRightOrigin) {
   EXPECT_EQ(server.stats().clients, 3);
 }
 
+TEST(WebServer, TheCellMessageCarriesTheRegistrationMarkers) {
+  WebOptions o = options();
+  o.markers = {{-1.1, -0.2, 0.0}, {1.1, -0.2, 0.0}, {1.1, 1.0, 0.0}, {-1.1, 1.0, 0.0}};
+  WebServer server(o);
+  WsClient c;
+  ASSERT_TRUE(c.connect(server.port(), "/ws", bearer()));
+  server.publish(frame(1, 20));
+  const auto cell = readType(c, "cell");
+  ASSERT_TRUE(cell);
+  ASSERT_EQ((*cell)["markers"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ((*cell)["markers"][i]["x"], o.markers[i].x());
+    EXPECT_EQ((*cell)["markers"][i]["y"], o.markers[i].y());
+    EXPECT_EQ((*cell)["markers"][i]["z"], o.markers[i].z());
+  }
+}
+
 TEST(WebServer, WebSocketTakesStopAndNothingElse) {
   WebServer server(options());
   WsClient c;

@@ -39,13 +39,19 @@
   };
   root.cellguardAR = ar;
 
-  // Four markers on the table, 10 % inside the workspace grid's corners.
+  // The markers to touch, numbered 1..4 as the projector draws them: the server's (the cell
+  // message's "markers", robot x, y, z [m]). A server or recording without them: the server's
+  // rule without a projector, the corners of a square 0.4 m around the robot base, kept 5 cm
+  // inside the grid.
   function markersFor(cell) {
+    if (Array.isArray(cell.markers) && cell.markers.length >= 3) {
+      return cell.markers.map((m) => [m.x, m.y, m.z]);
+    }
     const g = cell.grid;
-    const w = g.width * g.cell_size, h = g.height * g.cell_size;
-    const z = cell.table_height;
-    return [[0.1, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9]].map(
-      ([u, v]) => [g.origin_x + u * w, g.origin_y + v * h, z]);
+    const clamp = (v, lo, hi) => Math.min(Math.max(v, lo + 0.05), hi - 0.05);
+    const x1 = g.origin_x + g.width * g.cell_size, y1 = g.origin_y + g.height * g.cell_size;
+    return [[-0.4, -0.4], [0.4, -0.4], [0.4, 0.4], [-0.4, 0.4]].map(
+      ([x, y]) => [clamp(x, g.origin_x, x1), clamp(y, g.origin_y, y1), cell.table_height]);
   }
 
   function showMarkers() {
