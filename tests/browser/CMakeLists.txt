@@ -24,3 +24,19 @@ add_test(NAME ArBrowserTest
                  ${CMAKE_CURRENT_BINARY_DIR}/ar)
 set_tests_properties(ArBrowserTest PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 120
                      RUN_SERIAL TRUE ENVIRONMENT BROWSER_TEST=ar_test.mjs)
+
+# The projector half of the combined run (issue 16, "Done when"): DashboardBrowserTest's monitor
+# also writes the projected UI's PNGs; this gtest checks them afterwards (the border where the
+# calibration puts Z_d's, no red inside it, the markers). It skips, saying why, when the browser
+# test skipped; run alone it runs DashboardBrowserTest first (the fixture).
+add_executable(cellguard_dashboard_projector_check dashboard_projector_check.cpp)
+target_include_directories(cellguard_dashboard_projector_check PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cellguard_dashboard_projector_check PRIVATE
+  cellguard_ui_projector cellguard_sim cellguard_config cellguard_geometry nlohmann_json::nlohmann_json
+  opencv_core opencv_imgcodecs cellguard_test_support GTest::gtest_main cellguard_warnings)
+add_test(NAME DashboardProjectorPngs COMMAND cellguard_dashboard_projector_check)
+set_tests_properties(DashboardProjectorPngs PROPERTIES LABELS slow TIMEOUT 120
+                     FIXTURES_REQUIRED dashboard_run SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+                     ENVIRONMENT CELLGUARD_DASHBOARD_OUT=${CMAKE_CURRENT_BINARY_DIR}/dashboard)
+set_tests_properties(DashboardBrowserTest PROPERTIES FIXTURES_SETUP dashboard_run)
+set_property(GLOBAL APPEND PROPERTY CELLGUARD_TESTS_slow cellguard_dashboard_projector_check)

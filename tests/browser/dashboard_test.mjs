@@ -4,9 +4,12 @@
 // page's receive time of that frame's snapshot against the time the monitor sent the frame's
 // decision: frames.csv's timestamp + latency, on the wall clock through the status file), that
 // it gets at least 10 updates a second, that STOP from the page reaches the monitor's event
-// log, and that the page, the WebSocket and STOP are refused without the token. Saves a
-// screenshot for the README. Then `cellguard process --serve` on a short simulated recording:
-// the replay page loads the run's snapshots and its time slider shows the HALT.
+// log, and that the page, the WebSocket and STOP are refused without the token. The same run
+// writes the projected UI's PNGs (--projector png:OUT/projector with the engine cell's nominal
+// projector) and OUT/markers.json (the AR markers the page got); DashboardProjectorPngs checks
+// them after this test. Saves a screenshot for the README. Then `cellguard process --serve` on
+// a short simulated recording: the replay page loads the run's snapshots and its time slider
+// shows the HALT.
 //
 //   node dashboard_test.mjs --cellguard build/cellguard --out DIR [--screenshot PNG]
 //
@@ -33,7 +36,13 @@ function startMonitor(a, port, tokenFile) {
                 '--source', 'sim:' + path.join(ROOT, 'datasets/scenarios/intrusions.yaml'),
                 '--duration', String(DURATION_S), '--out', out, '--quiet',
                 '--status', path.join(a.out, 'status.json'),
-                '--http', '127.0.0.1:' + port, '--http-token-file', tokenFile];
+                '--http', '127.0.0.1:' + port, '--http-token-file', tokenFile,
+                // The projected UI at once (issue 16's combined run), checked afterwards by
+                // DashboardProjectorPngs (dashboard_projector_check.cpp). At 5 Hz: encoding a
+                // 1920 x 1080 PNG costs about 10 ms of CPU (a projector window does not pay it),
+                // which this test, at real time on 2 shared cores, keeps small.
+                '--projector', 'png:' + path.join(a.out, 'projector'), '--projector-rate', '5',
+                '--projector-calibration', path.join(ROOT, 'config/cells/engine_assembly_projector.yaml')];
   const child = spawn(a.cellguard, argv, {stdio: ['ignore', 'pipe', 'pipe']});
   const m = {child, out, log: ''};
   child.stdout.on('data', (d) => (m.log += d));
@@ -204,6 +213,10 @@ async function main() {
     const cookie = (await context.cookies()).find((c) => c.name === 'cellguard_token');
     check(cookie && cookie.httpOnly && cookie.sameSite === 'Strict', 'an HttpOnly SameSite=Strict cookie');
     const halt = await dashboardChecks(page, m);
+    // The AR markers the page got, for DashboardProjectorPngs to compare with the projector's.
+    const markers = await page.evaluate(() => window.cellguardDashboard.cell.markers);
+    check(Array.isArray(markers) && markers.length === 4, 'the cell message carries 4 AR markers');
+    fs.writeFileSync(path.join(a.out, 'markers.json'), JSON.stringify(markers));
     const shot = path.join(a.out, 'dashboard.png');
     await page.screenshot({path: shot});
     if (a.screenshot) fs.copyFileSync(shot, a.screenshot);

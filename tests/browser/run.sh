@@ -5,6 +5,11 @@
 #   [BROWSER_TEST=dashboard_test.mjs] tests/browser/run.sh CELLGUARD_EXE OUT_DIR [options]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+exe=$1
+out=$2
+shift 2
+# A skipped run leaves no output of an earlier one behind (DashboardProjectorPngs reads it).
+rm -rf "$out"
 if ! command -v node >/dev/null; then
   echo "SKIP: no node (Debian packages nodejs npm; scripts/setup installs them)"
   exit 77
@@ -21,7 +26,4 @@ if [[ ${BROWSER_TEST:-} == ar_test.mjs && ! -f $here/node_modules/iwer/package.j
   echo "SKIP: no iwer in tests/browser/node_modules (run: npm ci --prefix tests/browser)"
   exit 77
 fi
-exe=$1
-out=$2
-shift 2
 exec node "$here/${BROWSER_TEST:-report_test.mjs}" --cellguard "$exe" --out "$out" "$@"

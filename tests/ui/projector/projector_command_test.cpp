@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "geometry/robot_body.hpp"
 #include "geometry/zones.hpp"
 #include "tests/support/data.hpp"
+#include "tests/ui/projector/border_check.hpp"
 #include "tests/ui/projector/projector_fixture.hpp"
 
 namespace cellguard::ui::projector {
@@ -41,24 +43,6 @@ std::string tail(const fs::path& file) {
   std::string line, last;
   while (std::getline(in, line)) last += line + "\n";
   return last.size() > 2000 ? last.substr(last.size() - 2000) : last;
-}
-
-// Distance [m] from a table point to the nearest marked cell's square of a grid mask.
-double distanceToMask(const geometry::Mask& m, const geometry::GridConfig& g,
-                      const Eigen::Vector2d& p) {
-  double best = 1e9;
-  const int cx = int(std::floor((p.x() - g.origin_x) / g.cell_size));
-  const int cy = int(std::floor((p.y() - g.origin_y) / g.cell_size));
-  const int reach = 8;  // cells: far enough for the border, which lies within 5 cm
-  for (int y = std::max(0, cy - reach); y <= std::min(g.height - 1, cy + reach); ++y)
-    for (int x = std::max(0, cx - reach); x <= std::min(g.width - 1, cx + reach); ++x) {
-      if (!m.get(x, y)) continue;
-      const double x0 = g.origin_x + x * g.cell_size, y0 = g.origin_y + y * g.cell_size;
-      const double dx = std::max({x0 - p.x(), 0.0, p.x() - x0 - g.cell_size});
-      const double dy = std::max({y0 - p.y(), 0.0, p.y() - y0 - g.cell_size});
-      best = std::min(best, std::hypot(dx, dy));
-    }
-  return best;
 }
 
 TEST(ProjectorCommand, MonitorWritesPngsWithTheBorderWhereTheCalibrationPutsIt) {
@@ -111,20 +95,20 @@ TEST(ProjectorCommand, MonitorWritesPngsWithTheBorderWhereTheCalibrationPutsIt) 
   const cv::Mat img = cv::imread(files.back().string());
   ASSERT_EQ(img.cols, 1920);
   ASSERT_EQ(img.rows, 1080);
-  int red = 0;
-  for (int v = 0; v < img.rows; ++v)
-    for (int u = 0; u < img.cols; ++u) {
-      const cv::Vec3b p = img.at<cv::Vec3b>(v, u);
-      if (!(p[2] > 100 && p[1] < 30 && p[0] < 30)) continue;
-      ++red;
-      const auto xy = testing::tableOfPixel(cal, u, v);
-      ASSERT_TRUE(xy);
-      const double d = distanceToMask(zone, c.workspace.grid, *xy);
-      // Never inside Z_d, at least the outset out, and on the border: within its width.
-      ASSERT_GE(d, renderer.options().danger_outset - 0.002) << "pixel " << u << "," << v;
-      ASSERT_LE(d, 2 * centre) << "pixel " << u << "," << v << " of " << files.back();
-    }
-  EXPECT_GT(red, 5000) << files.back();
+  // Never inside Z_d, at least the outset out, and on the border: within its width.
+  const testing::RedPixels red = testing::redPixels(img, cal, zone, c.workspace.grid);
+  EXPECT_GT(red.red, 5000) << files.back();
+  EXPECT_GE(red.nearest, renderer.options().danger_outset - 0.002)
+      << "pixel " << red.worst_near << " of " << files.back();
+  EXPECT_LE(red.farthest, 2 * centre) << "pixel " << red.worst_far << " of " << files.back();
+  // Across the line, where the calibration puts the border.
+  const testing::BorderFit fit =
+      testing::borderFit(img, renderer.model(), zone, c.workspace.grid, centre);
+  EXPECT_GT(fit.checked, 200);
+  EXPECT_EQ(fit.missing, 0);
+  EXPECT_LE(fit.worst_px, 2.0) << "at " << fit.worst_at.transpose() << " of " << files.back();
+  std::cout << "border: " << fit.checked << " points, worst " << fit.worst_px << " px off; "
+            << red.red << " red pixels " << red.nearest << "-" << red.farthest << " m out\n";
 
   // `process --projector png:DIR` renders every frame of the recording.
   const std::string process = std::string(CELLGUARD_EXE) + " process " + (dir / "rec").string() +
