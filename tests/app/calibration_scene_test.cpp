@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "app/sim/simulator.hpp"
 #include "calib/board.hpp"
 #include "calib/intrinsics.hpp"
+#include "calib/projector.hpp"
 #include "config/scenario.hpp"
 #include "tests/support/data.hpp"
 
@@ -128,6 +130,65 @@ TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
   // corners 0.07 px from the truth they come within about 1 px).
   EXPECT_NEAR(r.intrinsics.cx, truth.cx, 1.5);
   EXPECT_NEAR(r.intrinsics.cy, truth.cy, 1.5);
+}
+
+// The projector's light: with the board still under the projector, a chessboard shown and then
+// its inverse, the ratio of the IR images (print cancelled) has its corners where the true
+// projector's rays for the pattern's corners meet the board, seen by the true camera.
+TEST(CalibrationScene, TheProjectedPatternLandsWhereTheTrueProjectorPutsIt) {
+  const config::ScenarioConfig s = scenario();
+  ASSERT_TRUE(s.calibration.projector.present);
+  Simulator sim(s);
+  ASSERT_NE(sim.projector(), nullptr);
+  const geometry::CameraConfig truth = config::trueProjector(s);
+  calib::ProjectorPattern pattern;
+  pattern.width = truth.intrinsics.width;
+  pattern.height = truth.intrinsics.height;
+  pattern.cols = 5;
+  pattern.rows = 4;
+  pattern.square_px = 48;
+  const cv::Mat shown = calib::drawPattern(pattern);
+  const cv::Mat inverse = 255 - shown;
+  const auto pixels = [](const cv::Mat& m) {
+    return std::vector<std::uint8_t>(m.datastart, m.dataend);
+  };
+  // The first pose is still from about 2 s to 3 s.
+  sim.setRendering(false);
+  for (int i = 0; i < static_cast<int>(2.4 / sim.framePeriod()); ++i) sim.step();
+  sim.setRendering(true);
+  const SimFrame dark = sim.step();
+  sim.projector()->show(pattern.width, pattern.height, pixels(shown));
+  const SimFrame lit = sim.step();
+  sim.projector()->show(pattern.width, pattern.height, pixels(inverse));
+  const SimFrame lit_inverse = sim.step();
+  sim.projector()->show(pattern.width, pattern.height, std::vector<std::uint8_t>(shown.total(), 0));
+  EXPECT_FALSE(sim.projector()->lit());
+  cv::Mat ratio(dark.depth.height, dark.depth.width, CV_8UC1, cv::Scalar(128));
+  for (size_t i = 0; i < dark.ir.size(); ++i) {
+    const double light = double(lit.ir[i]) + lit_inverse.ir[i] - 2.0 * dark.ir[i];
+    if (light > 40.0)
+      ratio.data[i] = cv::saturate_cast<std::uint8_t>(
+          128.0 + 100.0 * (double(lit.ir[i]) - double(lit_inverse.ir[i])) / light);
+  }
+  const calib::Detection d = calib::detectChessboard(ratio, {pattern.cols, pattern.rows, 1.0});
+  ASSERT_TRUE(d.found) << d.reason;
+  // Each corner's projector ray, cut with the board's plane, into the true camera.
+  const Eigen::Isometry3d& board = sim.board()->T_robot_board;
+  const Eigen::Vector3d n = board.linear().col(2), o = truth.T_robot_camera.translation();
+  const std::vector<Eigen::Vector2d> corners = calib::patternCorners(pattern);
+  double worst = 0.0;
+  for (size_t c = 0; c < corners.size(); ++c) {
+    const auto& k = truth.intrinsics;
+    const Eigen::Vector3d ray =
+        truth.T_robot_camera.linear() *
+        Eigen::Vector3d((corners[c].x() - k.cx) / k.fx, (corners[c].y() - k.cy) / k.fy, 1.0);
+    const double t = n.dot(board.translation() - o) / n.dot(ray);
+    const auto uv = sim.renderCamera().project(o + t * ray);
+    ASSERT_TRUE(uv.has_value());
+    worst = std::max(worst, (*uv - d.corners[c]).norm());
+  }
+  std::cout << "projected corners within " << worst << " px of the truth\n";
+  EXPECT_LT(worst, 0.5);
 }
 
 }  // namespace
