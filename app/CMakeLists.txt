@@ -49,6 +49,7 @@ add_executable(cellguard
   calibrate/wizard_feed.cpp
   calibrate/wizard_projector.cpp
   calibrate/projected_pattern.cpp
+  calibrate/capture_preview.cpp
   cmd_process.cpp
   cmd_demo.cpp
   cmd_evaluate.cpp

@@ -46,6 +46,9 @@ class BoardCapture {
                                     const perception::RobotState& joints, std::string& status);
 
   const std::vector<CapturedView>& views() const { return views_; }
+  /// The board's corners in the last frame offered; empty when it was not looked for (robot
+  /// moving) or not found.
+  const std::vector<Eigen::Vector2d>& lastCorners() const { return last_corners_; }
   bool full() const { return static_cast<int>(views_.size()) >= options_.max_views; }
 
  private:

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/calibrate/board_capture.hpp"
+#include "app/calibrate/capture_preview.hpp"
 #include "app/calibrate/wizard_feed.hpp"
 #include "app/calibrate/wizard_projector.hpp"
 #include "app/live/factory.hpp"
@@ -100,6 +101,15 @@ void capture(Session& s) {
   s.out << "The robot holds the board under the camera (eye-to-hand). Move it through 15-30 "
            "poses over the whole image, tipped up to about 35 degrees, and hold each still for "
            "a second: views are captured by themselves.\n";
+  const std::string go = ask(s, "start capturing (robot program ready, board on the tool)", "yes");
+  if (!go.empty() && (go[0] == 'n' || go[0] == 'q'))
+    throw calib::CalibrationError("wizard: stopped before the capture; run it again to start");
+  std::string preview_spec = s.o.preview;
+  if (preview_spec.empty() && !s.o.automatic && std::getenv("DISPLAY")) preview_spec = "window";
+  std::optional<CapturePreview> preview;
+  const auto& k = s.cell.cameras.front().intrinsics;
+  if (!preview_spec.empty() && preview_spec != "none")
+    preview.emplace(preview_spec, k.width, k.height);
   WizardFeed feed(s.o.source, s.o.robots, s.cell);
   std::string why;
   std::unique_ptr<PatternScreen> screen =
@@ -134,7 +144,6 @@ void capture(Session& s) {
   perception::DepthFrame frame, last_frame;
   perception::RobotState last_frame_joints;
   double first = -1.0, last_status = -1e9;
-  const auto& k = s.cell.cameras.front().intrinsics;
   for (bool more = true; more;) {
     const live::SourceStatus st = feed.next(frame);
     if (st == live::SourceStatus::kEnd) break;
@@ -172,6 +181,9 @@ void capture(Session& s) {
       s.out << "  " << std::fixed << std::setprecision(1) << frame.timestamp - first << " s, "
             << capture.views().size() << " views: " << status << "\n";
     }
+    if (preview)
+      preview->show(frame.timestamp, picture, capture, status,
+                    projected ? projected->placements() : 0);
     last_frame = frame;
     last_frame_joints = feed.joints();
     if (capture.full()) break;

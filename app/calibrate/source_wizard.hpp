@@ -25,8 +25,10 @@ struct SourceWizardOptions {
   /// --projector: where the projector's pattern is shown (png:DIR, a monitor index or name, or
   /// window); empty: only a simulated cell's own projector, else the projector step is skipped.
   std::string projector;
-  std::string projector_size;    ///< WxH [px]; empty: the simulated projector's or 1920x1080
-  std::string pattern = "5x4";   ///< inner corners of the projected chessboard
+  std::string projector_size;   ///< WxH [px]; empty: the simulated projector's or 1920x1080
+  std::string pattern = "5x4";  ///< inner corners of the projected chessboard
+  /// --preview: window, png:DIR or none; empty: a window when $DISPLAY is set and not --auto.
+  std::string preview;
   double pattern_square = 48.0;  ///< [projector px]
 };
 

@@ -69,6 +69,9 @@ void addWizardCommand(CLI::App* parent) {
   cmd->add_option("--pattern-square", a->source.pattern_square, "its squares [projector px]")
       ->capture_default_str()
       ->check(CLI::Range(8.0, 400.0));
+  cmd->add_option("--preview", a->source.preview,
+                  "show what the camera sees while capturing: window (on $DISPLAY), png:DIR or "
+                  "none; default: a window when there is a display and no --auto");
   cmd->add_option("--session", a->files.session, "session folder (without --source)")
       ->capture_default_str();
   cmd->add_option("--live", a->live, "camera for cv::VideoCapture: index (0) or path/URL");
