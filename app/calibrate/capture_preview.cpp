@@ -13,7 +13,8 @@
 namespace cellguard::app::calibrate {
 namespace {
 
-const cv::Scalar kFound(0, 220, 0), kCaptured(255, 160, 0), kSparse(0, 0, 160), kText(255, 255, 255);
+const cv::Scalar kFound(0, 220, 0), kCaptured(255, 160, 0), kSparse(0, 0, 160),
+    kText(255, 255, 255);
 
 // Shades the 3×3 regions that still need views, and draws the grid.
 void drawCoverage(cv::Mat& img, const BoardCapture& capture, double scale, int w, int h) {
@@ -26,8 +27,9 @@ void drawCoverage(cv::Mat& img, const BoardCapture& capture, double scale, int w
       bool sparse = false;
       for (const auto& s : c.sparse_regions) sparse = sparse || s == names[static_cast<size_t>(r)];
       if (!sparse) continue;
-      const cv::Rect box(static_cast<int>(r % 3 * w * scale / 3), static_cast<int>(r / 3 * h * scale / 3),
-                         static_cast<int>(w * scale / 3), static_cast<int>(h * scale / 3));
+      const cv::Rect box(static_cast<int>(r % 3 * w * scale / 3),
+                         static_cast<int>(r / 3 * h * scale / 3), static_cast<int>(w * scale / 3),
+                         static_cast<int>(h * scale / 3));
       cv::Mat roi = img(box & cv::Rect(0, 0, img.cols, img.rows));
       roi = 0.7 * roi + 0.3 * cv::Mat(roi.size(), roi.type(), kSparse);
     }

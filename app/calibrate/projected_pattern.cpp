@@ -18,11 +18,15 @@ PatternScreen::~PatternScreen() {
   if (output_) output_->close();
 }
 
-void PatternScreen::show(const cv::Mat& grey) {
-  if (grey.type() != CV_8UC1 || grey.cols != width_ || grey.rows != height_) {
+void PatternScreen::show(const cv::Mat& image) {
+  if ((image.type() != CV_8UC1 && image.type() != CV_8UC3) || image.cols != width_ ||
+      image.rows != height_) {
     throw std::invalid_argument("projector image is not " + std::to_string(width_) + "x" +
-                                std::to_string(height_) + " 8-bit grey");
+                                std::to_string(height_) + " 8-bit grey or BGR");
   }
+  cv::Mat grey = image, bgr = image;
+  if (image.type() == CV_8UC3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  if (image.type() == CV_8UC1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
   if (sim_) {
     const cv::Mat c = grey.isContinuous() ? grey : grey.clone();
     sim_->show(width_, height_, std::vector<std::uint8_t>(c.datastart, c.dataend));
@@ -31,8 +35,6 @@ void PatternScreen::show(const cv::Mat& grey) {
     if (shown_ == 0) output_->open();
     ui::UiFrame frame;
     frame.frame = shown_;
-    cv::Mat bgr;
-    cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
     std::string detail;
     if (!output_->show(bgr, frame, detail)) throw std::runtime_error("projector: " + detail);
   }

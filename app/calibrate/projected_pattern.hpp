@@ -29,9 +29,10 @@ class PatternScreen {
                 int width, int height);
   ~PatternScreen();
 
-  /// Shows an 8-bit grey image of the projector's size. Throws std::runtime_error when the
-  /// output fails (naming it), std::invalid_argument for another size.
-  void show(const cv::Mat& grey);
+  /// Shows an 8-bit grey or BGR image of the projector's size (the simulated projector lights
+  /// with its grey). Throws std::runtime_error when the output fails (naming it),
+  /// std::invalid_argument for another size or type.
+  void show(const cv::Mat& image);
   void showBlack();
   int width() const { return width_; }
   int height() const { return height_; }

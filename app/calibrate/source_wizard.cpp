@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "app/calibrate/board_capture.hpp"
@@ -35,6 +36,9 @@ struct Session {
   calib::BoardChoice board;
   nlohmann::json report = nlohmann::json::object();
   std::string projector_size;  // WxH of the projector image
+  // Open from the capture on, so that the projector step can show its check on the same screen.
+  std::unique_ptr<WizardFeed> feed;
+  std::unique_ptr<PatternScreen> screen;
 };
 
 // --projector-size, else the simulated projector's, else 1920x1080.
@@ -110,10 +114,11 @@ void capture(Session& s) {
   const auto& k = s.cell.cameras.front().intrinsics;
   if (!preview_spec.empty() && preview_spec != "none")
     preview.emplace(preview_spec, k.width, k.height);
-  WizardFeed feed(s.o.source, s.o.robots, s.cell);
+  s.feed = std::make_unique<WizardFeed>(s.o.source, s.o.robots, s.cell);
+  WizardFeed& feed = *s.feed;
   std::string why;
-  std::unique_ptr<PatternScreen> screen =
-      makePatternScreen(s.o.projector, s.projector_size, feed, why);
+  s.screen = makePatternScreen(s.o.projector, s.projector_size, feed, why);
+  PatternScreen* screen = s.screen.get();
   std::optional<ProjectedCapture> projected;
   if (screen) {
     calib::ProjectorPattern pattern;
@@ -189,7 +194,6 @@ void capture(Session& s) {
     if (capture.full()) break;
     if (s.o.capture_seconds > 0.0 && frame.timestamp - first >= s.o.capture_seconds) break;
   }
-  feed.close();
   if (poses.size() < 3) {
     throw calib::CalibrationError("wizard: only " + std::to_string(poses.size()) +
                                   " views captured; need at least 3 (is the board in view?)");
@@ -252,6 +256,26 @@ geometry::CameraConfig calibratedCamera(Session& s) {
   return c;
 }
 
+// The check image on the projector for the person to look at; with the source still running,
+// the camera's view of it too (check_projected.png).
+void showCheck(Session& s, const cv::Mat& check) {
+  s.screen->show(check);
+  perception::DepthFrame frame;
+  for (int tries = 0; s.feed && tries < 30; ++tries) {
+    const live::SourceStatus st = s.feed->next(frame);
+    if (st == live::SourceStatus::kEnd) break;
+    if (st != live::SourceStatus::kFrame || s.feed->amplitude().empty()) continue;
+    const auto& k = s.cell.cameras.front().intrinsics;
+    cv::imwrite((s.o.out / "check_projected.png").string(),
+                amplitudePicture(s.feed->amplitude(), k.width, k.height));
+    s.out << "  wrote check_projected.png: the camera's view of it\n";
+    break;
+  }
+  ask(s, "the projector shows the danger zone's border: look that it lies where you expect; Enter",
+      "ok");
+  s.screen->showBlack();
+}
+
 // Step 4: the projector as an inverse camera from the placements step 1 saved, the table plane
 // from the depth camera; then the zone border as the operator UI will draw it, for a person to
 // look at (check_projector.png, also shown on the projector).
@@ -281,7 +305,8 @@ void projector(Session& s) {
   const cv::Mat check = projectorCheckImage(r, s.cell, checkJoints(s));
   cv::imwrite((s.o.out / "check_projector.png").string(), check);
   s.out << "  wrote check_projector.png: the danger zone's border as the projector will draw it "
-           "for the robot where it stands now; look that it lies where you expect it\n";
+           "for the robot where it stands now\n";
+  if (s.screen) showCheck(s, check);
   s.report["projector"] = {{"placements", placements}, {"rms_px", r.rms_px},
                            {"fx", r.intrinsics.fx},    {"fy", r.intrinsics.fy},
                            {"cx", r.intrinsics.cx},    {"cy", r.intrinsics.cy}};
@@ -316,7 +341,7 @@ void truth(Session& s) {
 }  // namespace
 
 bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostream& out) {
-  Session s{o, in, out, config::loadCellConfig(o.cell), simScenario(o.source), {}, {}, {}};
+  Session s{o, in, out, config::loadCellConfig(o.cell), simScenario(o.source), {}, {}, {}, {}, {}};
   s.projector_size = projectorSize(s);
   // A resumed session keeps what the steps done before reported.
   if (std::ifstream prior(o.out / "report.json"); prior) {
@@ -352,6 +377,8 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
   stepOnce(s, 4, "projector", o.out / "projector.yaml", [&] { projector(s); });
   bool pass = true;
   stepOnce(s, 5, "check on a depth frame", o.out / "check.txt", [&] { pass = check(s); });
+  s.screen.reset();
+  if (s.feed) s.feed->close();
   std::ofstream(o.out / "cell.yaml")
       << config::calibratedCellYaml(s.cell, 0, "camera.yaml", "extrinsics.yaml");
   config::loadCellConfig(o.out / "cell.yaml");  // what `cellguard config` will read

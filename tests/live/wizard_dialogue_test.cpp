@@ -27,7 +27,8 @@ class Terminal {
  public:
   Terminal(const std::string& command, const fs::path& dir)
       : name_("cellguard_wizard_" + std::to_string(::getpid())), screen_(dir / "screen.txt") {
-    std::ofstream(dir / "run.sh") << "#!/bin/sh\n" << command << "\necho WIZARD-EXIT $?\nsleep 60\n";
+    std::ofstream(dir / "run.sh") << "#!/bin/sh\n"
+                                  << command << "\necho WIZARD-EXIT $?\nsleep 60\n";
     ok_ = runCommand("tmux new-session -d -s " + name_ + " -x 220 -y 60 'sh " +
                      (dir / "run.sh").string() + "'") == 0;
   }
@@ -66,8 +67,8 @@ TEST(WizardDialogue, QuestionsDefaultsAndTypedAnswersInARealTerminal) {
   const fs::path dir = freshDir("wizard_dialogue");
   const fs::path out = dir / "session";
   Terminal t("env -u DISPLAY " + kExe + " calibrate wizard " +
-                 sourcePath("config/cells/engine_assembly.yaml").string() + " --source sim:" +
-                 sourcePath("datasets/scenarios/calibration.yaml").string() +
+                 sourcePath("config/cells/engine_assembly.yaml").string() +
+                 " --source sim:" + sourcePath("datasets/scenarios/calibration.yaml").string() +
                  "@max --capture-seconds 25 --preview png:" + (dir / "preview").string() +
                  " --out " + out.string(),
              dir);
