@@ -1,6 +1,7 @@
 #include "calib/hand_eye.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <opencv2/calib3d.hpp>
 
 #include "calib/board_pose.hpp"
@@ -128,6 +129,47 @@ Eigen::Isometry3d predictedTargetInCamera(const Eigen::Isometry3d& T_robot_gripp
   return camera.inverse() * robotMotion(T_robot_gripper, setup).inverse() * target;
 }
 
+PoseSpread poseSpread(const std::vector<Eigen::Isometry3d>& poses) {
+  PoseSpread s;
+  std::vector<Eigen::Vector3d> axes;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    for (size_t j = i + 1; j < poses.size(); ++j) {
+      const Eigen::AngleAxisd r(poses[i].linear().transpose() * poses[j].linear());
+      const double deg = r.angle() * 180.0 / M_PI;
+      s.max_rotation_deg = std::max(s.max_rotation_deg, deg);
+      if (deg >= 5.0) axes.push_back(r.axis());
+    }
+  }
+  for (size_t i = 0; i < axes.size(); ++i) {
+    for (size_t j = i + 1; j < axes.size(); ++j) {
+      // Axes are lines: a rotation about -a is one about a.
+      const double c = std::min(1.0, std::abs(axes[i].dot(axes[j])));
+      s.axis_spread_deg = std::max(s.axis_spread_deg, std::acos(c) * 180.0 / M_PI);
+    }
+  }
+  return s;
+}
+
+std::string poseWarning(const PoseSpread& s, double min_rotation_deg, double min_axis_spread_deg) {
+  char buf[256];
+  if (s.max_rotation_deg < min_rotation_deg) {
+    std::snprintf(buf, sizeof buf,
+                  "the robot's poses turn by at most %.1f deg from each other (want >= %.0f): "
+                  "tip the board more between poses",
+                  s.max_rotation_deg, min_rotation_deg);
+    return buf;
+  }
+  if (s.axis_spread_deg < min_axis_spread_deg) {
+    std::snprintf(buf, sizeof buf,
+                  "the robot's poses turn about axes within %.1f deg of one another (want >= "
+                  "%.0f): the camera's position along that axis is poorly fixed; tip the board "
+                  "about other axes too",
+                  s.axis_spread_deg, min_axis_spread_deg);
+    return buf;
+  }
+  return {};
+}
+
 HandEyeResult calibrateHandEye(const std::vector<HandEyeView>& views,
                                const geometry::Intrinsics& intrinsics, HandEyeSetup setup,
                                const HandEyeOptions& options) {
@@ -167,6 +209,9 @@ HandEyeResult calibrateHandEye(const std::vector<HandEyeView>& views,
     result.rms_px = totalRms(views, result.intrinsics, setup, result.camera, result.target);
   }
   fillResiduals(views, cams, result.intrinsics, setup, options, result);
+  std::vector<Eigen::Isometry3d> grippers;
+  for (const auto& v : views) grippers.push_back(v.T_robot_gripper);
+  result.warning = poseWarning(poseSpread(grippers));
   return result;
 }
 

@@ -67,7 +67,24 @@ struct HandEyeResult {
   std::vector<PoseResidual> residuals;
   double max_translation_mm = 0;
   double max_rotation_deg = 0;
+  /// Non-empty when the robot's poses are too alike to pin the answer down (poseWarning).
+  std::string warning;
 };
+
+/// How the robot's poses differ in orientation: the largest rotation between any two [deg], and
+/// the largest angle between the axes of the rotations between pairs that turn by at least 5°
+/// [deg] (AX = XB needs rotations about at least two axes; rotations about one axis leave the
+/// translation along it free).
+struct PoseSpread {
+  double max_rotation_deg = 0;
+  double axis_spread_deg = 0;
+};
+PoseSpread poseSpread(const std::vector<Eigen::Isometry3d>& T_robot_gripper);
+
+/// A warning for poses that turn by less than `min_rotation_deg` (15°) or only about axes within
+/// `min_axis_spread_deg` (15°) of each other; empty when they are varied enough.
+std::string poseWarning(const PoseSpread& spread, double min_rotation_deg = 15.0,
+                        double min_axis_spread_deg = 15.0);
 
 /// Solves AX = XB from the target poses (PnP per view) and the robot poses, then optionally
 /// refines. Needs at least 3 views with non-parallel rotation axes. Throws CalibrationError

@@ -63,6 +63,7 @@ void printHandEye(const HandEyeResult& r, const char* what, std::ostream& log) {
   for (const auto& p : r.residuals)
     log << format("  %-24s %6.2f mm %6.3f deg %6.2f px%s\n", p.name.c_str(), p.translation_mm,
                   p.rotation_deg, p.reprojection_px, p.flagged ? "  <- disagrees" : "");
+  if (!r.warning.empty()) log << "WARNING: " << r.warning << "\n";
 }
 
 void runTouch(const ExtrinsicsStep& s, std::ostream& log) {

@@ -68,6 +68,7 @@ TEST(HandEye, EyeInHandMatchesVispPublishedAnswer) {
     EXPECT_LT(r.rms_px, r.rms_px_closed_form);
     EXPECT_LT(r.rms_px_closed_form, 10.0);
     EXPECT_EQ(r.residuals.size(), 8u);
+    EXPECT_EQ(r.warning, "") << "ViSP's eight poses are varied enough";
   }
 }
 
@@ -143,6 +144,30 @@ TEST(HandEye, EyeToHandSyntheticRecoversCameraForEveryMethod) {
     EXPECT_LT(r.rms_px, 0.3);
     EXPECT_LE(r.rms_px, r.rms_px_closed_form);
   }
+}
+
+// Poses that only turn about the vertical (the board spun in place) leave the camera's height
+// free; poses that hardly turn at all fix nothing. Both get a warning that says what to do;
+// the synthetic session's poses (tipped both ways and turned) get none.
+TEST(HandEye, PosesTooAlikeAreWarnedAbout) {
+  const auto varied = syntheticEyeToHand(ceilingCamera(), boardOnFlange(), 0.1, 7);
+  EXPECT_EQ(calibrateHandEye(varied, franka(), HandEyeSetup::kEyeToHand).warning, "");
+  std::vector<Eigen::Isometry3d> about_z, barely;
+  for (int i = 0; i < 8; ++i) {
+    Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+    g.translation() = Eigen::Vector3d(0.5 + 0.02 * i, 0.0, 0.4);
+    g.linear() = rotationFromVector(Eigen::Vector3d(0, 0, 0.3 * i)) *
+                 rotationFromVector(Eigen::Vector3d(M_PI, 0, 0));
+    about_z.push_back(g);
+    g.linear() = rotationFromVector(Eigen::Vector3d(0.01 * i, 0.005 * i, 0.015 * i)) *
+                 rotationFromVector(Eigen::Vector3d(M_PI, 0, 0));
+    barely.push_back(g);
+  }
+  const PoseSpread z = poseSpread(about_z);
+  EXPECT_GT(z.max_rotation_deg, 100.0);
+  EXPECT_LT(z.axis_spread_deg, 1e-3);
+  EXPECT_NE(poseWarning(z).find("about other axes"), std::string::npos) << poseWarning(z);
+  EXPECT_NE(poseWarning(poseSpread(barely)).find("tip the board more"), std::string::npos);
 }
 
 TEST(HandEye, RefinementFlagsAPoseThatDisagrees) {
