@@ -61,12 +61,16 @@ class Xvfb {
       // Ready when its socket exists; a server that exits (display taken) tries the next number.
       const auto deadline = std::chrono::steady_clock::now() + 10s;
       while (std::chrono::steady_clock::now() < deadline) {
+        int status = 0;
+        if (waitpid(pid, &status, WNOHANG) == pid) break;
+        // The socket may be another server's that took the number first (another test run at
+        // the same time): ours is the one that is still running a moment after it appeared.
         if (fs::exists("/tmp/.X11-unix/X" + std::to_string(n))) {
+          std::this_thread::sleep_for(200ms);
+          if (waitpid(pid, &status, WNOHANG) == pid) break;
           pid_ = pid;
           break;
         }
-        int status = 0;
-        if (waitpid(pid, &status, WNOHANG) == pid) break;
         std::this_thread::sleep_for(50ms);
       }
       if (pid_ <= 0 && waitpid(pid, nullptr, WNOHANG) == 0) {
