@@ -61,6 +61,9 @@ struct ExtrinsicsStep {
   /// Not empty: refine the intrinsics with the hand-eye transforms (HandEyeOptions::
   /// refine_intrinsics) and write them here (OpenCV, and _ros.yaml beside it).
   std::string refine_intrinsics;
+  /// Not empty: the camera's name in its cell, written into OUT (key `camera`) so that a cell
+  /// refuses the file for another of its cameras.
+  std::string camera_name;
 };
 /// Hand-eye (poses or ViSP folder; camera from the folder's *camera.xml when camera is empty)
 /// or touched board; prints the residuals and writes OUT.

@@ -84,8 +84,9 @@ void runTouch(const ExtrinsicsStep& s, std::ostream& log) {
   const Eigen::Isometry3d T = robotFromCamera(fit.T_robot_board, pose.T_camera_target);
   log << format("touch fit rms %.2f mm (worst %.2f mm), PnP rms %.3f px\n", fit.rms_mm, fit.max_mm,
                 pose.rms_px);
-  config::saveExtrinsics(s.out, T,
-                         {"board on table, touched points + PnP", 1, pose.rms_px, fit.max_mm, -1});
+  config::saveExtrinsics(
+      s.out, T,
+      {"board on table, touched points + PnP", 1, pose.rms_px, fit.max_mm, -1, s.camera_name});
   log << "wrote " << s.out << "\n";
 }
 
@@ -116,7 +117,7 @@ void runExtrinsicsStep(const ExtrinsicsStep& s, std::ostream& log) {
                              (o.refine_intrinsics ? " with the intrinsics" : "");
   config::saveExtrinsics(s.out, r.camera,
                          {method, static_cast<int>(r.residuals.size()), r.rms_px,
-                          r.max_translation_mm, r.max_rotation_deg},
+                          r.max_translation_mm, r.max_rotation_deg, s.camera_name},
                          key);
   log << "wrote " << s.out << " (" << key << ")\n";
   if (o.refine_intrinsics) {

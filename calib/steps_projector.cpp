@@ -79,7 +79,7 @@ void runProjectorStep(const ProjectorStep& s, std::ostream& log) {
   config::saveCameraOpenCv(out, k);
   config::saveExtrinsics(
       sibling(out, "_pose.yaml"), r.T_robot_projector,
-      {"inverse camera calibration", static_cast<int>(views.size()), r.rms_px, -1, -1},
+      {"inverse camera calibration", static_cast<int>(views.size()), r.rms_px, -1, -1, ""},
       "T_robot_projector", r.H_projector_table);
   log << "wrote " << out.string() << " (intrinsics) and " << sibling(out, "_pose.yaml").string()
       << " (T_robot_projector, H_projector_table)\n";

@@ -53,7 +53,9 @@ void readCameraIntrinsics(Reader& r, geometry::Intrinsics& k) {
 
 // The pose comes inline or from a calibration's extrinsics file (T_robot_camera, as `cellguard
 // calibrate extrinsics` writes it) next to the cell file; the resolved printout inlines it.
-void readCameraPose(Reader& r, Eigen::Isometry3d& T) {
+// A file that names the camera it calibrates must name this one: a calibration for another
+// camera is refused.
+void readCameraPose(Reader& r, Eigen::Isometry3d& T, const std::string& camera) {
   const bool inline_given = r.has("pose");
   if (inline_given == r.has("extrinsics_file"))
     r.error("pose", "give exactly one of 'pose' and 'extrinsics_file'");
@@ -65,7 +67,13 @@ void readCameraPose(Reader& r, Eigen::Isometry3d& T) {
   r.field("extrinsics_file", file, nonEmpty(), "", true);
   std::filesystem::path path = file;
   if (path.is_relative()) path = r.baseDir() / path;
-  T = loadExtrinsics(path);
+  const ExtrinsicsFile e = loadExtrinsicsFile(path);
+  if (!e.metadata.camera.empty() && e.metadata.camera != camera) {
+    r.error("extrinsics_file", path.string() + " is the calibration of camera '" +
+                                   e.metadata.camera + "', not of this camera '" + camera +
+                                   "': a calibration for another camera is refused");
+  }
+  T = e.transform;
 }
 
 template <class V>
@@ -77,7 +85,7 @@ void describeCamera(V& v, geometry::CameraConfig& c) {
     v.section("intrinsics", [&](V& s) { describeIntrinsics(s, c.intrinsics); });
   }
   if constexpr (V::kReading) {
-    readCameraPose(v, c.T_robot_camera);
+    readCameraPose(v, c.T_robot_camera, c.name);
   } else {
     v.pose("pose", c.T_robot_camera, "T_robot_camera: camera (x right, y down, z forward) to robot",
            true);

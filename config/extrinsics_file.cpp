@@ -85,7 +85,8 @@ ExtrinsicsFile loadExtrinsicsFile(const std::filesystem::path& path, const std::
                                        "views",
                                        "rms_reprojection_px",
                                        "max_residual_mm",
-                                       "max_residual_deg"};
+                                       "max_residual_deg",
+                                       "camera"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (!known.count(k)) throw ConfigError(file, k, "unknown key" + lineOf(kv.first));
@@ -102,6 +103,7 @@ ExtrinsicsFile loadExtrinsicsFile(const std::filesystem::path& path, const std::
   readScalar(root, "rms_reprojection_px", file, md.rms_reprojection_px);
   readScalar(root, "max_residual_mm", file, md.max_residual_mm);
   readScalar(root, "max_residual_deg", file, md.max_residual_deg);
+  readScalar(root, "camera", file, md.camera);
   return result;
 }
 
@@ -121,6 +123,7 @@ void saveExtrinsics(const std::filesystem::path& path, const Eigen::Isometry3d& 
       << "\nrms_reprojection_px: " << md.rms_reprojection_px
       << "\nmax_residual_mm: " << md.max_residual_mm
       << "\nmax_residual_deg: " << md.max_residual_deg << "\n";
+  if (!md.camera.empty()) out << "camera: \"" << md.camera << "\"\n";
   if (!out) throw ConfigError(path.string(), "", "write failed");
 }
 

@@ -14,6 +14,9 @@ struct ExtrinsicsMetadata {
   double rms_reprojection_px = -1;  ///< RMS reprojection error over all views [px]
   double max_residual_mm = -1;      ///< worst per-pose translation disagreement [mm]
   double max_residual_deg = -1;     ///< worst per-pose rotation disagreement [deg]
+  /// The camera it calibrates, as its cell names it (key `camera`); empty: not recorded (files
+  /// from other tools). A cell refuses a file that names another of its cameras.
+  std::string camera;
 };
 
 /// A rigid transform with its metadata, as stored in an extrinsics file.

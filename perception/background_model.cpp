@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+
+#include "geometry/identity.hpp"
 
 namespace cellguard::perception {
 
@@ -47,11 +52,53 @@ BackgroundModel BackgroundModel::fromHeights(const geometry::WorkspaceGrid& grid
   return model;
 }
 
+namespace {
+
+// The line after the .bt header that carries the identity; OctoMap skips '#' lines when it
+// reads the header, so octovis and other OctoMap tools still read the file.
+const std::string kIdentityLine = "# cellguard identity: ";
+
+std::string readAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open the background file");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string identityIn(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // OctoMap's header
+  while (std::getline(in, line) && !line.empty() && line[0] == '#') {
+    if (line.rfind(kIdentityLine, 0) == 0) return line.substr(kIdentityLine.size());
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string BackgroundModel::savedIdentity(const std::filesystem::path& path) {
+  return identityIn(readAll(path));
+}
+
 BackgroundModel BackgroundModel::load(const std::filesystem::path& path,
                                       const geometry::WorkspaceGrid& grid, double table_height,
-                                      double max_height) {
+                                      double max_height, const std::string& identity) {
+  const std::string text = readAll(path);
+  const std::string saved = identityIn(text);
+  if (saved.empty()) {
+    throw std::runtime_error(path.string() +
+                             ": the background carries no cell identity (it was not saved by "
+                             "cellguard's monitor, or by an older one): learn it again");
+  }
+  if (saved != identity) {
+    throw std::runtime_error(path.string() + ": the background was learnt for another cell: " +
+                             geometry::identityDifference(saved, identity) +
+                             " differ (file: " + saved + ", this cell: " + identity +
+                             "); learn it again for this cell");
+  }
   BackgroundModel model(grid, table_height, max_height);
-  if (!model.tree_->tree.readBinary(path.string())) {
+  std::istringstream in(text);
+  if (!model.tree_->tree.readBinary(in)) {
     throw std::runtime_error(path.string() + ": not a readable OctoMap .bt file");
   }
   const double res = model.tree_->tree.getResolution();
@@ -64,10 +111,28 @@ BackgroundModel BackgroundModel::load(const std::filesystem::path& path,
   return model;
 }
 
-void BackgroundModel::save(const std::filesystem::path& path) const {
-  if (!tree_->tree.writeBinaryConst(path.string())) {
+void BackgroundModel::save(const std::filesystem::path& path, const std::string& identity) const {
+  std::ostringstream tree;
+  if (!tree_->tree.writeBinaryConst(tree))
     throw std::runtime_error(path.string() + ": cannot write the OctoMap background");
+  std::string text = tree.str();
+  const auto eol = text.find('\n');
+  if (eol == std::string::npos) throw std::runtime_error("OctoMap wrote no header");
+  text.insert(eol + 1, kIdentityLine + identity + "\n");
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error(path.string() + ": cannot write the background");
+    }
   }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec)
+    throw std::runtime_error(path.string() + ": cannot write the background: " + ec.message());
 }
 
 void BackgroundModel::writeColumn(int cell, float height, bool measured) {

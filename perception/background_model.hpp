@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "geometry/grid.hpp"
@@ -36,13 +37,23 @@ class BackgroundModel {
   static BackgroundModel fromHeights(const geometry::WorkspaceGrid& grid, double table_height,
                                      double max_height, const std::vector<float>& heights,
                                      const std::vector<std::uint8_t>& observed = {});
-  /// Reads a `.bt` file written by save(). Throws std::runtime_error naming the file when it
-  /// cannot be read or its resolution is not the grid's cell size.
+  /// Reads a `.bt` file written by save() for the cell and camera whose
+  /// geometry::backgroundIdentity is `identity`. Throws std::runtime_error naming the file and
+  /// the reason when it cannot be read, carries no identity (not written by cellguard's save),
+  /// carries another cell's or camera's identity (saying which differs), or its resolution is
+  /// not the grid's cell size.
   static BackgroundModel load(const std::filesystem::path& path,
                               const geometry::WorkspaceGrid& grid, double table_height,
-                              double max_height);
-  /// Writes the tree as a `.bt` file (octovis can show it). Throws std::runtime_error on failure.
-  void save(const std::filesystem::path& path) const;
+                              double max_height, const std::string& identity);
+  /// Writes the tree as a `.bt` file (octovis can show it) with a comment line after the header
+  /// that carries `identity` (geometry::backgroundIdentity of the cell and camera), first to a
+  /// temporary name beside it, then renamed, so that a failed write leaves no half file. Throws
+  /// std::runtime_error on failure.
+  void save(const std::filesystem::path& path, const std::string& identity) const;
+
+  /// The identity a `.bt` file carries ("" when none). Throws std::runtime_error when the file
+  /// cannot be read.
+  static std::string savedIdentity(const std::filesystem::path& path);
 
   /// I_S: one height per cell [m], NaN = unknown.
   const std::vector<float>& heights() const { return heights_; }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/identity.hpp"
 #include "geometry/robot_hull.hpp"
 #include "perception/lap_timer.hpp"
 #include "perception/monitor_impl.hpp"
@@ -290,7 +291,13 @@ const BackgroundModel& Monitor::background() const {
   return impl_->model.model();
 }
 
-void Monitor::saveBackground(const std::filesystem::path& path) const { background().save(path); }
+void Monitor::saveBackground(const std::filesystem::path& path) const {
+  background().save(path, backgroundIdentity(impl_->setup));
+}
+
+std::string backgroundIdentity(const MonitorSetup& s) {
+  return geometry::backgroundIdentity(s.grid, s.table_height, s.max_height, s.camera);
+}
 
 const geometry::Zones& Monitor::zones() const { return impl_->robot.zones(); }
 const std::vector<float>& Monitor::currentHeights() const { return impl_->current.height; }

@@ -119,6 +119,7 @@ class Monitor {
   /// The background model (only after learning(); throws std::logic_error before).
   const BackgroundModel& background() const;
   /// Writes the background as `.bt`. Throws std::runtime_error (or logic_error while learning).
+  /// The file carries backgroundIdentity(setup) (BackgroundModel::save).
   void saveBackground(const std::filesystem::path& path) const;
 
   /// Views of the latest evaluated frame, for UIs and tests (row-major grid cells).
@@ -134,5 +135,9 @@ class Monitor {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// The identity a background saved by this setup's monitor carries, and one loaded for it must
+/// (geometry::backgroundIdentity of its grid, table, height band and camera).
+std::string backgroundIdentity(const MonitorSetup& setup);
 
 }  // namespace cellguard::perception

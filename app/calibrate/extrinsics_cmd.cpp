@@ -13,6 +13,9 @@ void addExtrinsicsCommand(CLI::App* parent) {
       "T_gripper_camera) and its residuals.");
   cmd->add_option("--camera", a->camera, "camera intrinsics (OpenCV/ROS YAML or ViSP XML)");
   cmd->add_option("--out", a->out, "output, e.g. extrinsics.yaml")->required();
+  cmd->add_option("--camera-name", a->camera_name,
+                  "the camera's name in its cell, recorded in OUT: a cell then refuses the file "
+                  "for another camera");
   cmd->add_option("--setup", a->setup, "eye-to-hand (fixed camera) or eye-in-hand")
       ->capture_default_str();
   cmd->add_option("--poses", a->poses, "pose list YAML naming one image per pose");

@@ -372,6 +372,7 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
     fs::copy_file(o.out / "camera.yaml", o.out / "camera_views.yaml",
                   fs::copy_options::overwrite_existing);
     a.refine_intrinsics = (o.out / "camera.yaml").string();
+    a.camera_name = s.cell.cameras.front().name;
     calib::runExtrinsicsStep(a, out);
   });
   stepOnce(s, 4, "projector", o.out / "projector.yaml", [&] { projector(s); });

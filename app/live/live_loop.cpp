@@ -18,9 +18,9 @@ constexpr std::size_t kMaxRecords = 1000;
 std::optional<perception::BackgroundModel> loadBackground(const config::CellConfig& cell,
                                                           const LiveOptions& o) {
   if (!o.background) return std::nullopt;
-  return perception::BackgroundModel::load(*o.background,
-                                           geometry::WorkspaceGrid(cell.workspace.grid),
-                                           cell.workspace.table_height, cell.workspace.max_height);
+  return perception::BackgroundModel::load(
+      *o.background, geometry::WorkspaceGrid(cell.workspace.grid), cell.workspace.table_height,
+      cell.workspace.max_height, perception::backgroundIdentity(config::monitorSetup(cell)));
 }
 
 /// What the monitor is given is what the files give back (the writer's µs precision).

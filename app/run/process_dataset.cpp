@@ -186,7 +186,8 @@ RunSummary processDataset(const fs::path& dir, ProcessOptions o) {
   if (o.background) {
     background = perception::BackgroundModel::load(
         *o.background, geometry::WorkspaceGrid(l.cell.workspace.grid),
-        l.cell.workspace.table_height, l.cell.workspace.max_height);
+        l.cell.workspace.table_height, l.cell.workspace.max_height,
+        perception::backgroundIdentity(config::monitorSetup(l.cell)));
   }
   if (o.runner.name.empty())
     o.runner.name = l.listing.info ? l.listing.info->name : dir.filename().string();

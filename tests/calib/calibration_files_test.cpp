@@ -31,7 +31,7 @@ TEST(ExtrinsicsFile, RoundTripsTransformMetadataAndHomography) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = calib::rotationFromVector(Eigen::Vector3d(2.9, 0.1, -0.3));
   t.translation() = Eigen::Vector3d(0.5, -0.2, 2.4);
-  ExtrinsicsMetadata md{"eye_to_hand park + refinement", 12, 0.31, 1.2, 0.05};
+  ExtrinsicsMetadata md{"eye_to_hand park + refinement", 12, 0.31, 1.2, 0.05, "kinect_ceiling"};
   Eigen::Matrix3d h;
   h << 1, 2, 3, 4, 5, 6, 7, 8, 1;
   const auto path = tmp("ext.yaml", "");
@@ -41,6 +41,7 @@ TEST(ExtrinsicsFile, RoundTripsTransformMetadataAndHomography) {
   EXPECT_EQ(f.metadata.method, md.method);
   EXPECT_EQ(f.metadata.views, 12);
   EXPECT_DOUBLE_EQ(f.metadata.rms_reprojection_px, 0.31);
+  EXPECT_EQ(f.metadata.camera, "kinect_ceiling");
   ASSERT_TRUE(f.table_homography.has_value());
   EXPECT_TRUE(f.table_homography->isApprox(h));
   saveExtrinsics(path, t, md);

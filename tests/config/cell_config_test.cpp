@@ -221,7 +221,7 @@ TEST(CellConfig, PoseFromACalibrationsExtrinsicsFile) {
   const Eigen::Isometry3d T = Eigen::Translation3d(0.1, -0.2, 2.4) *
                               Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
                               Eigen::AngleAxisd(3.1, Eigen::Vector3d::UnitX());
-  saveExtrinsics(dir / "extrinsics.yaml", T, {"touch points", 4, -1, 1.5, 0.2});
+  saveExtrinsics(dir / "extrinsics.yaml", T, {"touch points", 4, -1, 1.5, 0.2, "cam"});
   const std::string pose_line = "pose: {xyz: [0, 0, 2.5], rpy: [3.141592653589793, 0, 0]}";
   std::ofstream(dir / "cell.yaml") << replaced(pose_line, "extrinsics_file: extrinsics.yaml");
   const CellConfig c = loadCellConfig(dir / "cell.yaml");
@@ -252,6 +252,22 @@ TEST(CellConfig, PoseFromACalibrationsExtrinsicsFile) {
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("nowhere.yaml"));
   }
+  // Tamper-evident: the calibration of another camera is refused, naming both; a file that
+  // names no camera (another tool's) is taken.
+  saveExtrinsics(dir / "other.yaml", T, {"touch points", 4, -1, 1.5, 0.2, "kinect_left"});
+  std::ofstream(dir / "other_cell.yaml") << replaced(pose_line, "extrinsics_file: other.yaml");
+  try {
+    loadCellConfig(dir / "other_cell.yaml");
+    ADD_FAILURE() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cameras[0].extrinsics_file"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("calibration of camera 'kinect_left', not of this camera 'cam'"));
+  }
+  saveExtrinsics(dir / "anonymous.yaml", T, {"touch points", 4, -1, 1.5, 0.2, ""});
+  std::ofstream(dir / "anonymous_cell.yaml")
+      << replaced(pose_line, "extrinsics_file: anonymous.yaml");
+  EXPECT_TRUE(loadCellConfig(dir / "anonymous_cell.yaml").cameras[0].T_robot_camera.isApprox(T));
   std::filesystem::remove_all(dir);
 }
 

@@ -3,15 +3,21 @@
 #include "perception/background_model.hpp"
 
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "geometry/identity.hpp"
+
 namespace cellguard::perception {
 namespace {
+
+const std::string kIdentity = "workspace=0123456789abcdef camera=fedcba9876543210";
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
@@ -59,15 +65,54 @@ TEST(BackgroundModel, SavesAndLoadsBtFiles) {
   const geometry::WorkspaceGrid grid(smallGrid());
   const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid));
   const auto path = std::filesystem::temp_directory_path() / "cellguard_background_test.bt";
-  model.save(path);
-  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0);
+  model.save(path, kIdentity);
+  EXPECT_EQ(BackgroundModel::savedIdentity(path), kIdentity);
+  EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0, kIdentity);
   expectNear(loaded.heights(), model.heights(), 0.0f);
   geometry::GridConfig coarse = smallGrid();
   coarse.cell_size = 0.02;
-  EXPECT_THROW(BackgroundModel::load(path, geometry::WorkspaceGrid(coarse), 0.0, 1.0),
+  EXPECT_THROW(BackgroundModel::load(path, geometry::WorkspaceGrid(coarse), 0.0, 1.0, kIdentity),
                std::runtime_error);
   std::ofstream(path) << "not an octree";
-  EXPECT_THROW(BackgroundModel::load(path, grid, 0.0, 1.0), std::runtime_error);
+  EXPECT_THROW(BackgroundModel::load(path, grid, 0.0, 1.0, kIdentity), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
+// Tamper-evident: a background learnt for another camera or workspace, or one that carries no
+// identity, is refused with the reason; the file stays an OctoMap file OctoMap itself reads.
+TEST(BackgroundModel, ABackgroundOfAnotherCellOrCameraIsRefusedSayingWhy) {
+  const geometry::WorkspaceGrid grid(smallGrid());
+  const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid));
+  const auto path = std::filesystem::temp_directory_path() / "cellguard_background_identity.bt";
+  geometry::CameraConfig camera;
+  camera.T_robot_camera.translation() = Eigen::Vector3d(0, 0.1, 2.5);
+  const std::string mine = geometry::backgroundIdentity(smallGrid(), 0.0, 1.0, camera);
+  model.save(path, mine);
+  const auto refused = [&](const std::string& identity) {
+    try {
+      BackgroundModel::load(path, grid, 0.0, 1.0, identity);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused(mine), "accepted");
+  geometry::CameraConfig moved = camera;
+  moved.T_robot_camera.translation().x() += 0.001;  // recalibrated by a millimetre
+  EXPECT_NE(refused(geometry::backgroundIdentity(smallGrid(), 0.0, 1.0, moved))
+                .find("another cell: the camera's calibration or name differ"),
+            std::string::npos);
+  EXPECT_NE(refused(geometry::backgroundIdentity(smallGrid(), 0.05, 1.0, camera))
+                .find("the workspace grid or table differ"),
+            std::string::npos);
+  // OctoMap's own reader skips the identity line.
+  octomap::OcTree tree(0.1);
+  EXPECT_TRUE(tree.readBinary(path.string()));
+  EXPECT_GT(tree.size(), 0u);
+  // A .bt without the line (OctoMap's own writer) is refused too.
+  ASSERT_TRUE(tree.writeBinary(path.string()));
+  EXPECT_NE(refused(mine).find("carries no cell identity"), std::string::npos) << refused(mine);
   std::filesystem::remove(path);
 }
 
@@ -151,8 +196,8 @@ TEST(BackgroundModel, BtRoundTripKeepsHeightsAndObserved) {
   const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid), observed);
   ASSERT_EQ(model.observed(), observed);
   const auto path = std::filesystem::temp_directory_path() / "cellguard_background_observed.bt";
-  model.save(path);
-  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0);
+  model.save(path, kIdentity);
+  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0, kIdentity);
   std::filesystem::remove(path);
   expectNear(loaded.heights(), model.heights(), 0.0f);
   int lost = 0;
@@ -181,8 +226,8 @@ TEST(BackgroundModel, BtRoundTripKeepsObservedForLowAndHighSurfaces) {
   EXPECT_EQ(model.observed(), observed);
   expectNear(model.heights(), heights, 0.005f + 1e-6f);
   const auto path = std::filesystem::temp_directory_path() / "cellguard_background_low_high.bt";
-  model.save(path);
-  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0);
+  model.save(path, kIdentity);
+  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0, kIdentity);
   std::filesystem::remove(path);
   expectNear(loaded.heights(), model.heights(), 0.0f);
   for (const auto& [c, v] : columns)

@@ -193,7 +193,8 @@ TEST(Operator, LearnsTheBackgroundAtStartUpAndRoundTripsItAsBt) {
   EXPECT_EQ(r.state, SafetyState::kHalt);  // learning does not start the robot
   const auto path = std::filesystem::temp_directory_path() / "cellguard_monitor_test.bt";
   h.monitor().saveBackground(path);
-  const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 2.0);
+  const BackgroundModel loaded =
+      BackgroundModel::load(path, grid, 0.0, 2.0, backgroundIdentity(h.setup()));
   std::filesystem::remove(path);
   for (size_t c = 0; c < bg.size(); ++c) EXPECT_FLOAT_EQ(loaded.heights()[c], bg[c]);
 }

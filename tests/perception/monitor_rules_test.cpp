@@ -243,7 +243,8 @@ TEST(Rules, ALoadedBackgroundThatDoesNotMatchTheSceneFaults) {
   saved.monitor().saveBackground(path);
   MonitorHarness h;  // renders the empty table
   const MonitorSetup& s = h.setup();
-  Monitor loaded(s, BackgroundModel::load(path, h.grid(), s.table_height, s.max_height));
+  Monitor loaded(s, BackgroundModel::load(path, h.grid(), s.table_height, s.max_height,
+                                          backgroundIdentity(s)));
   std::filesystem::remove(path);
   Scene scene;
   scene.addRobot(h.robot().bodyAt(kHome));

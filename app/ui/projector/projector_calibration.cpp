@@ -100,7 +100,7 @@ calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& fil
 void saveProjectorCalibration(const std::filesystem::path& file, const calib::ProjectorResult& c) {
   config::saveCameraOpenCv(file, c.intrinsics);
   config::saveExtrinsics(projectorPoseFile(file), c.T_robot_projector,
-                         {"synthetic", 0, c.rms_px, -1, -1}, "T_robot_projector",
+                         {"synthetic", 0, c.rms_px, -1, -1, ""}, "T_robot_projector",
                          c.H_projector_table);
 }
 
