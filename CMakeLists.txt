@@ -18,6 +18,9 @@ option(CELLGUARD_BUILD_TESTS "Build the unit and scenario tests" ON)
 option(CELLGUARD_SANITIZE
        "Build everything with AddressSanitizer and UBSan, in its own folder (scripts/test --sanitize)"
        OFF)
+option(CELLGUARD_FUZZ
+       "Build the libFuzzer harnesses of tests/fuzz with clang, in its own folder (scripts/fuzz)"
+       OFF)
 set(CELLGUARD_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party test data (see ../shared/data/SOURCES.md); tests that need it skip when absent")
 
@@ -35,6 +38,19 @@ if(CELLGUARD_SANITIZE)
                                -fno-omit-frame-pointer)
   add_compile_options(${CELLGUARD_SANITIZE_FLAGS})
   add_link_options(${CELLGUARD_SANITIZE_FLAGS})
+endif()
+
+# The fuzz build (scripts/fuzz, build-fuzz/): libFuzzer's coverage instrumentation with ASan and
+# UBSan on every library; only the harnesses (target cellguard_fuzz) and the libraries they link
+# are built there. The harness executables add -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+if(CELLGUARD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CELLGUARD_FUZZ needs clang (CC=clang-14 CXX=clang++-14, scripts/fuzz)")
+  endif()
+  set(CELLGUARD_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                           -fno-omit-frame-pointer)
+  add_compile_options(${CELLGUARD_FUZZ_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Warnings apply to our own targets only, through this interface target.
@@ -72,7 +88,9 @@ add_subdirectory(calib)
 add_subdirectory(config)
 add_subdirectory(app)
 
-if(CELLGUARD_BUILD_TESTS)
+if(CELLGUARD_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(CELLGUARD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "app/robot/modbus/modbus_request.hpp"
+
 namespace cellguard::robot {
 namespace {
 
@@ -19,6 +21,11 @@ using Clock = std::chrono::steady_clock;
 double steadySeconds(Clock::time_point t) {
   return std::chrono::duration<double>(t.time_since_epoch()).count();
 }
+
+}  // namespace
+
+namespace modbus_request {
+namespace {
 
 bool allowedFunction(int function) {
   switch (function) {
@@ -38,6 +45,34 @@ bool allowedFunction(int function) {
 }
 
 }  // namespace
+
+void configure(modbus_t* ctx) {
+  // A readable socket holds a request's start; the rest must follow quickly, and a client that
+  // stalls mid-request must not hold the other clients up for libmodbus's default 0.5 s.
+  modbus_set_indication_timeout(ctx, 0, 100000);
+  modbus_set_byte_timeout(ctx, 0, 100000);
+  // libmodbus answers some malformed requests by sleeping the response timeout (0.5 s by
+  // default) before it flushes the socket, which would stall every other client that long.
+  modbus_set_response_timeout(ctx, 0, 10000);
+}
+
+modbus_mapping_t* newMapping() {
+  return modbus_mapping_new(modbus_map::kBitCount, modbus_map::kBitCount,
+                            modbus_map::kHoldingRegisterCount, modbus_map::kInputRegisterCount);
+}
+
+int answer(modbus_t* ctx, const std::uint8_t* request, int length, modbus_mapping_t& map,
+           const modbus_map::OutputTables& published) {
+  map.tab_bits[modbus_map::kSafeToMove] = published.safe_to_move ? 1 : 0;
+  map.tab_input_bits[modbus_map::kSafeToMove] = published.safe_to_move ? 1 : 0;
+  std::copy(published.input.begin(), published.input.end(), map.tab_input_registers);
+  const int function = request[modbus_get_header_length(ctx)];
+  return allowedFunction(function)
+             ? modbus_reply(ctx, request, length, &map)
+             : modbus_reply_exception(ctx, request, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
+}
+
+}  // namespace modbus_request
 
 struct ModbusServer::Loop {
   struct Client {
@@ -66,16 +101,8 @@ ModbusServer::ModbusServer(const std::string& bind, int port) : loop_(std::make_
   }
   loop_->ctx = modbus_new_tcp(bind.c_str(), port);
   if (!loop_->ctx) throw std::runtime_error(where + modbus_strerror(errno));
-  // A readable socket holds a request's start; the rest must follow quickly, and a client that
-  // stalls mid-request must not hold the other clients up for libmodbus's default 0.5 s.
-  modbus_set_indication_timeout(loop_->ctx, 0, 100000);
-  modbus_set_byte_timeout(loop_->ctx, 0, 100000);
-  // libmodbus answers some malformed requests by sleeping the response timeout (0.5 s by
-  // default) before it flushes the socket, which would stall every other client that long.
-  modbus_set_response_timeout(loop_->ctx, 0, 10000);
-  loop_->map =
-      modbus_mapping_new(modbus_map::kBitCount, modbus_map::kBitCount,
-                         modbus_map::kHoldingRegisterCount, modbus_map::kInputRegisterCount);
+  modbus_request::configure(loop_->ctx);
+  loop_->map = modbus_request::newMapping();
   if (!loop_->map) throw std::runtime_error(where + "out of memory");
   loop_->listen_fd = modbus_tcp_listen(loop_->ctx, kMaxClients);
   if (loop_->listen_fd < 0) throw std::runtime_error(where + std::strerror(errno));
@@ -143,20 +170,15 @@ bool ModbusServer::serve(int fd, bool& after_stop) {
   const int length = modbus_receive(loop_->ctx, request);
   if (length < 0) return false;  // closed, reset, or a malformed request
   if (length == 0) return true;  // not for this server
-  const int function = request[modbus_get_header_length(loop_->ctx)];
   modbus_mapping_t& map = *loop_->map;
   bool stopping = false;
+  modbus_map::OutputTables published;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    map.tab_bits[modbus_map::kSafeToMove] = published_.safe_to_move ? 1 : 0;
-    map.tab_input_bits[modbus_map::kSafeToMove] = published_.safe_to_move ? 1 : 0;
-    std::copy(published_.input.begin(), published_.input.end(), map.tab_input_registers);
+    published = published_;
     stopping = stop_requested_;
   }
-  const int sent =
-      allowedFunction(function)
-          ? modbus_reply(loop_->ctx, request, length, &map)
-          : modbus_reply_exception(loop_->ctx, request, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
+  const int sent = modbus_request::answer(loop_->ctx, request, length, map, published);
   const Clock::time_point now = Clock::now();
   std::lock_guard<std::mutex> lock(mutex_);
   const std::uint16_t stop = map.tab_registers[modbus_map::kStopRequest];

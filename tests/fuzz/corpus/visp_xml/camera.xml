@@ -1,0 +1,25 @@
+<?xml version="1.0"?>
+<root>
+  <!--This file stores intrinsic camera parameters-->
+  <camera>
+    <name>Camera</name>
+    <image_width>640</image_width>
+    <image_height>480</image_height>
+    <model>
+      <type>perspectiveProjWithoutDistortion</type>
+      <px>605.1</px>
+      <py>604.9</py>
+      <u0>325.9</u0>
+      <v0>244.4</v0>
+    </model>
+    <model>
+      <type>perspectiveProjWithDistortion</type>
+      <px>603.2</px>
+      <py>603.0</py>
+      <u0>326.4</u0>
+      <v0>244.7</v0>
+      <kud>-0.0152</kud>
+      <kdu>0.0153</kdu>
+    </model>
+  </camera>
+</root>
