@@ -1,7 +1,6 @@
 #include "calib/visp_camera.hpp"
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -32,9 +31,23 @@ double number(const std::string& xml, const std::string& tag, const std::string&
   return v;
 }
 
+// `xml` without its comments (<!-- ... -->; an unterminated one stays). A plain search rather than
+// std::regex, whose matcher recurses once per character and overflows the stack on long comments.
+std::string withoutComments(const std::string& xml) {
+  std::string out;
+  size_t at = 0;
+  for (size_t a = xml.find("<!--"); a != std::string::npos; a = xml.find("<!--", at)) {
+    const size_t b = xml.find("-->", a + 4);
+    if (b == std::string::npos) break;
+    out.append(xml, at, a - at);
+    at = b + 3;
+  }
+  return out.append(xml, at, std::string::npos);
+}
+
 // The <camera> blocks, comments removed.
 std::vector<std::string> cameras(const std::string& xml) {
-  const std::string clean = std::regex_replace(xml, std::regex("<!--[\\s\\S]*?-->"), "");
+  const std::string clean = withoutComments(xml);
   std::vector<std::string> out;
   for (size_t a = clean.find("<camera>"); a != std::string::npos;
        a = clean.find("<camera>", a + 1)) {

@@ -15,6 +15,7 @@ add_library(cellguard_perception
   height_raster_setup.cpp
   joint_history.cpp
   mixed_pixels.cpp
+  octomap_file.cpp
   model_stage.cpp
   monitor.cpp
   monitor_decide.cpp

@@ -4,8 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "perception/octomap_file.hpp"
 
 namespace cellguard::perception {
 
@@ -50,15 +56,25 @@ BackgroundModel BackgroundModel::fromHeights(const geometry::WorkspaceGrid& grid
 BackgroundModel BackgroundModel::load(const std::filesystem::path& path,
                                       const geometry::WorkspaceGrid& grid, double table_height,
                                       double max_height) {
-  BackgroundModel model(grid, table_height, max_height);
-  if (!model.tree_->tree.readBinary(path.string())) {
-    throw std::runtime_error(path.string() + ": not a readable OctoMap .bt file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open the OctoMap .bt file");
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // OctoMap's reader trusts its input (a truncated file can make it build billions of nodes):
+  // the file is checked first, and OctoMap reads only the checked bytes.
+  OctomapFileInfo info;
+  const std::string why = checkOctomapFile(bytes, info);
+  if (!why.empty()) {
+    throw std::runtime_error(path.string() + ": not a readable OctoMap .bt file: " + why);
   }
-  const double res = model.tree_->tree.getResolution();
-  if (std::abs(res - grid.cellSize()) > 1e-9) {
-    throw std::runtime_error(path.string() + ": resolution " + std::to_string(res) +
+  if (std::abs(info.resolution - grid.cellSize()) > 1e-9) {
+    throw std::runtime_error(path.string() + ": resolution " + std::to_string(info.resolution) +
                              " m differs from the grid's cell size " +
                              std::to_string(grid.cellSize()) + " m");
+  }
+  BackgroundModel model(grid, table_height, max_height);
+  std::istringstream data(bytes);
+  if (!model.tree_->tree.readBinary(data)) {
+    throw std::runtime_error(path.string() + ": not a readable OctoMap .bt file");
   }
   model.heights_ = model.renderAll(&model.observed_);
   return model;

@@ -75,6 +75,6 @@ CELLGUARD_FUZZ_TARGET(rtde) {
     }
     if (s == StreamParser::Status::kError && parser.error().empty()) std::abort();
   }
-  (void)splitNames(asText(data, size));
+  (void)splitNames(cellguard::fuzz::asText(data, size));
   return 0;
 }
