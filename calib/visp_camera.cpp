@@ -45,6 +45,15 @@ std::string withoutComments(const std::string& xml) {
   return out.append(xml, at, std::string::npos);
 }
 
+// An image size: a whole number of pixels that fits an int (checked before the conversion).
+int pixels(const std::string& xml, const std::string& tag, const std::string& file) {
+  const double v = number(xml, tag, file);
+  if (!(v >= 1 && v <= 1e6) || v != static_cast<double>(static_cast<int>(v))) {
+    throw CalibrationError(file + ": <" + tag + "> must be a whole number of pixels in 1..1000000");
+  }
+  return static_cast<int>(v);
+}
+
 // The <camera> blocks, comments removed.
 std::vector<std::string> cameras(const std::string& xml) {
   const std::string clean = withoutComments(xml);
@@ -96,8 +105,8 @@ geometry::Intrinsics loadVispCameraXml(const std::filesystem::path& path,
                            (camera_name.empty() ? "" : " named " + camera_name));
   const std::string m = model(chosen, file);
   geometry::Intrinsics k;
-  k.width = static_cast<int>(number(chosen, "image_width", file));
-  k.height = static_cast<int>(number(chosen, "image_height", file));
+  k.width = pixels(chosen, "image_width", file);
+  k.height = pixels(chosen, "image_height", file);
   k.fx = number(m, "px", file);
   k.fy = number(m, "py", file);
   k.cx = number(m, "u0", file);

@@ -25,7 +25,9 @@ Matrix readMatrix(const YAML::Node& node, const std::string& file, const std::st
   } catch (const YAML::Exception&) {
     throw ConfigError(file, key, "expected a matrix with integer rows, cols and numeric data");
   }
-  if (m.rows * m.cols != static_cast<int>(m.data.size()))
+  // In 64 bits: rows and cols come from the file, and their int product can overflow.
+  if (m.rows < 0 || m.cols < 0 ||
+      static_cast<long long>(m.rows) * m.cols != static_cast<long long>(m.data.size()))
     throw ConfigError(file, key,
                       std::to_string(m.rows) + "x" + std::to_string(m.cols) + " matrix with " +
                           std::to_string(m.data.size()) + " values");
@@ -80,7 +82,13 @@ CameraFile loadCameraFile(const std::filesystem::path& path) {
   fillCameraMatrix(readMatrix(root[k_key], file, k_key), file, k_key, result.intrinsics);
   if (d_key) fillDistortion(readMatrix(root[d_key], file, d_key), file, d_key, result.intrinsics);
   if (root["distortion_model"]) {
-    const std::string model = root["distortion_model"].as<std::string>();
+    const YAML::Node node = root["distortion_model"];
+    if (!node.IsScalar()) {
+      throw ConfigError(file, "distortion_model",
+                        "expected a model name such as plumb_bob (line " +
+                            std::to_string(node.Mark().line + 1) + ")");
+    }
+    const std::string model = node.as<std::string>();
     if (model != "plumb_bob" && model != "rational_polynomial")
       throw ConfigError(file, "distortion_model",
                         "unsupported model '" + model + "' (plumb_bob or rational_polynomial)");

@@ -87,6 +87,7 @@ ExtrinsicsFile loadExtrinsicsFile(const std::filesystem::path& path, const std::
                                        "max_residual_mm",
                                        "max_residual_deg"};
   for (const auto& kv : root) {
+    if (!kv.first.IsScalar()) throw ConfigError(file, "", "a key is not a name" + lineOf(kv.first));
     const std::string k = kv.first.as<std::string>();
     if (!known.count(k)) throw ConfigError(file, k, "unknown key" + lineOf(kv.first));
   }

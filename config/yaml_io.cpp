@@ -274,6 +274,7 @@ void Reader::pose(const char* key, Eigen::Isometry3d& value, const char*, bool r
 
 void Reader::finish() const {
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail(path_, "a key is not a name (a list or map as key)", kv.first);
     const std::string key = kv.first.as<std::string>();
     if (claimed_.count(key)) continue;
     std::string best;

@@ -8,6 +8,7 @@ add_library(cellguard_dataset
   dataset_reader.cpp
   dataset_writer.cpp
   live_inputs.cpp
+  pcd_header.cpp
 )
 target_include_directories(cellguard_dataset PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${PCL_INCLUDE_DIRS} ${PROJECT_BINARY_DIR}/app/generated)

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "app/dataset/csv.hpp"
+#include "app/dataset/pcd_header.hpp"
 
 namespace cellguard::dataset {
 namespace fs = std::filesystem;
@@ -175,6 +177,19 @@ void checkSize(const FrameRef& ref, int w, int h, int width, int height, const c
 }
 
 void readCloud(const FrameRef& ref, int width, int height, perception::DepthFrame& out) {
+  // PCL's reader trusts the header and crashes on an empty or truncated file: check it first.
+  std::ifstream in(ref.file, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  PcdHeader header;
+  const std::string why = checkPcd(bytes, header);
+  if (!why.empty()) throw InputError(frameLabel(ref) + "unreadable PCD: " + why);
+  if (header.height <= 1) {
+    throw InputError(frameLabel(ref) + "PCD is not organized (height " +
+                     std::to_string(header.height) +
+                     "); an organized camera-frame cloud is needed");
+  }
+  checkSize(ref, static_cast<int>(header.width), static_cast<int>(header.height), width, height,
+            "cloud");
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(ref.file.string(), blob) < 0) {

@@ -1,0 +1,102 @@
+#include "app/dataset/pcd_header.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+namespace cellguard::dataset {
+namespace {
+
+constexpr long kMaxSide = 100000;  // [points] far above any depth camera
+
+template <class T>
+bool readAll(std::istringstream& line, std::vector<T>& out) {
+  out.clear();
+  for (T v; line >> v;) out.push_back(v);
+  return line.eof() && !out.empty();
+}
+
+// One header line (without its keyword); returns the reason or "".
+std::string keyword(const std::string& key, std::istringstream& in, PcdHeader& h,
+                    std::vector<std::string>& fields, std::vector<long>& sizes,
+                    std::vector<long>& counts, long& points) {
+  if (key == "FIELDS") return readAll(in, fields) ? "" : "bad FIELDS";
+  if (key == "SIZE") {
+    if (!readAll(in, sizes)) return "bad SIZE";
+    for (long s : sizes) {
+      if (s != 1 && s != 2 && s != 4 && s != 8) return "SIZE " + std::to_string(s);
+    }
+    return "";
+  }
+  if (key == "COUNT") {
+    if (!readAll(in, counts)) return "bad COUNT";
+    for (long c : counts) {
+      if (c < 1 || c > 1024) return "COUNT " + std::to_string(c);
+    }
+    return "";
+  }
+  if (key == "WIDTH")
+    return (in >> h.width) && h.width >= 1 && h.width <= kMaxSide ? "" : "bad WIDTH";
+  if (key == "HEIGHT") {
+    return (in >> h.height) && h.height >= 1 && h.height <= kMaxSide ? "" : "bad HEIGHT";
+  }
+  if (key == "POINTS") return (in >> points) && points >= 0 ? "" : "bad POINTS";
+  if (key == "DATA") {
+    in >> h.data;
+    return h.data == "ascii" || h.data == "binary" || h.data == "binary_compressed"
+               ? ""
+               : "DATA '" + h.data + "' (ascii, binary or binary_compressed)";
+  }
+  if (key == "VERSION" || key == "TYPE" || key == "VIEWPOINT") return "";
+  return "unknown header line '" + key + "'";
+}
+
+// The body after the header: long enough for what the header declares.
+std::string checkBody(const std::string& bytes, std::size_t at, const PcdHeader& h) {
+  const std::uint64_t need = static_cast<std::uint64_t>(h.width) * h.height * h.point_bytes;
+  const std::size_t left = bytes.size() - at;
+  if (h.data == "binary" && left < need) {
+    return "binary body has " + std::to_string(left) + " bytes, the header needs " +
+           std::to_string(need);
+  }
+  if (h.data == "binary_compressed") {
+    std::uint32_t sizes[2] = {0, 0};  // compressed, uncompressed (little-endian, as PCL writes)
+    if (left < sizeof sizes) return "binary_compressed body has no sizes";
+    std::memcpy(sizes, bytes.data() + at, sizeof sizes);
+    if (sizes[0] > left - sizeof sizes) return "binary_compressed body is truncated";
+    if (sizes[1] != need) return "binary_compressed size differs from the header's points";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string checkPcd(const std::string& bytes, PcdHeader& h) {
+  h = {};
+  if (bytes.empty()) return "empty file";
+  std::vector<std::string> fields;
+  std::vector<long> sizes, counts;
+  long points = -1;
+  std::size_t at = 0;
+  while (h.data.empty()) {
+    if (at >= bytes.size()) return "the header has no DATA line";
+    std::size_t end = bytes.find('\n', at);
+    if (end == std::string::npos) end = bytes.size();
+    std::istringstream line(bytes.substr(at, end - at));
+    at = std::min(end + 1, bytes.size());
+    std::string key;
+    if (!(line >> key) || key[0] == '#') continue;
+    const std::string why = keyword(key, line, h, fields, sizes, counts, points);
+    if (!why.empty()) return why;
+  }
+  if (counts.empty()) counts.assign(fields.size(), 1);
+  if (fields.empty() || sizes.size() != fields.size() || counts.size() != fields.size()) {
+    return "FIELDS, SIZE and COUNT differ in length";
+  }
+  if (points >= 0 && points != h.width * h.height) return "POINTS is not WIDTH x HEIGHT";
+  for (size_t i = 0; i < sizes.size(); ++i) h.point_bytes += sizes[i] * counts[i];
+  return checkBody(bytes, at, h);
+}
+
+}  // namespace cellguard::dataset

@@ -1,0 +1,4 @@
+camera_matrix:
+  rows: 65536
+  cols: 65536
+  data: [1, 2, 3]

@@ -1,0 +1,3 @@
+%YAML: row4
+  ?  scols:
+max_residual_deg:‡Ÿ.15
