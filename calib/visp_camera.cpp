@@ -1,7 +1,6 @@
 #include "calib/visp_camera.hpp"
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -32,9 +31,32 @@ double number(const std::string& xml, const std::string& tag, const std::string&
   return v;
 }
 
+// `xml` without its comments (<!-- ... -->; an unterminated one stays). A plain search rather than
+// std::regex, whose matcher recurses once per character and overflows the stack on long comments.
+std::string withoutComments(const std::string& xml) {
+  std::string out;
+  size_t at = 0;
+  for (size_t a = xml.find("<!--"); a != std::string::npos; a = xml.find("<!--", at)) {
+    const size_t b = xml.find("-->", a + 4);
+    if (b == std::string::npos) break;
+    out.append(xml, at, a - at);
+    at = b + 3;
+  }
+  return out.append(xml, at, std::string::npos);
+}
+
+// An image size: a whole number of pixels that fits an int (checked before the conversion).
+int pixels(const std::string& xml, const std::string& tag, const std::string& file) {
+  const double v = number(xml, tag, file);
+  if (!(v >= 1 && v <= 1e6) || v != static_cast<double>(static_cast<int>(v))) {
+    throw CalibrationError(file + ": <" + tag + "> must be a whole number of pixels in 1..1000000");
+  }
+  return static_cast<int>(v);
+}
+
 // The <camera> blocks, comments removed.
 std::vector<std::string> cameras(const std::string& xml) {
-  const std::string clean = std::regex_replace(xml, std::regex("<!--[\\s\\S]*?-->"), "");
+  const std::string clean = withoutComments(xml);
   std::vector<std::string> out;
   for (size_t a = clean.find("<camera>"); a != std::string::npos;
        a = clean.find("<camera>", a + 1)) {
@@ -83,8 +105,8 @@ geometry::Intrinsics loadVispCameraXml(const std::filesystem::path& path,
                            (camera_name.empty() ? "" : " named " + camera_name));
   const std::string m = model(chosen, file);
   geometry::Intrinsics k;
-  k.width = static_cast<int>(number(chosen, "image_width", file));
-  k.height = static_cast<int>(number(chosen, "image_height", file));
+  k.width = pixels(chosen, "image_width", file);
+  k.height = pixels(chosen, "image_height", file);
   k.fx = number(m, "px", file);
   k.fy = number(m, "py", file);
   k.cx = number(m, "u0", file);

@@ -9,8 +9,10 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "geometry/identity.hpp"
+#include "perception/octomap_file.hpp"
 
 namespace cellguard::perception {
 
@@ -83,8 +85,15 @@ std::string BackgroundModel::savedIdentity(const std::filesystem::path& path) {
 BackgroundModel BackgroundModel::load(const std::filesystem::path& path,
                                       const geometry::WorkspaceGrid& grid, double table_height,
                                       double max_height, const std::string& identity) {
-  const std::string text = readAll(path);
-  const std::string saved = identityIn(text);
+  const std::string bytes = readAll(path);
+  // OctoMap's reader trusts its input (a truncated file can make it build billions of nodes):
+  // the file is checked first, and OctoMap reads only the checked bytes.
+  OctomapFileInfo info;
+  const std::string why = checkOctomapFile(bytes, info);
+  if (!why.empty()) {
+    throw std::runtime_error(path.string() + ": not a readable OctoMap .bt file: " + why);
+  }
+  const std::string saved = identityIn(bytes);
   if (saved.empty()) {
     throw std::runtime_error(path.string() +
                              ": the background carries no cell identity (it was not saved by "
@@ -96,16 +105,15 @@ BackgroundModel BackgroundModel::load(const std::filesystem::path& path,
                              " differ (file: " + saved + ", this cell: " + identity +
                              "); learn it again for this cell");
   }
-  BackgroundModel model(grid, table_height, max_height);
-  std::istringstream in(text);
-  if (!model.tree_->tree.readBinary(in)) {
-    throw std::runtime_error(path.string() + ": not a readable OctoMap .bt file");
-  }
-  const double res = model.tree_->tree.getResolution();
-  if (std::abs(res - grid.cellSize()) > 1e-9) {
-    throw std::runtime_error(path.string() + ": resolution " + std::to_string(res) +
+  if (std::abs(info.resolution - grid.cellSize()) > 1e-9) {
+    throw std::runtime_error(path.string() + ": resolution " + std::to_string(info.resolution) +
                              " m differs from the grid's cell size " +
                              std::to_string(grid.cellSize()) + " m");
+  }
+  BackgroundModel model(grid, table_height, max_height);
+  std::istringstream data(bytes);
+  if (!model.tree_->tree.readBinary(data)) {
+    throw std::runtime_error(path.string() + ": not a readable OctoMap .bt file");
   }
   model.heights_ = model.renderAll(&model.observed_);
   return model;
