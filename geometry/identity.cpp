@@ -29,7 +29,8 @@ std::string part(const std::string& identity, const std::string& key) {
   const auto at = identity.find(key + "=");
   if (at == std::string::npos) return {};
   const auto end = identity.find(' ', at);
-  return identity.substr(at + key.size() + 1, end == std::string::npos ? end : end - at - key.size() - 1);
+  return identity.substr(at + key.size() + 1,
+                         end == std::string::npos ? end : end - at - key.size() - 1);
 }
 
 }  // namespace
@@ -44,7 +45,8 @@ std::string workspaceFingerprint(const GridConfig& g, double table_height, doubl
 
 std::string cameraFingerprint(const CameraConfig& c) {
   const Intrinsics& k = c.intrinsics;
-  std::string t = "camera " + c.name + " " + std::to_string(k.width) + "x" + std::to_string(k.height);
+  std::string t =
+      "camera " + c.name + " " + std::to_string(k.width) + "x" + std::to_string(k.height);
   for (double v : {k.fx, k.fy, k.cx, k.cy}) t += " " + fixed(v, "%.3f");
   for (double v : k.distortion) t += " " + fixed(v, "%.6f");
   for (int i = 0; i < 3; ++i)

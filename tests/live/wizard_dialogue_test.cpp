@@ -1,6 +1,7 @@
 // The wizard's terminal dialogue as a person has it, in a real terminal (tmux): the questions
 // appear with their defaults, Enter takes a default, a typed answer is used, the capture starts
-// when asked, the preview shows the corners found, and the session ends on its own. A short
+// when asked, the preview shows the corners found, the projected check waits for Enter, and the
+// session then ends on its own. A short
 // capture (25 s of the simulated session) keeps it quick; what it calibrates is checked by
 // WizardCommand.* on the whole session.
 #include <gtest/gtest.h>
@@ -79,9 +80,13 @@ TEST(WizardDialogue, QuestionsDefaultsAndTypedAnswersInARealTerminal) {
   t.type("0.065");
   ASSERT_TRUE(t.waitFor("start capturing", 10)) << t.screen();
   t.type("yes");
-  ASSERT_TRUE(t.waitFor("WIZARD-EXIT", 240)) << t.screen();
+  // The projector step shows its check and waits for the person to have looked at it.
+  ASSERT_TRUE(t.waitFor("look that it lies where you expect; Enter [ok]:", 200)) << t.screen();
+  t.type("");
+  ASSERT_TRUE(t.waitFor("WIZARD-EXIT", 60)) << t.screen();
   const std::string screen = t.screen();
   EXPECT_NE(screen.find("captured view 1"), std::string::npos) << screen;
+  EXPECT_NE(screen.find("wrote check_projected.png"), std::string::npos) << screen;
   EXPECT_NE(screen.find("Step 5/5"), std::string::npos) << screen;
   // Eight views of the middle of the image are too few for the robot check to pass, which the
   // wizard then says (exit 1); the dialogue ends either way, on its own.
