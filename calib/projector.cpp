@@ -121,7 +121,7 @@ using PatternPixels = std::vector<std::vector<Eigen::Vector2d>>;
 struct LiftedViews {
   std::vector<std::vector<cv::Point3f>> in_board;  ///< per view, board frame
   std::vector<Eigen::Vector3d> in_camera;          ///< all views, camera frame
-  Eigen::Isometry3d T_cb_table, T_cb_first;
+  Eigen::Isometry3d T_cb_table;
 };
 
 LiftedViews liftAll(const std::vector<ProjectorView>& views, const geometry::Intrinsics& camera,
@@ -132,33 +132,19 @@ LiftedViews liftAll(const std::vector<ProjectorView>& views, const geometry::Int
     Eigen::Isometry3d T_cb;
     liftToPlane(views[i], camera, o.board, in_board, in_camera, T_cb);
     if (i == o.table_view) l.T_cb_table = T_cb;
-    if (i == 0) l.T_cb_first = T_cb;
     l.in_board.push_back(detail::toCv(in_board));
     l.in_camera.insert(l.in_camera.end(), in_camera.begin(), in_camera.end());
   }
   return l;
 }
 
-// One pose for all placements: PnP over every lifted point in the camera frame, started from
-// the first placement's estimate (projector <- board <- camera).
-Eigen::Isometry3d projectorFromCamera(const LiftedViews& l, const PatternPixels& pcs,
-                                      const cv::Mat& K, const cv::Mat& dist,
-                                      const Eigen::Isometry3d& T_projector_board0) {
-  std::vector<Eigen::Vector2d> all_pattern;
-  for (const auto& pc : pcs) all_pattern.insert(all_pattern.end(), pc.begin(), pc.end());
-  cv::Mat rvec, tvec;
-  detail::toRvecTvec(T_projector_board0 * l.T_cb_first.inverse(), rvec, tvec);
-  cv::solvePnP(detail::toCv(l.in_camera), detail::toCv(all_pattern), K, dist, rvec, tvec, true,
-               cv::SOLVEPNP_ITERATIVE);
-  return detail::toIsometry(rvec, tvec);
-}
-
 // All placements at once: their lifted points form one non-planar target in the camera frame
-// that the projector sees from one pose. Zhang's method above gives each placement its own
-// pose, which leaves the focal length weakly fixed when the placements tip little; refining the
-// intrinsics with that single pose uses everything the placements share.
-void refineJointly(const LiftedViews& l, const PatternPixels& pcs, const cv::Size& size, int flags,
-                   cv::Mat& K, cv::Mat& dist, Eigen::Isometry3d& T_projector_camera) {
+// that the projector sees from one pose. The first calibration (Zhang's method, planes) gives
+// each placement its own pose, which leaves the focal length weakly fixed when the placements
+// tip little; refining its intrinsics with one pose uses everything the placements share.
+// OpenCV finds that pose's start itself from the intrinsics given.
+Eigen::Isometry3d refineJointly(const LiftedViews& l, const PatternPixels& pcs,
+                                const cv::Size& size, int flags, cv::Mat& K, cv::Mat& dist) {
   std::vector<Eigen::Vector2d> all_pattern;
   for (const auto& pc : pcs) all_pattern.insert(all_pattern.end(), pc.begin(), pc.end());
   const std::vector<std::vector<cv::Point3f>> object{detail::toCv(l.in_camera)};
@@ -168,7 +154,7 @@ void refineJointly(const LiftedViews& l, const PatternPixels& pcs, const cv::Siz
   cv::calibrateCamera(object, image, size, k, d, rvecs, tvecs,
                       flags | cv::CALIB_USE_INTRINSIC_GUESS);
   K = k, dist = d;
-  T_projector_camera = detail::toIsometry(rvecs[0], tvecs[0]);
+  return detail::toIsometry(rvecs[0], tvecs[0]);
 }
 
 void viewErrors(const LiftedViews& l, const PatternPixels& pcs,
@@ -202,14 +188,11 @@ ProjectorResult calibrateProjector(const std::vector<ProjectorView>& views,
   const LiftedViews l = liftAll(views, camera, o);
   int flags = cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K3;
   if (!o.distortion) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2;
-  cv::Mat K, dist, std_in, std_ex, per_view;
+  cv::Mat K, dist;
   std::vector<cv::Mat> rvecs, tvecs;
   const cv::Size size(o.pattern.width, o.pattern.height);
-  cv::calibrateCamera(l.in_board, pixels, size, K, dist, rvecs, tvecs, std_in, std_ex, per_view,
-                      flags);
-  Eigen::Isometry3d T_projector_camera =
-      projectorFromCamera(l, pcs, K, dist, detail::toIsometry(rvecs[0], tvecs[0]));
-  refineJointly(l, pcs, size, flags, K, dist, T_projector_camera);
+  cv::calibrateCamera(l.in_board, pixels, size, K, dist, rvecs, tvecs, flags);
+  const Eigen::Isometry3d T_projector_camera = refineJointly(l, pcs, size, flags, K, dist);
   ProjectorResult r;
   r.intrinsics = detail::fromCv(K, dist, size);
   r.T_robot_projector = T_robot_camera * T_projector_camera.inverse();

@@ -20,7 +20,7 @@ class CapturePreview {
  public:
   /// Throws std::invalid_argument for another `spec`, std::runtime_error when the window cannot
   /// be opened (no display) or DIR cannot be made.
-  CapturePreview(const std::string& spec, int width, int height);
+  explicit CapturePreview(const std::string& spec);
   ~CapturePreview();
 
   /// One frame: `picture` 8-bit grey (the camera's size), `time` [s] source time.

@@ -99,6 +99,30 @@ void stepOnce(Session& s, int n, const std::string& title, const fs::path& done,
   step();
 }
 
+// The projector's half of the capture when there is a projector (the screen it shows on).
+std::optional<ProjectedCapture> startProjector(Session& s) {
+  std::string why;
+  s.screen = makePatternScreen(s.o.projector, s.projector_size, *s.feed, why);
+  if (!s.screen) {
+    s.out << "Projector: " << why << "; its step is skipped.\n";
+    return std::nullopt;
+  }
+  calib::BoardSpec corners;
+  if (!calib::parseBoardSize(s.o.pattern, corners))
+    throw calib::CalibrationError("--pattern takes COLSxROWS, e.g. 5x4, not '" + s.o.pattern + "'");
+  calib::ProjectorPattern pattern;
+  pattern.cols = corners.cols;
+  pattern.rows = corners.rows;
+  pattern.square_px = s.o.pattern_square;
+  s.out << "The projector shows a " << s.o.pattern << " pattern (" << s.o.pattern_square
+        << " px squares) on the board after each view: first in the middle of its image (bring "
+           "the board under it, tipped different ways, for the first three), then aimed at "
+           "the board wherever it is.\n";
+  return std::optional<ProjectedCapture>(std::in_place, *s.screen, pattern,
+                                         calib::chessboardSpec(s.board), s.cell.cameras.front(),
+                                         s.cell.workspace.table_height, s.o.out / "projector");
+}
+
 // Step 1: views of the board captured by themselves, and after each the projector's pattern on
 // it when there is a projector.
 void capture(Session& s) {
@@ -111,33 +135,11 @@ void capture(Session& s) {
   std::string preview_spec = s.o.preview;
   if (preview_spec.empty() && !s.o.automatic && std::getenv("DISPLAY")) preview_spec = "window";
   std::optional<CapturePreview> preview;
+  if (!preview_spec.empty() && preview_spec != "none") preview.emplace(preview_spec);
   const auto& k = s.cell.cameras.front().intrinsics;
-  if (!preview_spec.empty() && preview_spec != "none")
-    preview.emplace(preview_spec, k.width, k.height);
   s.feed = std::make_unique<WizardFeed>(s.o.source, s.o.robots, s.cell);
   WizardFeed& feed = *s.feed;
-  std::string why;
-  s.screen = makePatternScreen(s.o.projector, s.projector_size, feed, why);
-  PatternScreen* screen = s.screen.get();
-  std::optional<ProjectedCapture> projected;
-  if (screen) {
-    calib::ProjectorPattern pattern;
-    calib::BoardSpec corners;
-    if (!calib::parseBoardSize(s.o.pattern, corners))
-      throw calib::CalibrationError("--pattern takes COLSxROWS, e.g. 5x4, not '" + s.o.pattern +
-                                    "'");
-    pattern.cols = corners.cols;
-    pattern.rows = corners.rows;
-    pattern.square_px = s.o.pattern_square;
-    projected.emplace(*screen, pattern, calib::chessboardSpec(s.board), s.cell.cameras.front(),
-                      s.cell.workspace.table_height, s.o.out / "projector");
-    s.out << "The projector shows a " << s.o.pattern << " pattern (" << s.o.pattern_square
-          << " px squares) on the board after each view: first in the middle of its image (bring "
-             "the board under it, tipped different ways, for the first three), then aimed at "
-             "the board wherever it is.\n";
-  } else {
-    s.out << "Projector: " << why << "; its step is skipped.\n";
-  }
+  std::optional<ProjectedCapture> projected = startProjector(s);
   CaptureOptions co;
   co.board = calib::chessboardSpec(s.board);
   co.max_views = s.o.max_views;
@@ -239,8 +241,6 @@ bool check(Session& s) {
   s.report["check"] = {{"passed", pass}};
   return pass;
 }
-
-std::vector<double> readJoints(const fs::path& file);
 
 geometry::JointVector checkJoints(Session& s) {
   const std::vector<double> q = readJoints(s.o.out / "check_joints.txt");

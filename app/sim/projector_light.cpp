@@ -106,10 +106,11 @@ double ProjectorLight::light(const RenderImage& render, const geometry::PinholeC
   const bool down =
       i + w < render.depth.size() && render.id[i + w] == render.id[i] && render.depth[i + w] > 0;
   Eigen::Vector2d cu, cv;
-  if (!right || !down || !toPixel(point(i + 1), cu) || !toPixel(point(i + w), cv)) {
+  if (!right || !down) return gain_ * shownAt(c) * render.cos_incidence[i] / d2;
+  const Eigen::Vector3d pu = point(i + 1), pv = point(i + w);
+  if (!toPixel(pu, cu) || !toPixel(pv, cv))
     return gain_ * shownAt(c) * render.cos_incidence[i] / d2;
-  }
-  const Eigen::Vector3d n = (point(i + 1) - p).cross(point(i + w) - p);
+  const Eigen::Vector3d n = (pu - p).cross(pv - p);
   const double cos = n.norm() > 0 ? std::abs(n.normalized().dot(to_projector.normalized())) : 0;
   cu -= c, cv -= c;
   double sum = 0.0;
