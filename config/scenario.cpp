@@ -147,6 +147,17 @@ void describeFault(Reader& v, FaultConfig& f) {
   v.field("delay", f.delay, greaterThan(0), "s, age of the reported pose", f.type == "joint_delay");
 }
 
+// A true device's intrinsics against its nominal ones (`of`: "the cell's", "the nominal").
+void describeIntrinsicOffsets(Reader& v, double& fx_scale, double& fy_scale, double& cx_shift,
+                              double& cy_shift, double max_shift, const std::string& of) {
+  const std::string over = "true fx over " + of, over_y = "true fy over " + of;
+  const std::string minus = "px, true cx minus " + of, minus_y = "px, true cy minus " + of;
+  v.field("fx_scale", fx_scale, between(0.5, 2.0), over.c_str());
+  v.field("fy_scale", fy_scale, between(0.5, 2.0), over_y.c_str());
+  v.field("cx_shift", cx_shift, between(-max_shift, max_shift), minus.c_str());
+  v.field("cy_shift", cy_shift, between(-max_shift, max_shift), minus_y.c_str());
+}
+
 void describeProjectorTruth(Reader& v, ProjectorTruthConfig& p) {
   p.present = true;
   std::string nominal;
@@ -157,10 +168,7 @@ void describeProjectorTruth(Reader& v, ProjectorTruthConfig& p) {
   v.field("position_offset", p.position_offset, {}, "m, the true projector's shift, robot frame");
   v.field("rotation_offset_deg", p.rotation_offset_deg, between(-20, 20),
           "deg, the true projector's turn about its own x, y, z axes");
-  v.field("fx_scale", p.fx_scale, between(0.5, 2.0), "true fx over the nominal");
-  v.field("fy_scale", p.fy_scale, between(0.5, 2.0), "true fy over the nominal");
-  v.field("cx_shift", p.cx_shift, between(-200, 200), "px, true cx minus the nominal");
-  v.field("cy_shift", p.cy_shift, between(-200, 200), "px, true cy minus the nominal");
+  describeIntrinsicOffsets(v, p.fx_scale, p.fy_scale, p.cx_shift, p.cy_shift, 200, "the nominal");
   v.field("gain", p.gain, greaterThan(0), "IR amplitude of full white at 1 m on albedo 1");
   p.intrinsics = loadCameraFile(p.nominal).intrinsics;
   std::filesystem::path pose = p.nominal;
@@ -188,10 +196,7 @@ void describeCalibration(Reader& v, CalibrationConfig& c) {
           "m, the true camera's shift from the cell's, robot frame");
   v.field("camera_rotation_offset_deg", c.camera_rotation_offset_deg, between(-20, 20),
           "deg, the true camera's turn about its own x, y, z axes");
-  v.field("fx_scale", c.fx_scale, between(0.5, 2.0), "true fx over the cell's");
-  v.field("fy_scale", c.fy_scale, between(0.5, 2.0), "true fy over the cell's");
-  v.field("cx_shift", c.cx_shift, between(-100, 100), "px, true cx minus the cell's");
-  v.field("cy_shift", c.cy_shift, between(-100, 100), "px, true cy minus the cell's");
+  describeIntrinsicOffsets(v, c.fx_scale, c.fy_scale, c.cx_shift, c.cy_shift, 100, "the cell's");
   v.section("projector", [&](Reader& r) { describeProjectorTruth(r, c.projector); });
 }
 
@@ -296,6 +301,14 @@ void offsetPose(Eigen::Isometry3d& T, const Eigen::Vector3d& position,
                                 .matrix();
 }
 
+void offsetIntrinsics(geometry::Intrinsics& k, double fx_scale, double fy_scale, double cx_shift,
+                      double cy_shift) {
+  k.fx *= fx_scale;
+  k.fy *= fy_scale;
+  k.cx += cx_shift;
+  k.cy += cy_shift;
+}
+
 }  // namespace
 
 geometry::CameraConfig trueCamera(const ScenarioConfig& scenario) {
@@ -303,10 +316,7 @@ geometry::CameraConfig trueCamera(const ScenarioConfig& scenario) {
   const CalibrationConfig& c = scenario.calibration;
   if (!c.present) return camera;
   offsetPose(camera.T_robot_camera, c.camera_position_offset, c.camera_rotation_offset_deg);
-  camera.intrinsics.fx *= c.fx_scale;
-  camera.intrinsics.fy *= c.fy_scale;
-  camera.intrinsics.cx += c.cx_shift;
-  camera.intrinsics.cy += c.cy_shift;
+  offsetIntrinsics(camera.intrinsics, c.fx_scale, c.fy_scale, c.cx_shift, c.cy_shift);
   return camera;
 }
 
@@ -317,10 +327,7 @@ geometry::CameraConfig trueProjector(const ScenarioConfig& scenario) {
   c.name = "projector";
   c.intrinsics = p.intrinsics;
   c.intrinsics.distortion = {};
-  c.intrinsics.fx *= p.fx_scale;
-  c.intrinsics.fy *= p.fy_scale;
-  c.intrinsics.cx += p.cx_shift;
-  c.intrinsics.cy += p.cy_shift;
+  offsetIntrinsics(c.intrinsics, p.fx_scale, p.fy_scale, p.cx_shift, p.cy_shift);
   c.T_robot_camera = p.T_robot_projector;
   offsetPose(c.T_robot_camera, p.position_offset, p.rotation_offset_deg);
   c.min_range = 0.1;
