@@ -146,7 +146,8 @@ void Monitor::Impl::absorbRobotsDoing(FrameResult& r) {
 }
 
 void Monitor::Impl::settleFootprints(double t) {
-  // What the resting arm hid while learning, once the arm has left it: each cell the camera now
+  // What the resting arm hid while learning, and where it set an object down or picked one up,
+  // once the arm and its shadow have left it: each cell the camera now
   // sees at one height (within still_tolerance) for release_settle, outside the robot's own zone
   // and outside any cluster, has shown what is there, and the model takes it (the table the
   // model assumed, or a part the arm hid), as it takes a cluster there at once. This settles

@@ -51,11 +51,13 @@ class RobotStage {
   /// Makes `area` (the cells the resting arm hid while learning) a footprint whose never-seen
   /// cells explains() accepts.
   void addRestFootprint(const geometry::Mask& area, double t);
-  /// A cell the resting arm hid while learning stays a footprint, once the robot has left it,
-  /// until the camera has seen what is there: until settle(cell), then release_settle.
+  /// A cell the resting arm hid while learning, or where the robot set an object down or picked
+  /// one up, stays a footprint, once the robot (and there its shadow) has left it, until the
+  /// camera has seen what is there: until settle(cell), then release_settle.
   bool waiting(int cell) const { return waiting_[static_cast<size_t>(cell)] != 0; }
   void settle(int cell) { waiting_[static_cast<size_t>(cell)] = 0; }
-  /// The footprint cell lay in the robot's own Z_r (without footprints) at the last update.
+  /// The footprint cell lay in the robot's own Z_r (without footprints), or in its shadow where it
+  /// set an object down or picked one up (inArmsShadow), at the last update.
   bool inOwnZone(int cell) const { return own_zone_[static_cast<size_t>(cell)] != 0; }
   /// The live footprint cells.
   const std::vector<int>& footprintList() const { return footprint_list_; }
@@ -69,6 +71,12 @@ class RobotStage {
 
  private:
   void updateFootprints(double t);
+  /// Sets up inArmsShadow() for the current body; false when there is no body.
+  bool prepareShadow();
+  /// The camera's view of where the robot set an object down or picked one up is blocked by the
+  /// arm (its links cast from the camera onto the place's plane), or partly blocked: such a cell
+  /// counts as under the robot's own Z_r, so the footprint keeps it until the shadow has left.
+  bool inArmsShadow(int cell) const;
   void updateSpeed(double t);
   /// Records where an object was set down (its top) or picked up, for explains().
   void addPlace(const geometry::OrientedBox& box, bool picked);
@@ -92,9 +100,10 @@ class RobotStage {
   enum class Place : std::uint8_t { kNone, kReleased, kPicked, kRest };
   std::vector<Place> place_;
   std::vector<float> place_top_;
-  geometry::Mask footprint_cells_;      ///< the cells of footprint_list_ as a mask
-  std::vector<std::uint8_t> waiting_;   ///< see waiting()
-  std::vector<std::uint8_t> own_zone_;  ///< see inOwnZone(), for footprint cells
+  geometry::Mask footprint_cells_;                 ///< the cells of footprint_list_ as a mask
+  std::vector<std::uint8_t> waiting_;              ///< see waiting()
+  std::vector<std::uint8_t> own_zone_;             ///< see inOwnZone(), for footprint cells
+  Eigen::Vector3d eye_ = Eigen::Vector3d::Zero();  ///< the camera's centre, robot frame [m]
   std::optional<geometry::JointVector> last_q_;
   std::vector<Eigen::Vector3d> last_points_;  ///< the control points at the previous frame
   double last_t_ = 0.0;

@@ -39,9 +39,10 @@ geometry::Mask footprintOf(const MonitorHarness& h, const geometry::OrientedBox&
 
 // Where an object was set down belongs to Z_r cell by cell: each footprint cell until
 // release_settle (0.3 s here) after the robot's own Z_r last covered it. The object, a cluster
-// inside Z_r ∪ footprint, is taken into the model without halting; the footprint cells the robot
-// never covered go after 0.3 s although the robot stays; those under the arm stay while it is
-// there and go 0.3 s after the swing leaves them.
+// inside Z_r ∪ footprint, is taken into the model without halting; the footprint's ring cells the
+// robot never covered go after 0.3 s although the robot stays; those under the arm stay while it
+// is there and go 0.3 s after the swing leaves them. (The frame's own cells wait until the camera
+// has seen what is there: AnObjectSetDownStaysTheRobotsWhileTheArmsShadowHidesIt.)
 TEST(Footprint, EachFootprintCellLastsUntilSettleAfterTheRobotLeftIt) {
   MonitorSetup setup = test::engineSetup();
   setup.monitor.confirm.release_settle = 0.3;
@@ -54,8 +55,14 @@ TEST(Footprint, EachFootprintCellLastsUntilSettleAfterTheRobotLeftIt) {
     return geometry::computeZones(h.grid(), h.robot().bodyAt(q), setup.zones).robot;
   };
   const geometry::Mask own = ownZone(kHome);
-  const geometry::Mask extra = footprint - own;  // footprint cells not in the robot's own Z_r
-  const geometry::Mask under = footprint & own;
+  // The frame's own cells wait until the camera has seen what is there (the test below): the
+  // timing here is that of the footprint's ring around it.
+  geometry::RobotBody only;
+  only.object = box;
+  const geometry::Mask place =
+      geometry::objectMask(h.grid(), only, h.grid().cellSize(), setup.zones.disk_segments);
+  const geometry::Mask extra = footprint - own - place;  // not in the robot's own Z_r
+  const geometry::Mask under = (footprint & own) - place;
   ASSERT_GT(extra.count(), 100);
   ASSERT_GT(under.count(), 100);
   auto inRobotZone = [&](const geometry::Mask& m) { return (h.monitor().zones().robot & m) == m; };
@@ -271,6 +278,55 @@ TEST(Footprint, TheRestFootprintWaitsUntilTheCameraHasSeenWhatTheArmHid) {
     accounted += modelled || h.monitor().zones().robot.at(c);
   }
   EXPECT_EQ(accounted, static_cast<int>(revealed.size()));
+}
+
+// The arm's shadow (its links between the camera and the place) can hide part of an object it
+// set down for longer than release_settle after its own Z_r has left it: an arm held to a speed
+// limit clears its shadow slowly. Those cells, and the cells the shadow's edge only partly
+// hides, stay in the footprint until the shadow has left them: the motor frame, left at kHome
+// while the arm then turns away at 0.08 m/s for 10 s (release_settle is 0.3 s), is taken into the
+// model without a halt. Were the footprint to end where Z_r has gone, the pieces of the frame that
+// come out from under the shadow a sliver at a time (too thin to be clusters) would stay changes
+// that the model never takes (49 cells here), and halt the robot when Z_d next covers them.
+TEST(Footprint, AnObjectSetDownStaysTheRobotsWhileTheArmsShadowHidesIt) {
+  MonitorSetup setup = test::engineSetup();
+  setup.monitor.confirm.release_settle = 0.3;
+  MonitorHarness h(setup);
+  h.startRunning(kHome);
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(h.step({}, kHome, "motor_frame").state, SafetyState::kRun);
+  const geometry::OrientedBox box = heldFrame(h, kHome);
+  Scene left;
+  left.oriented_boxes.push_back(box);
+  geometry::JointVector q = kHome;
+  int unseen_later = 0;  // frame cells unseen 0.3 s after release: what the shadow holds back
+  for (int i = 0; i < 300; ++i) {
+    if (i >= 10) q[0] -= 0.004;  // 0.12 rad/s: the tool, 0.7 m out, at about 0.08 m/s
+    const FrameResult r = h.step(left, q);
+    ASSERT_EQ(r.state, SafetyState::kRun)
+        << "frame " << i << ": " << (r.halt_reasons.empty() ? "" : toString(r.halt_reasons[0]));
+    if (i == 30) {
+      for (int c = 0; c < h.grid().size(); ++c)
+        unseen_later += footprintOf(h, box).at(c) &&
+                        std::isnan(h.monitor().currentHeights()[static_cast<size_t>(c)]);
+    }
+  }
+  EXPECT_GT(unseen_later, 50) << "the arm's shadow hides too little of the frame";
+  const Eigen::Vector3d c = box.pose.translation();
+  const float top = static_cast<float>(c.z() + box.half_extents.z());
+  const geometry::Mask inner =
+      test::cellsIn(h.grid(), c.x() - 0.18, c.x() + 0.18, c.y() - 0.13, c.y() + 0.13);
+  int cells = 0, modelled = 0, accounted = 0;
+  for (int k = 0; k < h.grid().size(); ++k) {
+    if (!inner.at(k)) continue;
+    ++cells;
+    const bool taken =
+        std::abs(h.monitor().background().heights()[static_cast<size_t>(k)] - top) < 0.011f;
+    modelled += taken;
+    accounted += taken || h.monitor().zones().robot.at(k);  // or still the robot's
+  }
+  EXPECT_GT(cells, 900);
+  EXPECT_GT(modelled, cells * 9 / 10);
+  EXPECT_EQ(accounted, cells);
 }
 
 }  // namespace
