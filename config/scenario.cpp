@@ -39,12 +39,15 @@ void describeObject(Reader& v, SceneObjectConfig& o) {
   rejectInapplicable(v, o.shape,
                      {{"size", {"box"}},
                       {"movable", {"box"}},
+                      {"hidden", {"box"}},
                       {"radius", {"cylinder"}},
                       {"length", {"cylinder"}},
                       {"mesh", {"mesh"}}});
   if (o.shape == "box") {
     v.field("size", o.size, greaterThan(0), "m, box edges", true);
     v.field("movable", o.movable, "the person can place or take it");
+    v.field("hidden", o.hidden, "not in the scene until a person's install action puts it there");
+    if (o.hidden && !o.movable) v.error("hidden", "only a movable box can be hidden");
   } else if (o.shape == "cylinder") {
     v.field("radius", o.radius, greaterThan(0), "m", true);
     v.field("length", o.length, greaterThan(0), "m, along the cylinder's z axis", true);
@@ -75,6 +78,8 @@ void describeWaypoint(Reader& v, WaypointConfig& w) {
   v.field("dwell", w.dwell, atLeast(0), "s, wait after arrival");
   v.field("attach", w.attach, nonEmpty(), "cell object grasped on arrival");
   v.field("release", w.release, "release the carried object on arrival");
+  v.field("signal", w.signal, nonEmpty(), "raised on arrival");
+  v.field("wait", w.wait, nonEmpty(), "stay after arrival and dwell until this signal is raised");
 }
 
 void describeRobot(Reader& v, RobotScriptConfig& r) {
@@ -93,19 +98,24 @@ void describeRobot(Reader& v, RobotScriptConfig& r) {
 
 void describeAction(Reader& v, PersonActionConfig& a) {
   v.field("type", a.type,
-          oneOf({"walk", "reach", "hold", "retract", "place", "take", "press", "leave"}), "", true);
-  const std::set<std::string> moving{"walk", "reach", "retract", "place", "take", "press", "leave"};
+          oneOf({"walk", "reach", "hold", "retract", "place", "take", "press", "leave", "install",
+                 "signal", "wait"}),
+          "", true);
+  const std::set<std::string> moving{"walk", "reach", "retract", "place",
+                                     "take", "press", "leave",   "install"};
   rejectInapplicable(v, a.type,
-                     {{"hand", {"reach", "retract", "press"}},
+                     {{"hand", {"reach", "retract", "press", "install"}},
                       {"to", {"walk", "reach", "place", "leave"}},
                       {"speed", moving},
-                      {"duration", {"hold", "press"}},
-                      {"object", {"place", "take"}},
+                      {"duration", {"hold", "press", "install"}},
+                      {"object", {"place", "take", "install"}},
                       {"button", {"press"}},
-                      {"with", {"press"}}});
+                      {"with", {"press"}},
+                      {"signal", {"signal", "wait"}}});
   v.field("at", a.at, atLeast(0), "s, earliest start");
   v.field("hand", a.hand, oneOf({"left", "right", "both"}), "left, right or both");
-  if (a.type == "press" && a.hand == "both") v.error("hand", "a press uses one hand");
+  if ((a.type == "press" || a.type == "install") && a.hand == "both")
+    v.error("hand", "a " + a.type + " uses one hand");
   if (a.type == "reach")
     v.field("to", a.to, {}, "m, target of the hand's centre", true);
   else
@@ -113,9 +123,11 @@ void describeAction(Reader& v, PersonActionConfig& a) {
   v.field("speed", a.speed, greaterThan(0), "m/s");
   v.field("duration", a.duration, greaterThan(0), "s", a.type == "hold");
   v.field("object", a.object, nonEmpty(), "a movable scene object",
-          a.type == "place" || a.type == "take");
+          a.type == "place" || a.type == "take" || a.type == "install");
   v.field("button", a.button, nonEmpty(), "a cell button", a.type == "press");
   v.field("with", a.with, nonEmpty(), "a button pressed at once by the other hand");
+  v.field("signal", a.signal, nonEmpty(), "signal: raised; wait: waited for",
+          a.type == "signal" || a.type == "wait");
 }
 
 void describePerson(Reader& v, PersonScriptConfig& p) {
@@ -248,8 +260,23 @@ void checkNames(const ScenarioConfig& s, const std::string& file) {
     need(cell_objects, s.robot.objects[i].name, indexed("robot.objects", i, "name"),
          "an object of the cell");
   need(movable, s.person.carrying, "person.carrying", "a movable scene object");
+  std::set<std::string> hidden, signals;
+  for (const auto& o : s.objects)
+    if (o.hidden) hidden.insert(o.name);
+  for (const auto& w : traj)
+    if (!w.signal.empty()) signals.insert(w.signal);
+  for (const auto& a : s.person.actions)
+    if (a.type == "signal") signals.insert(a.signal);
+  for (size_t i = 0; i < traj.size(); ++i)
+    need(signals, traj[i].wait, indexed("robot.trajectory", i, "wait"),
+         "raised by any waypoint's or action's signal");
   for (size_t i = 0; i < s.person.actions.size(); ++i) {
     const auto& a = s.person.actions[i];
+    if (a.type == "wait")
+      need(signals, a.signal, indexed("person.actions", i, "signal"),
+           "raised by any waypoint's or action's signal");
+    if (a.type == "install")
+      need(hidden, a.object, indexed("person.actions", i, "object"), "a hidden movable box");
     need(movable, a.object, indexed("person.actions", i, "object"), "a movable scene object");
     need(buttons, a.button, indexed("person.actions", i, "button"), "a button of the cell");
     need(buttons, a.with, indexed("person.actions", i, "with"), "a button of the cell");

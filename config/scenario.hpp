@@ -30,6 +30,9 @@ struct SceneObjectConfig {
   std::filesystem::path mesh;      ///< mesh file, resolved against the scenario's folder
   std::string material = "matte";  ///< matte or dark
   bool movable = false;            ///< can be placed or taken by the person (a box only)
+  /// A movable box that is not in the scene until the person's `install` action puts it at
+  /// `pose` (a small part carried in the hand, e.g. a rocker arm).
+  bool hidden = false;
 };
 
 /// A robot waypoint: joints, or a tool position with the tool pointing straight down.
@@ -46,6 +49,10 @@ struct WaypointConfig {
   double dwell = 0.0;     ///< wait after arrival [s]
   std::string attach;     ///< cell object grasped on arrival
   bool release = false;   ///< release the carried object on arrival
+  std::string signal;     ///< raised on arrival (after attach or release), for a `wait`
+  /// After arrival and dwell the arm stays here until this signal is raised (by the person's
+  /// script, another waypoint, or a driver such as `cellguard study`)
+  std::string wait;
 };
 
 /// Where one of the cell's objects lies before the robot picks it up.
@@ -68,7 +75,8 @@ struct RobotScriptConfig {
 
 /// One scripted action of the person. Which keys apply depends on `type`: walk (to, speed),
 /// reach (hand, to, speed), hold (duration), retract (hand, speed), place (object, to, speed),
-/// take (object, speed), press (button, hand, with, duration, speed), leave (to, speed).
+/// take (object, speed), press (button, hand, with, duration, speed), leave (to, speed),
+/// install (object, hand, duration, speed), signal (signal), wait (signal).
 struct PersonActionConfig {
   std::string type;
   double at = 0.0;             ///< earliest start time [s]; the action waits for the previous one
@@ -80,6 +88,7 @@ struct PersonActionConfig {
   std::string object;     ///< place / take: a movable scene object
   std::string button;     ///< press: a cell button
   std::string with;       ///< press: a button pressed at the same time by the other hand
+  std::string signal;     ///< signal: the signal raised; wait: the signal waited for
 };
 
 struct PersonScriptConfig {

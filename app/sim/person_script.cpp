@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace cellguard::sim {
 namespace {
@@ -20,12 +21,15 @@ double orDefault(double value, double fallback) { return value > 0.0 ? value : f
 }  // namespace
 
 PersonScript::PersonScript(const config::PersonScriptConfig& script, const config::CellConfig& cell,
-                           const PersonBody& body, double floor_z, double table_z)
+                           const PersonBody& body, double floor_z, double table_z,
+                           SignalBoard* signals)
     : script_(script),
       cell_(cell),
+      signals_(signals),
       person_(body, floor_z),
       table_z_(table_z),
       present_(script.present) {
+  for (const auto& a : script_.actions) checkSignals(a);
   person_.setBase({script.start[0], script.start[1]}, script.yaw);
   if (!script.carrying.empty()) {
     held_ = script.carrying;
@@ -35,6 +39,16 @@ PersonScript::PersonScript(const config::PersonScriptConfig& script, const confi
       person_.setHand(static_cast<Hand>(s), &hands_[s].pos);
     }
   }
+}
+
+void PersonScript::checkSignals(const config::PersonActionConfig& a) const {
+  if (!signals_ && (a.type == "signal" || a.type == "wait"))
+    throw std::invalid_argument("PersonScript: a '" + a.type + "' action without a signal board");
+}
+
+void PersonScript::append(const config::PersonActionConfig& action) {
+  checkSignals(action);
+  script_.actions.push_back(action);
 }
 
 Eigen::Vector3d PersonScript::sideOffset(int side, double spread) const {
@@ -147,6 +161,14 @@ void PersonScript::startAction(std::vector<MovableObject>& objects) {
     for (int s = 0; s < 2; ++s)
       moveHand(s, top + Eigen::Vector3d(0, 0, r) + sideOffset(s, kSpread),
                orDefault(a.speed, speeds_.place));
+  } else if (a.type == "install") {
+    const MovableObject* o = find(objects, a.object);
+    const Eigen::Vector3d top =
+        o->box.pose.translation() +
+        (o->box.half_extents.z() + person_.body().hand_radius) * Eigen::Vector3d::UnitZ();
+    moveHand(a.hand == "left" ? 0 : 1, top, hand_speed);
+  } else if (a.type == "signal") {
+    signals_->raise(a.signal, time_);
   } else if (a.type == "press") {
     const int side = a.hand == "left" ? 0 : 1;
     auto target = [&](const config::NamedButton& b) {
@@ -169,8 +191,20 @@ bool PersonScript::stepAction(double dt, std::vector<MovableObject>& objects) {
     return true;
   }
   if (a.type == "hold") return phase_time_ >= a.duration;
+  if (a.type == "signal") return true;
+  if (a.type == "wait") return signals_->raised(a.signal);
   const double hand_speed = orDefault(a.speed, speeds_.hand);
   if (a.type == "reach" || a.type == "retract") return stepHands(dt);
+  if (a.type == "install") {
+    if (phase_ == 0 && stepHands(dt)) phase_ = 1, phase_time_ = 0.0;
+    if (phase_ == 1 && phase_time_ >= a.duration) {
+      // The part travelled inside the hand; it is in place when the hand lets go.
+      find(objects, a.object)->in_scene = true;
+      phase_ = 2;
+      retractHand(a.hand == "left" ? 0 : 1, hand_speed);
+    }
+    return phase_ == 2 && stepHands(dt);
+  }
   if (a.type == "press") {
     if (phase_ == 0 && stepHands(dt)) phase_ = 1, phase_time_ = 0.0;
     const double hold = a.duration > 0 ? a.duration : button(a.button)->button.debounce + 0.4;
@@ -213,6 +247,7 @@ void PersonScript::syncHeld(std::vector<MovableObject>& objects) {
 }
 
 void PersonScript::advance(double t, double dt, std::vector<MovableObject>& objects) {
+  time_ = t;
   if (index_ < script_.actions.size() && !started_ && t >= script_.actions[index_].at) {
     started_ = true;
     phase_ = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace cellguard::sim {
 namespace {
@@ -32,9 +33,12 @@ double peakJointSpeed(const geometry::JointVector& from, const geometry::JointVe
   return largest / (duration * (1.0 - accel_fraction));
 }
 
-RobotMotion::RobotMotion(const RobotMotionConfig& config)
-    : config_(config), q_(config.start), from_(config.start) {
+RobotMotion::RobotMotion(const RobotMotionConfig& config, SignalBoard* signals)
+    : config_(config), signals_(signals), q_(config.start), from_(config.start) {
   finished_ = config_.waypoints.empty();
+  for (const Waypoint& w : config_.waypoints)
+    if (!signals_ && (!w.signal.empty() || !w.wait.empty()))
+      throw std::invalid_argument("RobotMotion: a waypoint signals or waits without a board");
 }
 
 bool RobotMotion::moving() const {
@@ -50,6 +54,7 @@ std::vector<GripperEvent> RobotMotion::takeEvents() {
 }
 
 void RobotMotion::advance(double dt, bool may_move) {
+  time_ += dt;
   if (may_move)
     rate_ = std::min(1.0, rate_ + dt / config_.resume_time);
   else
@@ -70,6 +75,12 @@ void RobotMotion::advanceNominal(double dtau) {
     const double left = length - phase_time_;
     if (dtau < left) {
       phase_time_ += dtau;
+      return;
+    }
+    // The dwell is over: a waypoint with `wait` holds the arm here until its signal.
+    waiting_ = dwelling_ && !wp.wait.empty() && !signals_->raised(wp.wait);
+    if (waiting_) {
+      phase_time_ = length;
       return;
     }
     dtau -= std::max(left, 0.0);
@@ -101,6 +112,7 @@ void RobotMotion::arrive() {
     carried_ = wp.attach;
     events_.push_back({true, carried_, wp.q});
   }
+  if (!wp.signal.empty()) signals_->raise(wp.signal, time_);
 }
 
 void RobotMotion::updatePose() {

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "app/sim/signals.hpp"
 #include "geometry/kinematics.hpp"
 
 namespace cellguard::sim {
@@ -14,6 +15,8 @@ struct Waypoint {
   double dwell = 0.0;         ///< time to stay at the waypoint after arriving [s]
   std::string attach;         ///< object grasped on arrival (a cell object name), or empty
   bool release = false;       ///< let go of the carried object on arrival
+  std::string signal;         ///< raised on arrival, after attach or release; empty: none
+  std::string wait;           ///< after arrival and dwell, stay until this signal is raised
 };
 
 /// A joint trajectory and how the arm stops and resumes.
@@ -47,7 +50,9 @@ struct GripperEvent {
 /// velocities stay continuous, the arm never jumps.
 class RobotMotion {
  public:
-  explicit RobotMotion(const RobotMotionConfig& config);
+  /// `signals`: where waypoints raise their `signal` and look up their `wait` (not owned; it
+  /// must outlive this object); null: no waypoint may use either.
+  explicit RobotMotion(const RobotMotionConfig& config, SignalBoard* signals = nullptr);
 
   /// Advances time by dt [s] (small steps, e.g. 2 ms) under the command.
   void advance(double dt, bool may_move);
@@ -66,6 +71,15 @@ class RobotMotion {
   double rate() const { return rate_; }
   /// True when a non-repeating trajectory has played to its end.
   bool finished() const { return finished_; }
+  /// True while the arm stands at a waypoint waiting for its `wait` signal.
+  bool waiting() const { return waiting_; }
+  /// The signal the arm waits for while waiting(); empty otherwise.
+  const std::string& waitingFor() const {
+    static const std::string kNone;
+    return waiting_ ? config_.waypoints[index_].wait : kNone;
+  }
+  /// Index of the waypoint the arm moves to or stands at; waypoints().size() when finished.
+  size_t waypointIndex() const { return finished_ ? config_.waypoints.size() : index_; }
   /// Gripper events since the last call, in order.
   std::vector<GripperEvent> takeEvents();
 
@@ -75,6 +89,9 @@ class RobotMotion {
   void updatePose();
 
   RobotMotionConfig config_;
+  SignalBoard* signals_ = nullptr;
+  double time_ = 0.0;  // since construction [s]
+  bool waiting_ = false;
   geometry::JointVector q_{};
   geometry::JointVector qd_{};
   geometry::JointVector from_{};

@@ -61,6 +61,8 @@ RobotMotionConfig resolveTrajectory(const config::ScenarioConfig& scenario,
     wp.dwell = w.dwell;
     wp.attach = w.attach;
     wp.release = w.release;
+    wp.signal = w.signal;
+    wp.wait = w.wait;
     m.waypoints.push_back(wp);
     prev = wp.q;
   }

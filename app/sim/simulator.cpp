@@ -49,7 +49,7 @@ Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& o
   if (scenario_.robot.stop_time > 0.0) chain_.stop_time = scenario_.robot.stop_time;
   RobotMotionConfig motion = resolveTrajectory(scenario_, model_);
   motion.stop_time = chain_.stop_time;
-  motion_ = std::make_unique<RobotMotion>(motion);
+  motion_ = std::make_unique<RobotMotion>(motion, &signals_);
   buildStaticScene();
   initObjects();
   if (!options_.robot_meshes.empty()) {
@@ -59,7 +59,7 @@ Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& o
   if (scenario_.person.present) {
     person_ = std::make_unique<PersonScript>(scenario_.person, scenario_.cell, options_.body,
                                              scenario_.table.floor_z,
-                                             scenario_.cell.workspace.table_height);
+                                             scenario_.cell.workspace.table_height, &signals_);
   }
   history_.push_back({0.0, motion_->q(), motion_->carried()});
 }
@@ -102,7 +102,10 @@ void Simulator::buildStaticScene() {
 
 void Simulator::initObjects() {
   for (const auto& o : scenario_.objects)
-    if (o.movable) objects_.push_back({o.name, makeBox(o.pose, o.size), materialOf(o.material)});
+    if (o.movable) {
+      objects_.push_back({o.name, makeBox(o.pose, o.size), materialOf(o.material)});
+      objects_.back().in_scene = !o.hidden;
+    }
   for (const auto& c : scenario_.cell.objects) {
     MovableObject m{c.name, makeBox(Eigen::Isometry3d::Identity(), c.size), Material::kMatte};
     m.in_scene = false;

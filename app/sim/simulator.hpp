@@ -120,6 +120,14 @@ class Simulator {
   const Scene& lastScene() const { return scene_; }
   const RenderImage& lastRender() const { return render_; }
   const std::vector<MovableObject>& objects() const { return objects_; }
+  /// The signals the scripts raise and wait for; a driver may raise its own (the study's
+  /// operator model releases the robot's `wait` waypoints this way).
+  SignalBoard& signals() { return signals_; }
+  const SignalBoard& signals() const { return signals_; }
+  /// The person's script (null without a person): a driver may append actions as it goes.
+  PersonScript* personScript() { return person_.get(); }
+  /// Simulation time of the last step [s].
+  double time() const { return time_; }
 
  private:
   struct Sample {
@@ -154,6 +162,7 @@ class Simulator {
   geometry::RobotModel model_;
   ChainTiming chain_;
   CommandPipe commands_{0.0, true};
+  SignalBoard signals_;
   std::unique_ptr<RobotMotion> motion_;
   std::unique_ptr<PersonScript> person_;
   std::unique_ptr<RobotMeshes> robot_meshes_;  ///< null: capsules
