@@ -1,0 +1,198 @@
+#include "app/study/study_run.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "app/run/runner.hpp"
+#include "app/sim/standin_controller.hpp"
+#include "app/study/operator_agent.hpp"
+
+namespace cellguard::study {
+namespace {
+
+using perception::SafetyState;
+
+// The mode's controller: what the robot is told and what the operator sees, frame by frame.
+class Controller {
+ public:
+  Controller(const RunSpec& spec, const config::ScenarioConfig& scenario,
+             const std::filesystem::path& out)
+      : mode_(spec.mode), standin_(scenario.cell, sim::Restart::kManual, true) {
+    if (mode_ != Mode::kShared) return;
+    run::RunnerOptions o;
+    o.out = out;
+    o.name = scenario.name;
+    o.source = "cellguard study";
+    o.video = false;
+    o.progress = false;
+    o.key_frames = false;
+    runner_ = std::make_unique<run::Runner>(scenario.cell, std::nullopt, o);
+  }
+
+  /// The decision on this frame: the robot may move in the next period.
+  bool decide(const sim::SimFrame& frame, const OperatorAgent& agent) {
+    switch (mode_) {
+      case Mode::kFenced:
+        display_ = Display{};
+        return agent.switchHeld();
+      case Mode::kSharedIdeal: {
+        const bool may_move = standin_.decide(frame.truth).may_move;
+        display_.run = !standin_.halted() && !standin_.stopped();
+        return may_move;
+      }
+      case Mode::kShared:
+        break;
+    }
+    for (const auto& reading : frame.joint_readings) runner_->addJoint(reading);
+    if (frame.delivered) {
+      const perception::FrameResult& r = runner_->process(frame.depth, frame.robot_state);
+      // The projector outlines the regions offered for CONFIRM, in WAIT_CONFIRM and in HALT.
+      if (r.evaluated) display_.confirm_pending = !r.confirm_requests.empty();
+    } else {
+      runner_->tick(frame.truth.timestamp);
+    }
+    const SafetyState s = runner_->monitor().state();
+    display_.run = s == SafetyState::kRun;
+    wait_confirm_ = s == SafetyState::kWaitConfirm;
+    return display_.run;
+  }
+  const Display& display() const { return display_; }
+  bool waitingForConfirm() const { return wait_confirm_; }
+  run::Runner* runner() { return runner_.get(); }
+
+ private:
+  Mode mode_;
+  sim::StandInController standin_;
+  std::unique_ptr<run::Runner> runner_;
+  Display display_;
+  bool wait_confirm_ = false;
+};
+
+// Figures gathered frame by frame from the operator's start on.
+struct Tally {
+  std::uint64_t moving = 0, idle = 0;
+  int halts = 0, confirms = 0;
+  bool was_run = false, was_confirm = false;
+  double min_distance = std::numeric_limits<double>::infinity();
+};
+
+double mark(const OperatorAgent& agent, const std::string& name) {
+  const auto it = agent.marks().find(name);
+  return it == agent.marks().end() ? std::nan("") : it->second;
+}
+
+void fillTasks(const OperatorAgent& agent, double end, RunResult& r) {
+  const char* ends[] = {"task1_end", "task2_end", "task3_end", "task4_end"};
+  double prev = mark(agent, "start");
+  for (int k = 0; k < kTaskCount; ++k) {
+    const double e = k + 1 < kTaskCount ? mark(agent, ends[k]) : end;
+    r.task_s[static_cast<size_t>(k)] = e - prev;
+    prev = e;
+  }
+}
+
+void fillSafety(const run::TruthMetrics& m, RunResult& r) {
+  r.intrusions = m.intrusions;
+  r.missed_intrusions = m.missed_intrusions;
+  r.contacts = m.contacts.value_or(0);
+}
+
+}  // namespace
+
+RunResult runAssembly(const RunSpec& spec, const OperatorModel& model,
+                      const std::filesystem::path& out) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  AssemblyLayout layout;
+  const config::ScenarioConfig scenario = studyScenario(spec, layout);
+  sim::SimOptions options;
+  options.render = spec.mode == Mode::kShared;  // only the monitor needs the depth images
+  sim::Simulator sim(scenario, options);
+  OperatorAgent agent(spec.mode, layout,
+                      drawOperator(model, static_cast<std::uint64_t>(spec.seed)));
+  std::filesystem::path dir = out;
+  if (dir.empty() && spec.mode == Mode::kShared)
+    dir = std::filesystem::temp_directory_path() /
+          ("cellguard_study_" +
+           std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  Controller controller(spec, scenario, dir);
+
+  RunResult r;
+  r.mode = spec.mode;
+  r.seed = spec.seed;
+  r.variant = spec.variant;
+  r.robot_speed_scale = spec.speed_scale;
+  r.danger_margin_m = scenario.cell.zones.danger_margin;
+  std::vector<run::TruthSample> truth;
+  std::vector<run::Decision> decisions;
+  sim::RobotCommand command;
+  command.may_move = false;
+  Tally tally;
+  double end = std::nan("");
+  while (!sim.done()) {
+    const sim::SimFrame frame = sim.step(command);
+    const sim::FrameTruth& t = frame.truth;
+    ++r.frames;
+    truth.push_back({t.frame, t.timestamp, t.person_in_danger, t.danger_overlap_cells > 0,
+                     !t.fault.empty(), t.contact, t.min_distance_m});
+    command.may_move = controller.decide(frame, agent);
+    decisions.push_back({t.frame, t.timestamp, !command.may_move, !command.may_move,
+                         command.may_move, !command.may_move});
+    agent.update(sim, controller.display());
+    if (!std::isnan(mark(agent, "start"))) {
+      const bool holding =
+          sim.signals().raised(signal::kShaftHeld) && !sim.signals().raised(signal::kShaftReleased);
+      if (t.robot_moving)
+        ++tally.moving;
+      else if (!holding || spec.mode == Mode::kFenced)
+        ++tally.idle;
+      if (t.robot_moving) tally.min_distance = std::min(tally.min_distance, t.min_distance_m);
+    }
+    const bool run_now = controller.display().run;
+    if (spec.mode != Mode::kFenced && tally.was_run && !run_now) ++tally.halts;
+    if (controller.waitingForConfirm() && !tally.was_confirm) ++tally.confirms;
+    tally.was_run = run_now;
+    tally.was_confirm = controller.waitingForConfirm();
+    if (agent.done() && sim.robot().finished()) {
+      r.finished = true;
+      end = t.timestamp;
+      break;
+    }
+    if (agent.stalled()) {
+      r.failure = "stalled: the robot stayed stopped through 5 restarts in a row";
+      break;
+    }
+  }
+  if (!r.finished && r.failure.empty())
+    r.failure = "not finished within " + std::to_string(static_cast<int>(spec.max_duration)) + " s";
+  const double period = sim.framePeriod();
+  const double start = mark(agent, "start");
+  r.total_time_s = r.finished ? end - start : std::nan("");
+  r.idle_time_s = r.finished ? static_cast<double>(tally.idle) * period : std::nan("");
+  r.robot_moving_s = static_cast<double>(tally.moving) * period;
+  fillTasks(agent, r.finished ? end : std::nan(""), r);
+  r.halts = tally.halts;
+  r.confirm_requests = tally.confirms;
+  r.restarts = agent.restarts();
+  r.min_distance_m = tally.min_distance;
+  if (run::Runner* runner = controller.runner()) {
+    const run::RunSummary summary = runner->finish(truth);
+    if (summary.truth) {
+      fillSafety(*summary.truth, r);
+      r.false_halts = summary.truth->false_halts;
+    }
+    if (out.empty()) std::filesystem::remove_all(dir);
+  } else {
+    fillSafety(run::evaluate(decisions, truth, period, static_cast<double>(r.frames) * period), r);
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace cellguard::study
