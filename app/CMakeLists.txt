@@ -32,6 +32,7 @@ target_link_libraries(cellguard_sim PUBLIC cellguard_dataset cellguard_config ce
 
 add_subdirectory(ui)
 add_subdirectory(run)
+add_subdirectory(study)
 
 add_executable(cellguard
   main.cpp

@@ -52,7 +52,7 @@ endfunction()
 # The benchmark (tests/bench) stays out of the sanitizer build: it is a timing tool, PCL and
 # OctoMap under ASan would take long, and its smoke test checks decisions the unit tests cover.
 set(test_dirs support geometry config calib perception app run scenarios bench tools live robot
-              sensors ros1 ros2 ui browser fuzz)
+              sensors ros1 ros2 ui browser fuzz study)
 if(CELLGUARD_SANITIZE)
   list(REMOVE_ITEM test_dirs bench)
 endif()
