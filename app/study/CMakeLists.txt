@@ -5,6 +5,10 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(cellguard_study_report
   study_result.cpp
   study_stats.cpp
+  study_summary.cpp
+  study_format.cpp
+  study_table.cpp
+  study_json.cpp
 )
 target_include_directories(cellguard_study_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cellguard_study_report
