@@ -11,14 +11,16 @@ const char* modeName(Mode mode) {
     case Mode::kSharedIdeal:
       return "shared_ideal";
   }
-  return "?";
+  return "unknown";
 }
 
 const char* taskLabel(int task) {
-  static const char* kLabels[kTaskCount] = {
-      "Task 1: 8 rocker arms (H)", "Task 2: motor frame (R)", "Task 3: 4 frame screws (H)",
-      "Task 4: rocker shaft (R+H)", "Task 5: nuts on the shaft (H)"};
-  return task >= 0 && task < kTaskCount ? kLabels[task] : "?";
+  static const char* const kLabels[kTaskCount] = {
+      "Task 1: 8 rocker arms (H)",  "Task 2: motor frame (R)",       "Task 3: 4 frame screws (H)",
+      "Task 4: rocker shaft (R+H)", "Task 5: nuts on the shaft (H)",
+  };
+  if (task < 0 || task >= kTaskCount) return "unknown task";
+  return kLabels[task];
 }
 
 }  // namespace cellguard::study

@@ -1,4 +1,8 @@
-# The study's runs: the simulator, the operator model and the monitor in closed loop (slow).
+# The study's report from hand-made results (fast), and one closed-loop run per mode (slow: the
+# shared mode renders and monitors about 150 s of the cell).
+cellguard_add_test(cellguard_study_report_tests LABEL fast
+                   SOURCES study_stats_test.cpp study_report_test.cpp study_outputs_test.cpp
+                   LIBS cellguard_study_report opencv_core opencv_imgcodecs)
 cellguard_add_test(cellguard_study_tests LABEL slow
   SOURCES study_run_test.cpp
   LIBS cellguard_study)
