@@ -55,11 +55,12 @@ add_executable(cellguard
   cmd_demo.cpp
   cmd_evaluate.cpp
   cmd_monitor.cpp
+  cmd_study.cpp
   live/factory.cpp
 )
 target_include_directories(cellguard PRIVATE ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cellguard PRIVATE cellguard_ui_web cellguard_live cellguard_run cellguard_run_sim cellguard_sim cellguard_config cellguard_geometry cellguard_perception
+target_link_libraries(cellguard PRIVATE cellguard_study cellguard_ui_web cellguard_live cellguard_run cellguard_run_sim cellguard_sim cellguard_config cellguard_geometry cellguard_perception
                       cellguard_calib cellguard_ui_projector opencv_highgui opencv_videoio spdlog::spdlog cellguard_warnings)
 # The executable sits at the top of the build tree: build/cellguard.
 set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

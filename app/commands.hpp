@@ -13,6 +13,7 @@ void addProcessCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addMonitorCommand(CLI::App& app);
+void addStudyCommand(CLI::App& app);
 
 /// Adds --allow-undersized to a command that runs a monitor on a cell: without it the command
 /// refuses a cell whose ω + Δω is smaller than the required separation

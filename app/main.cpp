@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cellguard::app::addDemoCommand(app);
   cellguard::app::addEvaluateCommand(app);
   cellguard::app::addMonitorCommand(app);
+  cellguard::app::addStudyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -89,6 +89,11 @@ void drawTitle(Canvas& c, const std::string& title, const std::string& subtitle)
 Scale drawValueAxis(Canvas& c, const PlotArea& area, double max, const std::string& label,
                     int digits) {
   const std::vector<double> ticks = niceTicks(0.0, max > 0 ? max : 1.0, 6);
+  // As many decimals as the step needs (0.25, not a rounded 0.2 and 0.8).
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  while (digits < 4 &&
+         std::abs(step * std::pow(10.0, digits) - std::round(step * std::pow(10.0, digits))) > 1e-6)
+    ++digits;
   const Scale y{0.0, ticks.back(), area.bottom, area.top};
   for (double t : ticks) {
     c.line(area.left, y(t), area.right, y(t), {palette::kGrid, 1, false});

@@ -38,13 +38,13 @@ struct RunResult {
   /// Each sub-task's duration [s] (start to end, docs/study.md says where each starts and
   /// ends); NaN when the run did not reach it.
   std::array<double, kTaskCount> task_s{};
-  int halts = 0;                ///< transitions from RUN to a state that stops the robot
-  int confirm_requests = 0;     ///< WAIT_CONFIRM onsets (shared: the monitor's; others 0)
-  int restarts = 0;             ///< ENABLE+GO or ENABLE+CONFIRM presses that let the robot go on
-  int intrusions = 0;           ///< truth intervals of the person in the danger zone
-  int missed_intrusions = 0;    ///< of them, intervals in which the robot was never stopped
-  int false_halts = 0;          ///< shared: the monitor's intrusion halts without a truth intrusion
-  int contacts = 0;             ///< onsets of the person touching the moving robot (truth, 3-D)
+  int halts = 0;              ///< transitions from RUN to a state that stops the robot
+  int confirm_requests = 0;   ///< WAIT_CONFIRM onsets (shared: the monitor's; others 0)
+  int restarts = 0;           ///< times the operator went to the buttons to restart the robot
+  int intrusions = 0;         ///< truth intervals of the person in the danger zone
+  int missed_intrusions = 0;  ///< of them, intervals in which the robot was never stopped
+  int false_halts = 0;  ///< halts with nobody touching Z_d or Z_r (truth) within 1 s either side
+  int contacts = 0;     ///< onsets of the person touching the moving robot (truth, 3-D)
   double min_distance_m = 0.0;  ///< smallest 3-D person–robot distance while it moved [m]
   std::uint64_t frames = 0;     ///< frames simulated
   double wall_s = 0.0;          ///< computing time of the run [s]

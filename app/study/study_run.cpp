@@ -79,6 +79,7 @@ class Controller {
 struct Tally {
   std::uint64_t moving = 0, idle = 0;
   int halts = 0, confirms = 0;
+  std::vector<double> halted_at;  // [s] each RUN -> stopped transition
   bool was_run = false, was_confirm = false;
   double min_distance = std::numeric_limits<double>::infinity();
 };
@@ -96,6 +97,20 @@ void fillTasks(const OperatorAgent& agent, double end, RunResult& r) {
     r.task_s[static_cast<size_t>(k)] = e - prev;
     prev = e;
   }
+}
+
+// Halts with nobody's body touching Z_d or Z_r in the truth within 1 s either side (the window
+// of run::EvaluationConfig: a few frames early or late at hand speed).
+int falseHalts(const std::vector<double>& halted_at, const std::vector<run::TruthSample>& truth) {
+  constexpr double kWindow = 1.0;
+  int n = 0;
+  for (const double t : halted_at) {
+    bool near = false;
+    for (const run::TruthSample& s : truth)
+      near |= s.touching && std::abs(s.timestamp - t) <= kWindow;
+    n += near ? 0 : 1;
+  }
+  return n;
 }
 
 void fillSafety(const run::TruthMetrics& m, RunResult& r) {
@@ -155,7 +170,10 @@ RunResult runAssembly(const RunSpec& spec, const OperatorModel& model,
       if (t.robot_moving) tally.min_distance = std::min(tally.min_distance, t.min_distance_m);
     }
     const bool run_now = controller.display().run;
-    if (spec.mode != Mode::kFenced && tally.was_run && !run_now) ++tally.halts;
+    if (spec.mode != Mode::kFenced && tally.was_run && !run_now) {
+      ++tally.halts;
+      tally.halted_at.push_back(t.timestamp);
+    }
     if (controller.waitingForConfirm() && !tally.was_confirm) ++tally.confirms;
     tally.was_run = run_now;
     tally.was_confirm = controller.waitingForConfirm();
@@ -181,12 +199,10 @@ RunResult runAssembly(const RunSpec& spec, const OperatorModel& model,
   r.confirm_requests = tally.confirms;
   r.restarts = agent.restarts();
   r.min_distance_m = tally.min_distance;
+  r.false_halts = falseHalts(tally.halted_at, truth);
   if (run::Runner* runner = controller.runner()) {
     const run::RunSummary summary = runner->finish(truth);
-    if (summary.truth) {
-      fillSafety(*summary.truth, r);
-      r.false_halts = summary.truth->false_halts;
-    }
+    if (summary.truth) fillSafety(*summary.truth, r);
     if (out.empty()) std::filesystem::remove_all(dir);
   } else {
     fillSafety(run::evaluate(decisions, truth, period, static_cast<double>(r.frames) * period), r);
