@@ -279,10 +279,17 @@ void WebServer::close() {
   asio::post(impl_->ioc, [impl = impl_] { impl->shutdown(); });
   // With every socket closed the I/O thread runs out of work and ends; should anything still
   // hold it after a second, it is stopped (its handlers are then dropped undone).
-  if (impl_->finished.get_future().wait_for(std::chrono::seconds(1)) != std::future_status::ready) {
-    impl_->ioc.stop();
-  }
+  const bool stopped =
+      impl_->finished.get_future().wait_for(std::chrono::seconds(1)) != std::future_status::ready;
+  if (stopped) impl_->ioc.stop();
   if (impl_->thread.joinable()) impl_->thread.join();
+  if (stopped) {
+    // The handlers a stop left queued hold the server's state (shared_ptr<Impl>), which holds
+    // the io_context that holds them: run them out (their sockets are closed, so each ends at
+    // once), or the state would never be freed.
+    impl_->ioc.restart();
+    impl_->ioc.run_for(std::chrono::seconds(1));
+  }
 }
 
 WebServer::Stats WebServer::stats() const {
