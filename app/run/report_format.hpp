@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "app/run/html_escape.hpp"
+
 namespace cellguard::run::fmt {
 
 /// Numbers as the report prints them: fixed point with at most 4 decimals (the caller's
@@ -24,8 +26,5 @@ std::string percent(double fraction);
 
 /// "1 halt" / "3 halts": the count and the singular or plural noun.
 std::string count(long long n, const std::string& singular, const std::string& plural);
-
-/// Text for HTML element content and attribute values: & < > " ' escaped.
-std::string escapeHtml(const std::string& text);
 
 }  // namespace cellguard::run::fmt

@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "app/run/html_escape.hpp"
+
 namespace cellguard::study {
 
 namespace {
@@ -61,31 +63,7 @@ std::string num(double v, int digits = 1) {
 
 }  // namespace
 
-std::string escapeXml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string escapeXml(const std::string& text) { return run::fmt::escapeHtml(text); }
 
 PngCanvas::PngCanvas() : image_(kHeight, kWidth, CV_8UC3, cv::Scalar(255, 255, 255)) {}
 
