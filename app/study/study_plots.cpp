@@ -87,7 +87,7 @@ void drawSubtasks(Canvas& c, const StudySummary& s, const StudyInfo&) {
 void drawPaperBand(Canvas& c, const PlotArea& area, const Scale& y, int g, const PaperRange& r) {
   const double left = groupLeft(area, g, 2) + 0.08 * groupWidth(area, 2);
   const double width = 0.84 * groupWidth(area, 2);
-  c.rect(left, y(r.high), width, y(r.low) - y(r.high), palette::kBand, 0.3);
+  c.rect(left, y(r.high), width, y(r.low) - y(r.high), palette::kBand, 0.5);
 }
 
 void drawRatios(Canvas& c, const StudySummary& s, const StudyInfo&) {
@@ -112,13 +112,14 @@ void drawRatios(Canvas& c, const StudySummary& s, const StudyInfo&) {
   drawLegend(c, area.left, 98, legend);
   const Scale y =
       drawValueAxis(c, area, std::max(1.1, barsMax(groups) * 1.08), "ratio to fenced", 1);
-  drawPaperBand(c, area, y, 0, kPaperTotalRatio);
-  drawPaperBand(c, area, y, 1, kPaperIdleRatio);
   c.line(area.left, y(1.0), area.right, y(1.0), {palette::kMuted, 1.5, true});
   drawBars(c, area, y, groups,
            {"Total task time\npaper: " + rangeText(kPaperTotalRatio),
             "Robot idle time\npaper: " + rangeText(kPaperIdleRatio)},
            3);
+  // Over the bars (translucent), so that a bar reaching into the paper's range shows it.
+  drawPaperBand(c, area, y, 0, kPaperTotalRatio);
+  drawPaperBand(c, area, y, 1, kPaperIdleRatio);
   if (barsMax(groups) <= 0) drawNoData(c, area);
 }
 
