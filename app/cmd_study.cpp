@@ -1,5 +1,7 @@
 // cellguard study: the paper's user study in closed-loop simulation (docs/study.md).
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -52,6 +54,15 @@ void addStudyCommand(CLI::App& app) {
       ->check(CLI::Range(1, 64));
   cmd->callback([o]() {
     try {
+      // Before minutes of runs, not after: the folder must be there and writable.
+      std::error_code ec;
+      std::filesystem::create_directories(o->out, ec);
+      const std::filesystem::path probe = o->out / ".cellguard_write_test";
+      if (ec || !std::ofstream(probe)) {
+        throw std::runtime_error(o->out.string() + ": cannot write the study there" +
+                                 (ec ? " (" + ec.message() + ")" : ""));
+      }
+      std::filesystem::remove(probe, ec);
       std::fprintf(stderr, "cellguard study: %d seeds x 3 modes%s, on %s thread(s)\n", o->seeds,
                    o->sensitivity_seeds > 0 ? " + the sensitivity sweep" : "",
                    o->jobs > 0 ? std::to_string(o->jobs).c_str() : "all");

@@ -71,8 +71,6 @@ class RobotStage {
 
  private:
   void updateFootprints(double t);
-  /// Sets up inArmsShadow() for the current body; false when there is no body.
-  bool prepareShadow();
   /// The camera's view of where the robot set an object down or picked one up is blocked by the
   /// arm (its links cast from the camera onto the place's plane), or partly blocked: such a cell
   /// counts as under the robot's own Z_r, so the footprint keeps it until the shadow has left.
@@ -100,10 +98,10 @@ class RobotStage {
   enum class Place : std::uint8_t { kNone, kReleased, kPicked, kRest };
   std::vector<Place> place_;
   std::vector<float> place_top_;
-  geometry::Mask footprint_cells_;                 ///< the cells of footprint_list_ as a mask
-  std::vector<std::uint8_t> waiting_;              ///< see waiting()
-  std::vector<std::uint8_t> own_zone_;             ///< see inOwnZone(), for footprint cells
-  Eigen::Vector3d eye_ = Eigen::Vector3d::Zero();  ///< the camera's centre, robot frame [m]
+  geometry::Mask footprint_cells_;      ///< the cells of footprint_list_ as a mask
+  std::vector<std::uint8_t> waiting_;   ///< see waiting()
+  std::vector<std::uint8_t> own_zone_;  ///< see inOwnZone(), for footprint cells
+  const Eigen::Vector3d eye_;           ///< the camera's centre, robot frame [m]
   std::optional<geometry::JointVector> last_q_;
   std::vector<Eigen::Vector3d> last_points_;  ///< the control points at the previous frame
   double last_t_ = 0.0;

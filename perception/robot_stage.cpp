@@ -30,7 +30,8 @@ RobotStage::RobotStage(const MonitorSetup& setup, const geometry::WorkspaceGrid&
       place_top_(static_cast<size_t>(grid.size()), NAN),
       footprint_cells_(grid.width(), grid.height()),
       waiting_(static_cast<size_t>(grid.size()), 0),
-      own_zone_(static_cast<size_t>(grid.size()), 0) {}
+      own_zone_(static_cast<size_t>(grid.size()), 0),
+      eye_(setup.camera.T_robot_camera.translation()) {}
 
 std::optional<Reason> RobotStage::poseAt(double t, std::string& detail) {
   pose_ = joints_.at(t);
@@ -118,14 +119,13 @@ void RobotStage::updateFootprints(double t) {
   // as whole-grid mask operations.
   const double settle = setup_.monitor.confirm.release_settle;
   for (const int c : footprint_list_) footprint_cells_.setAt(c, false);
-  const bool shadow_ok = prepareShadow();
   const int w = grid_.width();
   geometry::CellBox box{w, grid_.height(), 0, 0};
   size_t kept = 0;
   for (const int c : footprint_list_) {
     const size_t i = static_cast<size_t>(c);
     double& until = footprint_until_[i];
-    own_zone_[i] = zones_.robot.at(c) || (shadow_ok && inArmsShadow(c)) ? 1 : 0;
+    own_zone_[i] = zones_.robot.at(c) || inArmsShadow(c) ? 1 : 0;
     // A cell the resting arm hid waits for the camera to see what is there.
     if (own_zone_[i] || waiting_[i]) until = t + settle;
     if (until <= t) {
@@ -146,19 +146,15 @@ void RobotStage::updateFootprints(double t) {
   if (kept > 0) zones_.bounds.extend(box);
 }
 
-bool RobotStage::prepareShadow() {
-  // The arm's links as the camera's point "light" casts them: each capsule end p above a plane
-  // at height z lands at C + (p - C)·s with s = (z - C.z) / (p.z - C.z), its radius scaled by s.
-  eye_ = setup_.camera.T_robot_camera.translation();
-  return !body_.links.empty();
-}
-
 bool RobotStage::inArmsShadow(int cell) const {
   const Place p = place_[static_cast<size_t>(cell)];
   if (p != Place::kReleased && p != Place::kPicked) return false;
   // Set down: the object's top; picked up: the surface under it, no higher than the table.
   const double z =
       p == Place::kReleased ? place_top_[static_cast<size_t>(cell)] : setup_.table_height;
+  if (eye_.z() <= z) return false;
+  // The links as the camera's centre C, a point light, casts them: each capsule end e above the
+  // plane lands at C + (e - C)·s with s = (z - C.z) / (e.z - C.z), its radius scaled by s.
   const Eigen::Vector2d q = grid_.center(grid_.cellAt(cell));
   const double slack = 0.75 * grid_.cellSize();  // a cell is shaded where any part of it is
   auto land = [&](const Eigen::Vector3d& e, double& scale) {
@@ -167,7 +163,7 @@ bool RobotStage::inArmsShadow(int cell) const {
                            eye_.y() + (e.y() - eye_.y()) * scale);
   };
   for (const geometry::Capsule& link : body_.links) {
-    if (std::max(link.a.z(), link.b.z()) + link.radius <= z || eye_.z() <= z) continue;
+    if (std::max(link.a.z(), link.b.z()) + link.radius <= z) continue;
     double sa = 0.0, sb = 0.0;
     const Eigen::Vector2d a = land(link.a, sa), b = land(link.b, sb);
     const Eigen::Vector2d ab = b - a;

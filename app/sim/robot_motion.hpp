@@ -78,8 +78,6 @@ class RobotMotion {
     static const std::string kNone;
     return waiting_ ? config_.waypoints[index_].wait : kNone;
   }
-  /// Index of the waypoint the arm moves to or stands at; waypoints().size() when finished.
-  size_t waypointIndex() const { return finished_ ? config_.waypoints.size() : index_; }
   /// Gripper events since the last call, in order.
   std::vector<GripperEvent> takeEvents();
 

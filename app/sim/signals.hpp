@@ -18,7 +18,6 @@ class SignalBoard {
     const auto it = raised_.find(name);
     return it == raised_.end() ? -1.0 : it->second;
   }
-  const std::map<std::string, double>& all() const { return raised_; }
 
  private:
   std::map<std::string, double> raised_;

@@ -5,6 +5,7 @@
 
 #include "app/sim/robot_motion.hpp"
 #include "app/sim/scripted_trajectory.hpp"
+#include "app/study/operator_model.hpp"
 #include "geometry/robot_body.hpp"
 #include "geometry/zones.hpp"
 
@@ -144,7 +145,8 @@ std::vector<config::WaypointConfig> timedWaypoints(const config::ScenarioConfig&
 
 // The person's waiting spot: 0.45 m (half a body and a hand's breadth) beyond the farthest
 // danger-zone cell in front of the engine of the robot's poses there.
-double waitY(const config::ScenarioConfig& s, const std::vector<config::WaypointConfig>& path) {
+double waitY(const config::ScenarioConfig& s, const std::vector<config::WaypointConfig>& path,
+             const AssemblyLayout& layout) {
   const geometry::RobotModel model(s.cell.robot);
   const geometry::WorkspaceGrid grid(s.cell.workspace.grid);
   double far = 0.0;
@@ -157,14 +159,14 @@ double waitY(const config::ScenarioConfig& s, const std::vector<config::Waypoint
     for (int i = 0; i < grid.width() * grid.height(); ++i) {
       if (!z.danger.at(i) && !z.robot.at(i)) continue;
       const Eigen::Vector2d c = grid.center(grid.cellAt(i));
-      if (std::abs(c.x() - 0.30) < 0.6) far = std::max(far, c.y());
+      if (std::abs(c.x() - layout.work.x()) < 0.6) far = std::max(far, c.y());
     }
   }
   return std::max(1.95, far + 0.45);
 }
 
 void addRockerArms(config::ScenarioConfig& s, AssemblyLayout& layout) {
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < kRockerArms; ++i) {
     config::SceneObjectConfig o;
     o.name = "rocker_arm_" + std::to_string(i + 1);
     o.shape = "box";
@@ -223,7 +225,7 @@ config::ScenarioConfig studyScenario(const RunSpec& spec, AssemblyLayout& layout
   const double limit = spec.speed_scale * s.cell.separation.max_tool_speed;
   s.robot.trajectory = timedWaypoints(s, program(spec.mode), limit);
   s.robot.repeat = false;
-  layout.wait.y() = waitY(s, s.robot.trajectory);
+  layout.wait.y() = waitY(s, s.robot.trajectory, layout);
   layout.screws = {Eigen::Vector3d(0.20, 1.04, 0.30), Eigen::Vector3d(0.40, 1.04, 0.30),
                    Eigen::Vector3d(0.40, 1.01, 0.30), Eigen::Vector3d(0.20, 1.01, 0.30)};
   layout.nuts = {Eigen::Vector3d(0.22, 1.04, 0.30), Eigen::Vector3d(0.40, 1.04, 0.30),

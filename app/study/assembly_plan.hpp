@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/study/operator_model.hpp"
 #include "app/study/study_result.hpp"
 #include "config/scenario.hpp"
 #include "geometry/robot_body.hpp"

@@ -5,7 +5,6 @@
 namespace cellguard::study {
 namespace {
 
-constexpr int kMaxFutileRestarts = 5;
 constexpr double kEnterAfter = 2.0;  // [s] the monitor learns the empty cell first (1 s)
 
 }  // namespace
@@ -59,13 +58,15 @@ void OperatorAgent::doActions(std::vector<config::PersonActionConfig> actions) {
   steps_.push_back(s);
 }
 
-void OperatorAgent::walk(const Eigen::Vector2d& to) {
+config::PersonActionConfig OperatorAgent::walkTo(const Eigen::Vector2d& to) const {
   config::PersonActionConfig a;
   a.type = "walk";
   a.to_xy = {to.x(), to.y()};
   a.speed = draws_.walk_speed;
-  doActions({a});
+  return a;
 }
+
+void OperatorAgent::walk(const Eigen::Vector2d& to) { doActions({walkTo(to)}); }
 
 void OperatorAgent::task1() {
   for (int i = 0; i < kRockerArms; ++i) {
@@ -165,12 +166,7 @@ bool OperatorAgent::react(sim::Simulator& sim, const Display& display) {
   ++restarts_;
   // Out of the danger zone first (straight back to the waiting line), then along it.
   const Eigen::Vector2d here = sim.personScript()->position();
-  config::PersonActionConfig back;
-  back.type = "walk";
-  back.to_xy = {here.x(), std::max(here.y(), layout_.wait.y())};
-  back.speed = draws_.walk_speed;
-  config::PersonActionConfig walk_to = back;
-  walk_to.to_xy = {layout_.press.x(), layout_.press.y()};
+  const Eigen::Vector2d back(here.x(), std::max(here.y(), layout_.wait.y()));
   config::PersonActionConfig press;
   press.type = "press";
   press.button = "ENABLE";
@@ -181,7 +177,7 @@ bool OperatorAgent::react(sim::Simulator& sim, const Display& display) {
   Step s;
   s.kind = Step::kDo;
   s.restart = true;
-  s.actions = {retract("both"), hold(notice), back, walk_to, press};
+  s.actions = {retract("both"), hold(notice), walkTo(back), walkTo(layout_.press), press};
   steps_.push_front(s);
   return true;
 }

@@ -37,7 +37,11 @@ class OperatorAgent {
   void update(sim::Simulator& sim, const Display& display);
 
   bool done() const { return steps_.empty(); }
-  /// The operator gave up: the robot stayed stopped through five restarts in a row.
+  /// Restarts in a row that leave the robot stopped before the operator gives up.
+  static constexpr int kMaxFutileRestarts = 5;
+
+  /// The operator gave up: the robot stayed stopped through kMaxFutileRestarts restarts in a
+  /// row.
   bool stalled() const { return stalled_; }
   /// Fenced: the dead man's switch is held (the robot may move only then).
   bool switchHeld() const { return switch_held_; }
@@ -57,6 +61,7 @@ class OperatorAgent {
   void task1();
   void task3();
   void task5();
+  config::PersonActionConfig walkTo(const Eigen::Vector2d& to) const;
   void walk(const Eigen::Vector2d& to);
   void add(Step::Kind kind, const std::string& name = {});
   void doActions(std::vector<config::PersonActionConfig> actions);

@@ -2,10 +2,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <mutex>
 #include <thread>
 
+#include "app/study/study_format.hpp"
 #include "app/study/study_run.hpp"
 #include "app/version.hpp"
 #include "config/scenario.hpp"

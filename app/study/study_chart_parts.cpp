@@ -4,15 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/study/study_format.hpp"
+
 namespace cellguard::study {
 
 namespace {
-
-std::string tickText(double v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 void drawWhisker(Canvas& c, double x, double lo, double hi, double cap) {
   const Stroke s{palette::kWhisker, 1.5, false};
@@ -98,7 +94,7 @@ Scale drawValueAxis(Canvas& c, const PlotArea& area, double max, const std::stri
   for (double t : ticks) {
     c.line(area.left, y(t), area.right, y(t), {palette::kGrid, 1, false});
     c.line(area.left - 6, y(t), area.left, y(t), {palette::kAxis, 1.5, false});
-    c.text(area.left - 10, y(t) + 5, tickText(t, digits), 15, palette::kText, Anchor::kEnd);
+    c.text(area.left - 10, y(t) + 5, fixed(t, digits), 15, palette::kText, Anchor::kEnd);
   }
   c.line(area.left, area.top, area.left, area.bottom, {palette::kAxis, 1.5, false});
   c.line(area.left, area.bottom, area.right, area.bottom, {palette::kAxis, 1.5, false});
@@ -146,7 +142,7 @@ void drawBars(Canvas& c, const PlotArea& area, const Scale& y,
         drawWhisker(c, x, y(std::max(y.lo, bar.value - bar.sd)), hi, bw * 0.18);
         top = std::min(top, hi);
       }
-      c.text(x, top - 8, tickText(bar.value, digits), 14, palette::kText, Anchor::kMiddle);
+      c.text(x, top - 8, fixed(bar.value, digits), 14, palette::kText, Anchor::kMiddle);
     }
     const std::string& label = g < static_cast<int>(labels.size()) ? labels[g] : "";
     const double mid = groupLeft(area, g, n) + groupWidth(area, n) / 2;

@@ -1,14 +1,11 @@
 #include "app/study/study_run.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
-#include <sstream>
-#include <thread>
+#include <optional>
 
 #include "app/run/runner.hpp"
 #include "app/sim/standin_controller.hpp"
@@ -75,19 +72,42 @@ class Controller {
   bool wait_confirm_ = false;
 };
 
-// Figures gathered frame by frame from the operator's start on.
-struct Tally {
-  std::uint64_t moving = 0, idle = 0;
-  int halts = 0, confirms = 0;
-  std::vector<double> halted_at;  // [s] each RUN -> stopped transition
-  bool was_run = false, was_confirm = false;
-  double min_distance = std::numeric_limits<double>::infinity();
-};
-
 double mark(const OperatorAgent& agent, const std::string& name) {
   const auto it = agent.marks().find(name);
   return it == agent.marks().end() ? std::nan("") : it->second;
 }
+
+// Figures gathered frame by frame.
+struct Tally {
+  std::uint64_t moving = 0, idle = 0;  // frames, from the operator's start on
+  int halts = 0, confirms = 0;
+  std::vector<double> halted_at;  // [s] each RUN -> stopped transition
+  bool was_run = false, was_confirm = false;
+  double min_distance = std::numeric_limits<double>::infinity();
+
+  void add(const sim::FrameTruth& t, const sim::Simulator& sim, const OperatorAgent& agent,
+           const Controller& controller, Mode mode) {
+    if (!std::isnan(mark(agent, "start"))) {
+      // Holding the shaft for the operator (the paper's force mode) is work, not idling.
+      const bool holding =
+          sim.signals().raised(signal::kShaftHeld) && !sim.signals().raised(signal::kShaftReleased);
+      if (t.robot_moving) {
+        ++moving;
+        min_distance = std::min(min_distance, t.min_distance_m);
+      } else if (!holding) {
+        ++idle;
+      }
+    }
+    const bool run_now = controller.display().run;
+    if (mode != Mode::kFenced && was_run && !run_now) {
+      ++halts;
+      halted_at.push_back(t.timestamp);
+    }
+    if (controller.waitingForConfirm() && !was_confirm) ++confirms;
+    was_run = run_now;
+    was_confirm = controller.waitingForConfirm();
+  }
+};
 
 void fillTasks(const OperatorAgent& agent, double end, RunResult& r) {
   const char* ends[] = {"task1_end", "task2_end", "task3_end", "task4_end"};
@@ -113,10 +133,41 @@ int falseHalts(const std::vector<double>& halted_at, const std::vector<run::Trut
   return n;
 }
 
-void fillSafety(const run::TruthMetrics& m, RunResult& r) {
-  r.intrusions = m.intrusions;
-  r.missed_intrusions = m.missed_intrusions;
-  r.contacts = m.contacts.value_or(0);
+void fillTimes(const Tally& tally, const OperatorAgent& agent, double end, double period,
+               RunResult& r) {
+  r.total_time_s = end - mark(agent, "start");  // NaN unless finished
+  r.idle_time_s = std::isnan(end) ? end : static_cast<double>(tally.idle) * period;
+  r.robot_moving_s = static_cast<double>(tally.moving) * period;
+  fillTasks(agent, end, r);
+  r.halts = tally.halts;
+  r.confirm_requests = tally.confirms;
+  r.restarts = agent.restarts();
+  r.min_distance_m = tally.min_distance;
+}
+
+// Intrusions, missed ones and contacts against the truth: the monitor's own evaluation (its
+// run's summary.json) in the shared mode, the controller's decisions otherwise.
+void fillSafety(Controller& controller, const std::vector<run::TruthSample>& truth,
+                const std::vector<run::Decision>& decisions, double period, RunResult& r) {
+  std::optional<run::TruthMetrics> m;
+  if (run::Runner* runner = controller.runner())
+    m = runner->finish(truth).truth;
+  else
+    m = run::evaluate(decisions, truth, period, static_cast<double>(r.frames) * period);
+  if (!m) return;
+  r.intrusions = m->intrusions;
+  r.missed_intrusions = m->missed_intrusions;
+  r.contacts = m->contacts.value_or(0);
+}
+
+RunResult startResult(const RunSpec& spec, const config::ScenarioConfig& scenario) {
+  RunResult r;
+  r.mode = spec.mode;
+  r.seed = spec.seed;
+  r.variant = spec.variant;
+  r.robot_speed_scale = spec.speed_scale;
+  r.danger_margin_m = scenario.cell.zones.danger_margin;
+  return r;
 }
 
 }  // namespace
@@ -131,19 +182,15 @@ RunResult runAssembly(const RunSpec& spec, const OperatorModel& model,
   sim::Simulator sim(scenario, options);
   OperatorAgent agent(spec.mode, layout,
                       drawOperator(model, static_cast<std::uint64_t>(spec.seed)));
-  std::filesystem::path dir = out;
-  if (dir.empty() && spec.mode == Mode::kShared)
-    dir = std::filesystem::temp_directory_path() /
-          ("cellguard_study_" +
-           std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  // The shared run's monitor writes its outputs somewhere: a scratch folder when `out` is empty.
+  const std::filesystem::path dir =
+      !out.empty() || spec.mode != Mode::kShared
+          ? out
+          : std::filesystem::temp_directory_path() /
+                ("cellguard_study_" +
+                 std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   Controller controller(spec, scenario, dir);
-
-  RunResult r;
-  r.mode = spec.mode;
-  r.seed = spec.seed;
-  r.variant = spec.variant;
-  r.robot_speed_scale = spec.speed_scale;
-  r.danger_margin_m = scenario.cell.zones.danger_margin;
+  RunResult r = startResult(spec, scenario);
   std::vector<run::TruthSample> truth;
   std::vector<run::Decision> decisions;
   sim::RobotCommand command;
@@ -160,53 +207,25 @@ RunResult runAssembly(const RunSpec& spec, const OperatorModel& model,
     decisions.push_back({t.frame, t.timestamp, !command.may_move, !command.may_move,
                          command.may_move, !command.may_move});
     agent.update(sim, controller.display());
-    if (!std::isnan(mark(agent, "start"))) {
-      const bool holding =
-          sim.signals().raised(signal::kShaftHeld) && !sim.signals().raised(signal::kShaftReleased);
-      if (t.robot_moving)
-        ++tally.moving;
-      else if (!holding || spec.mode == Mode::kFenced)
-        ++tally.idle;
-      if (t.robot_moving) tally.min_distance = std::min(tally.min_distance, t.min_distance_m);
-    }
-    const bool run_now = controller.display().run;
-    if (spec.mode != Mode::kFenced && tally.was_run && !run_now) {
-      ++tally.halts;
-      tally.halted_at.push_back(t.timestamp);
-    }
-    if (controller.waitingForConfirm() && !tally.was_confirm) ++tally.confirms;
-    tally.was_run = run_now;
-    tally.was_confirm = controller.waitingForConfirm();
+    tally.add(t, sim, agent, controller, spec.mode);
     if (agent.done() && sim.robot().finished()) {
       r.finished = true;
       end = t.timestamp;
       break;
     }
     if (agent.stalled()) {
-      r.failure = "stalled: the robot stayed stopped through 5 restarts in a row";
+      r.failure = "stalled: the robot stayed stopped through " +
+                  std::to_string(OperatorAgent::kMaxFutileRestarts) + " restarts in a row";
       break;
     }
   }
   if (!r.finished && r.failure.empty())
     r.failure = "not finished within " + std::to_string(static_cast<int>(spec.max_duration)) + " s";
   const double period = sim.framePeriod();
-  const double start = mark(agent, "start");
-  r.total_time_s = r.finished ? end - start : std::nan("");
-  r.idle_time_s = r.finished ? static_cast<double>(tally.idle) * period : std::nan("");
-  r.robot_moving_s = static_cast<double>(tally.moving) * period;
-  fillTasks(agent, r.finished ? end : std::nan(""), r);
-  r.halts = tally.halts;
-  r.confirm_requests = tally.confirms;
-  r.restarts = agent.restarts();
-  r.min_distance_m = tally.min_distance;
+  fillTimes(tally, agent, r.finished ? end : std::nan(""), period, r);
   r.false_halts = falseHalts(tally.halted_at, truth);
-  if (run::Runner* runner = controller.runner()) {
-    const run::RunSummary summary = runner->finish(truth);
-    if (summary.truth) fillSafety(*summary.truth, r);
-    if (out.empty()) std::filesystem::remove_all(dir);
-  } else {
-    fillSafety(run::evaluate(decisions, truth, period, static_cast<double>(r.frames) * period), r);
-  }
+  fillSafety(controller, truth, decisions, period, r);
+  if (out.empty() && !dir.empty()) std::filesystem::remove_all(dir);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

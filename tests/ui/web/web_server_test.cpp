@@ -288,6 +288,9 @@ TEST(WebServer, AClientThatAcksGetsOneFramePerAck) {
   auto f = readType(c, "frame");
   ASSERT_TRUE(f);
   ASSERT_TRUE(c.write(R"({"type":"ack"})"));  // from now on: one frame per ack
+  // The server must have read the ack before frame 2 exists: an ack that arrives after frame 2
+  // went out un-gated would let frame 3 out before the next ack (seen on a loaded machine).
+  std::this_thread::sleep_for(300ms);
   server.publish(frame(2, 20));
   f = readType(c, "frame");
   ASSERT_TRUE(f);
