@@ -337,6 +337,12 @@ std::string calibratedCellYaml(const CellConfig& config, size_t camera,
          std::string(out.c_str()) + "\n";
 }
 
+perception::MonitorSetup monitorSetup(const CellConfig& config) {
+  perception::MonitorSetup s = monitorSetup(config, 0);
+  s.more_cameras.assign(config.cameras.begin() + 1, config.cameras.end());
+  return s;
+}
+
 perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera) {
   perception::MonitorSetup s;
   s.camera = config.cameras.at(camera);

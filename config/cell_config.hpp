@@ -62,8 +62,6 @@ CellConfig parseCellConfig(const std::string& yaml_text, const std::string& file
 /// comments. Parsing the output gives the same config.
 std::string toYaml(const CellConfig& config);
 
-/// What the safety monitor of camera `camera` (an index into config.cameras) needs from the cell.
-/// Throws std::out_of_range for a camera index that does not exist.
 /// The cell as toYaml writes it (everything resolved and inline), except that camera `camera`
 /// takes its intrinsics and its pose from calibration files (`intrinsics_file:`,
 /// `extrinsics_file:`, paths as given: relative ones resolve against the folder the YAML is
@@ -72,7 +70,13 @@ std::string calibratedCellYaml(const CellConfig& config, size_t camera,
                                const std::string& intrinsics_file,
                                const std::string& extrinsics_file);
 
-perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera = 0);
+/// What the safety monitor needs from the cell: every camera, fused (MonitorSetup::camera is
+/// the first, more_cameras the others).
+perception::MonitorSetup monitorSetup(const CellConfig& config);
+/// The same for camera `camera` (an index into config.cameras) alone, as if it were the cell's
+/// only camera (its frames keep DepthFrame::camera = `camera`). Throws std::out_of_range for a
+/// camera index that does not exist.
+perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera);
 
 /// Path of a config shipped with cellguard, e.g. shippedConfig("cells/engine_assembly.yaml").
 std::filesystem::path shippedConfig(const std::string& relative);

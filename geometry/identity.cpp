@@ -55,6 +55,19 @@ std::string cameraFingerprint(const CameraConfig& c) {
   return fnv1a(t);
 }
 
+std::string cameraFingerprint(const std::vector<CameraConfig>& cameras) {
+  if (cameras.size() == 1) return cameraFingerprint(cameras.front());
+  std::string t = "cameras";
+  for (const CameraConfig& c : cameras) t += " " + cameraFingerprint(c);
+  return fnv1a(t);
+}
+
+std::string backgroundIdentity(const GridConfig& grid, double table_height, double max_height,
+                               const std::vector<CameraConfig>& cameras) {
+  return "workspace=" + workspaceFingerprint(grid, table_height, max_height) +
+         " camera=" + cameraFingerprint(cameras);
+}
+
 std::string backgroundIdentity(const GridConfig& grid, double table_height, double max_height,
                                const CameraConfig& camera) {
   return "workspace=" + workspaceFingerprint(grid, table_height, max_height) +

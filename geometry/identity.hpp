@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "geometry/camera_config.hpp"
 #include "geometry/grid_config.hpp"
@@ -21,9 +22,17 @@ std::string workspaceFingerprint(const GridConfig& grid, double table_height, do
 /// pose in the robot frame.
 std::string cameraFingerprint(const CameraConfig& camera);
 
+/// Several cameras watching one workspace: the camera fingerprint of the first alone, else the
+/// hash of all their fingerprints in order (another camera, or the same ones in another order,
+/// gives another).
+std::string cameraFingerprint(const std::vector<CameraConfig>& cameras);
+
 /// What a background `.bt` carries: "workspace=<16 hex> camera=<16 hex>".
 std::string backgroundIdentity(const GridConfig& grid, double table_height, double max_height,
                                const CameraConfig& camera);
+/// The same for a background fused from several cameras (cameraFingerprint of all of them).
+std::string backgroundIdentity(const GridConfig& grid, double table_height, double max_height,
+                               const std::vector<CameraConfig>& cameras);
 
 /// Why two background identities differ ("the workspace grid or table", "the camera's
 /// calibration or name", both), or empty when they are equal.

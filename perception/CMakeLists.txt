@@ -7,6 +7,8 @@ find_package(octomap REQUIRED)
 add_library(cellguard_perception
   background_model.cpp
   buttons.cpp
+  camera_fusion.cpp
+  camera_stage.cpp
   change_detection.cpp
   decision.cpp
   fail_safe.cpp

@@ -71,6 +71,7 @@ Judgement judge(const FrameFacts& facts) {
   if (facts.blind_danger) addOnce(j.halt_reasons, Reason::kBlindDangerZone);
   if (facts.zone_outside_grid) addOnce(j.halt_reasons, Reason::kZoneOutsideGrid);
   if (facts.separation_lost) addOnce(j.halt_reasons, Reason::kSeparationLost);
+  if (facts.camera_lost) addOnce(j.halt_reasons, Reason::kCameraFault);
   if (facts.fault) {
     j.fault = facts.fault;
     addOnce(j.halt_reasons, *facts.fault);

@@ -42,6 +42,9 @@ struct FrameFacts {
   bool blind_danger = false;  ///< invalid depth persists in Z_d, or a blind patch as large
                               ///< as the detection capability touches a change or Z_d's edge
   bool zone_outside_grid = false;
+  /// A camera of several failed and the cameras still working do not see every Z_d cell seen
+  /// while learning (a failed camera that moved sets `fault` instead).
+  bool camera_lost = false;
   /// zones.mode speed_separation: a change is nearer the robot than a standing robot's
   /// protective separation (v_h·T_r + C + Z).
   bool separation_lost = false;  ///< Z_r ∪ Z_d reaches the grid's edge: part of it is unwatched

@@ -138,7 +138,8 @@ void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint
 }
 
 void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
-                            HeightRaster& out, std::size_t begin, std::size_t end) const {
+                            HeightRaster& out, std::size_t begin, std::size_t end,
+                            int camera) const {
   out.point.resize(out.height.size());
   const std::uint16_t* depth = frame.depth_mm.data();
   const std::uint8_t* wanted = cells.data();
@@ -152,6 +153,7 @@ void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint
     }
     const int i = out.source[c];
     if (!wanted[c] || i < 0) continue;
+    if (camera >= 0 && out.camera[c] != camera) continue;
     out.point[c] = pointOf(i, depth[i]);
   }
 }

@@ -21,6 +21,9 @@ struct HeightRaster {
   std::vector<Eigen::Vector3f> point;  ///< that point (robot frame) [m], for 3-D clustering;
                                        ///< only as filled by Rasteriser::fillPoints
   std::vector<int> source;             ///< that point's pixel index, -1 for unseen cells
+  std::vector<std::uint8_t> camera;    ///< fused from several cameras: whose pixel `source` is
+                                       ///< (the camera's slot, 0 = MonitorSetup::camera); empty
+                                       ///< for one camera's raster
   std::vector<std::uint8_t> hidden;    ///< 1 = no valid point, and the robot is what the camera
                                        ///< sees there or blocks its view of the table
                                        ///< (robot-hidden)
@@ -75,8 +78,10 @@ class Rasteriser {
   void fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
                   HeightRaster& out) const;
   /// The same for the cells in [begin, end) only (the caller knows the others are not wanted).
+  /// `camera` >= 0: only the cells of a fused raster whose point came from that camera slot
+  /// (HeightRaster::camera), i.e. from this rasteriser's camera and `frame`.
   void fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,
-                  HeightRaster& out, std::size_t begin, std::size_t end) const;
+                  HeightRaster& out, std::size_t begin, std::size_t end, int camera = -1) const;
 
   const geometry::WorkspaceGrid& grid() const { return grid_; }
   /// Per image row, the pixels whose ray can cross the grid at a kept height (the only ones

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "perception/camera_stage.hpp"
 #include "perception/monitor_stages.hpp"
 
 namespace cellguard::perception {
@@ -69,12 +70,12 @@ bool ModelStage::loadedMismatch(const ChangeClusters& clusters, const RobotStage
 }
 
 void ModelStage::accept(const std::vector<int>& cells, const std::vector<float>& heights,
-                        Rasteriser& rasteriser) {
+                        CameraStage& cameras) {
   if (cells.empty()) return;
   model_->acceptColumns(cells, heights);
   rendered_.clear();
   for (const int c : cells) rendered_.push_back(model_->heights()[static_cast<size_t>(c)]);
-  rasteriser.updateBackground(cells, rendered_);
+  cameras.updateBackground(cells, rendered_);
 }
 
 }  // namespace cellguard::perception

@@ -59,12 +59,9 @@ ButtonPanel makePanel(const geometry::WorkspaceGrid& grid, const MonitorSetup& s
 Monitor::Impl::Impl(const MonitorSetup& s, std::optional<BackgroundModel> background)
     : setup(checked(s)),
       grid(setup.grid),
-      camera(setup.camera),
-      guard(setup.monitor.fail_safe, 1.0 / setup.camera.rate_hz, camera.width(), camera.height()),
+      cameras(setup, grid),
       self_filter(
           grid, perception::selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe)),
-      rasteriser(grid, camera, setup.table_height, setup.max_height,
-                 setup.monitor.depth.mixed_pixel_gap),
       panel(makePanel(grid, setup)),
       robot(setup, grid),
       changes(setup, grid),
@@ -78,50 +75,34 @@ Monitor::Impl::Impl(const MonitorSetup& s, std::optional<BackgroundModel> backgr
   current.height.assign(cells, NAN);
   current.hidden.assign(cells, 0);
   current.occluded.assign(cells, 0);
-  if (model.ready()) rasteriser.setBackground(model.model().heights());
+  if (model.ready()) cameras.setBackground(model.model().heights());
 }
 
-bool Monitor::Impl::admit(const DepthFrame& frame, const RobotState& reading, FrameFacts& facts,
-                          FrameResult& r) {
+bool Monitor::Impl::admit(const DepthFrame* const* frames, std::size_t n, const RobotState& reading,
+                          FrameFacts& facts, FrameResult& r) {
+  robot.addReading(reading);
+  const bool fused = cameras.admit(frames, n, facts, machine, r);
   if (!memory.announced) {
-    machine.note(Reason::kStartup, frame.index, frame.timestamp, "halted until ENABLE+GO",
-                 r.events);
+    machine.note(Reason::kStartup, r.frame, r.timestamp, "halted until ENABLE+GO", r.events);
     memory.announced = true;
   }
-  robot.addReading(reading);
-  const std::string at = "frame " + std::to_string(frame.index);
-  if (frame.camera != setup.camera_index) {
-    facts.not_evaluated = Reason::kBadFrame;
-    facts.not_evaluated_detail = at + " comes from camera " + std::to_string(frame.camera) +
-                                 "; this monitor watches camera " +
-                                 std::to_string(setup.camera_index);
-    return false;
-  }
-  const FrameGuard::Admission admission = guard.admit(frame);
-  if (admission.halt && !(admission.fresh && *admission.halt == Reason::kWatchdog)) {
-    facts.not_evaluated = admission.halt;
-    facts.not_evaluated_detail = admission.detail;
-    return false;
-  }
-  facts.frame_late = admission.halt.has_value();
-  if (facts.frame_late) facts.not_evaluated_detail = admission.detail;
-  if (!admission.fresh) return false;
+  if (!fused) return false;
   std::string detail;
-  if (const std::optional<Reason> why = robot.poseAt(frame.timestamp, detail)) {
+  if (const std::optional<Reason> why = robot.poseAt(r.timestamp, detail)) {
     facts.not_evaluated = why;
-    facts.not_evaluated_detail = at + ": " + detail;
+    facts.not_evaluated_detail = "frame " + std::to_string(r.frame) + ": " + detail;
     return false;
   }
   r.joint_skew = robot.skew();
-  return true;
+  return cameras.posesAt(robot, facts);
 }
 
-void Monitor::Impl::learn(const DepthFrame& frame, FrameResult& r) {
+void Monitor::Impl::learn(FrameResult& r) {
   const std::optional<geometry::Mask> rest =
-      model.learn(current, robot.movedLastFrame(), frame.index, frame.timestamp, machine, r);
+      model.learn(current, robot.movedLastFrame(), r.frame, r.timestamp, machine, r);
   if (!model.ready()) return;
-  rasteriser.setBackground(model.model().heights());
-  if (rest) robot.addRestFootprint(*rest, frame.timestamp);
+  cameras.setBackground(model.model().heights());
+  if (rest) robot.addRestFootprint(*rest, r.timestamp);
 }
 
 void Monitor::Impl::absorbRobotsDoing(FrameResult& r) {
@@ -141,7 +122,7 @@ void Monitor::Impl::absorbRobotsDoing(FrameResult& r) {
     }
   }
   settleFootprints(r.timestamp);
-  model.accept(accept_cells, accept_heights, rasteriser);
+  model.accept(accept_cells, accept_heights, cameras);
   r.model_cells_updated += static_cast<int>(accept_cells.size());
 }
 
@@ -218,40 +199,51 @@ Monitor::Monitor(const MonitorSetup& setup, std::optional<BackgroundModel> backg
 Monitor::~Monitor() = default;
 
 FrameResult Monitor::process(const DepthFrame& frame, const RobotState& reading) {
-  Impl& m = *impl_;
+  const DepthFrame* one = &frame;
+  return impl_->process(&one, 1, reading);
+}
+
+FrameResult Monitor::process(const FrameSet& frames, const RobotState& reading) {
+  std::vector<const DepthFrame*> set;
+  set.reserve(frames.size());
+  for (const DepthFrame& f : frames) set.push_back(&f);
+  return impl_->process(set.data(), set.size(), reading);
+}
+
+FrameResult Monitor::Impl::process(const DepthFrame* const* frames, std::size_t n,
+                                   const RobotState& reading) {
   FrameResult r;
-  r.frame = frame.index;
-  r.timestamp = frame.timestamp;
   LapTimer lap;
   FrameFacts facts;
-  const bool fresh = m.admit(frame, reading, facts, r);
+  const bool fresh = admit(frames, n, reading, facts, r);  // sets r.frame and r.timestamp
   r.times.admit = lap();
   if (fresh) {
-    m.robot.update(frame.timestamp, m.self_filter);  // pose, body, zones, self-filter
+    robot.update(r.timestamp, self_filter);  // pose, body, zones, self-filter
     r.times.zones = lap();
-    m.rasteriser.rasterise(frame, m.self_filter, m.current);  // steps 1-3
+    cameras.rasterise(robot, self_filter, current);  // steps 1-3, every camera, fused
     r.times.self_filter_rasterise = lap();
   }
-  if (fresh && !m.model.ready()) {
-    m.learn(frame, r);
+  if (fresh && !model.ready()) {
+    learn(r);
   } else if (fresh) {
-    r.changed_cells = m.changes.compare(m.model.model(), m.current);  // step 4
+    r.changed_cells = changes.compare(model.model(), current);  // step 4
     r.times.compare = lap();
-    m.changes.cluster(frame, m.rasteriser, m.current);  // step 5
+    changes.cluster(cameras, current);  // step 5
     r.times.cluster = lap();
-    m.measureDistance(r);  // changes ↔ robot body, for speed and separation
+    measureDistance(r);  // changes ↔ robot body, for speed and separation
     r.times.distance = lap();
     std::string detail = facts.not_evaluated_detail;
-    m.gatherFacts(frame.timestamp, facts, detail, r);  // step 7: what the frame shows
-    m.decide(frame, facts, detail, r);                 // step 7: the decision, then commands
+    gatherFacts(r.timestamp, facts, detail, r);  // step 7: what the frame shows
+    decide(facts, detail, r);                    // step 7: the decision, then commands
     r.times.decide = lap();
-    m.absorbRobotsDoing(r);  // only after every region was judged
+    absorbRobotsDoing(r);  // only after every region was judged
     r.times.model_update = lap();
   } else {
-    m.decideUnevaluated(facts, r);
+    decideUnevaluated(facts, r);
   }
-  r.state = m.machine.state();
-  r.speed_fraction = m.speedFraction(r);
+  r.state = machine.state();
+  r.speed_fraction = speedFraction(r);
+  r.cameras = cameras.status();
   const StepTimes& t = r.times;
   r.times.total = t.admit + t.zones + t.deproject + t.self_filter_rasterise + t.compare +
                   t.cluster + t.decide + t.model_update + t.distance;
@@ -263,12 +255,12 @@ void Monitor::addRobotState(const RobotState& robot) { impl_->robot.addReading(r
 std::vector<Event> Monitor::tick(double now) {
   std::vector<Event> events;
   Impl& m = *impl_;
-  if (m.guard.expired(now)) {
+  if (m.cameras.expired(now)) {
     m.memory.evaluated = false;
     FrameVerdict v;
     v.halt = true;
     v.halt_reason = Reason::kWatchdog;
-    v.detail = "no frame for more than " + std::to_string(m.guard.limit()) + " s";
+    v.detail = "no frame for more than " + std::to_string(m.cameras.watchdogLimit()) + " s";
     m.machine.onFrame(v, m.memory.last_frame, now, events);
   }
   return events;
@@ -277,7 +269,7 @@ std::vector<Event> Monitor::tick(double now) {
 std::vector<Event> Monitor::command(const Command& command, double now) {
   std::vector<Event> events;
   Impl& m = *impl_;
-  if (m.guard.expired(now)) m.memory.evaluated = false;
+  if (m.cameras.expired(now)) m.memory.evaluated = false;
   m.applyCommand(command, now, events);
   return events;
 }
@@ -297,7 +289,9 @@ void Monitor::saveBackground(const std::filesystem::path& path) const {
 }
 
 std::string backgroundIdentity(const MonitorSetup& s) {
-  return geometry::backgroundIdentity(s.grid, s.table_height, s.max_height, s.camera);
+  std::vector<geometry::CameraConfig> cameras{s.camera};
+  cameras.insert(cameras.end(), s.more_cameras.begin(), s.more_cameras.end());
+  return geometry::backgroundIdentity(s.grid, s.table_height, s.max_height, cameras);
 }
 
 const geometry::Zones& Monitor::zones() const { return impl_->robot.zones(); }

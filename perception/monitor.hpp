@@ -53,6 +53,18 @@ struct ClusterSummary {
   float max_rise = 0.0f;  ///< largest I − I_S over its cells [m] (< 0: all dropped)
 };
 
+/// How one camera of the monitor is doing (FrameResult::cameras), after a frame set.
+struct CameraStatus {
+  std::string name;      ///< the cell's camera name
+  int camera = 0;        ///< its DepthFrame::camera
+  bool used = false;     ///< its frame went into this frame set's raster
+  bool fault = false;    ///< failed: left out of the fusion (see `reason`)
+  bool lasting = false;  ///< the fault lasts until the monitor restarts (blind, moved)
+  Reason reason = Reason::kCameraFault;  ///< the fault's kind (frozen, watchdog, bad frame,
+                                         ///< blind danger zone, camera moved); with `fault`
+  std::string detail;                    ///< what was found, with the frame
+};
+
 /// A still change region the operator is asked to confirm (one per connected region).
 struct ConfirmRequest {
   int cluster = -1;        ///< index into FrameResult::clusters
@@ -80,14 +92,17 @@ struct FrameResult {
   /// 0 unless the state is RUN; 1 in RUN with zones.mode fixed; with speed_separation, the
   /// largest share that keeps the protective separation to the nearest change.
   double speed_fraction = 0.0;
+  /// One per camera of the monitor, in MonitorSetup order (camera, then more_cameras).
+  std::vector<CameraStatus> cameras;
   StepTimes times;
 
   bool robotMayMove() const { return state == SafetyState::kRun; }
 };
 
-/// The safety monitor for one camera: the paper's shared-workspace model (section 3) with the
-/// fail-safe rules of docs/monitor.md. process() is the only per-frame call; tick() and command()
-/// may be called between frames. Not thread-safe: call from one thread.
+/// The safety monitor: the paper's shared-workspace model (section 3) with the fail-safe rules
+/// of docs/monitor.md, for one camera or several fused into one height raster. process() is the
+/// only per-frame call; tick() and command() may be called between frames. Not thread-safe:
+/// call from one thread.
 ///
 /// Without a background the first `monitor.background.frames` fresh frames (empty cell, robot at
 /// rest) build it; the monitor starts, and stays, HALT until ENABLE+GO.
@@ -105,6 +120,14 @@ class Monitor {
   /// history; the pose is interpolated to frame.timestamp). Never throws for bad input: a bad
   /// frame halts with Reason::kBadFrame and a message naming the frame.
   FrameResult process(const DepthFrame& frame, const RobotState& robot);
+  /// The same for a frame set of several cameras (one frame per camera of the setup; a camera
+  /// without a frame, or with an empty one, delivered nothing). The frames within one frame
+  /// period of the newest are fused, each rasterised with the robot's pose at its own time. A
+  /// camera whose frames stop, freeze or are bad, or that goes blind or moves, is a camera
+  /// fault (Reason::kCameraFault event naming it): it is left out, and the monitor goes on
+  /// while the others see every Z_d cell seen while learning, else halts. A set that lacks the
+  /// frame of a working camera is not evaluated (the state holds), as a repeated frame.
+  FrameResult process(const FrameSet& frames, const RobotState& robot);
   /// Adds a joint reading between frames (e.g. from a 125 Hz driver stream).
   void addRobotState(const RobotState& robot);
   /// Watchdog, for the live loop to call between frames: HALT when no fresh frame arrived

@@ -82,10 +82,13 @@ struct NamedButtonConfig {
   ButtonConfig button;
 };
 
-/// The cell as one camera's monitor needs it; config::monitorSetup() fills it from a CellConfig.
+/// The cell as the monitor needs it; config::monitorSetup() fills it from a CellConfig.
 struct MonitorSetup {
-  geometry::CameraConfig camera;
-  int camera_index = 0;  ///< which of the cell's cameras (DepthFrame::camera must match)
+  geometry::CameraConfig camera;  ///< the first camera; its rate sets the frame period
+  int camera_index = 0;           ///< its index among the cell's cameras (DepthFrame::camera)
+  /// Further cameras watching the same workspace, DepthFrame::camera camera_index + 1, + 2, ...:
+  /// the monitor fuses their frames into one height raster (docs/monitor.md, "Several cameras").
+  std::vector<geometry::CameraConfig> more_cameras;
   /// The robot stops when this monitor says so (live, closed loop): then HALT and WAIT_CONFIRM
   /// mean it stands, and nothing in Z_r is its doing. False only to replay a recording whose
   /// robot obeyed no monitor (open loop): its joints alone say whether it works.

@@ -43,6 +43,7 @@ void Monitor::Impl::gatherFacts(double t, FrameFacts& facts, std::string& detail
   }
   scene.scan(robot.zones(), bg, current, changes.wide_changes, changes.wide_count);
   scene.judge(robot.zones(), changes.clusters, facts, detail, r);
+  cameras.judge(robot.zones(), bg, facts, detail, machine, r);
   std::string mismatch;
   if (model.loadedMismatch(changes.clusters, robot, mismatch)) {
     facts.fault = Reason::kBackgroundMismatch;
@@ -65,8 +66,7 @@ void Monitor::Impl::gatherFacts(double t, FrameFacts& facts, std::string& detail
                  facts);
 }
 
-void Monitor::Impl::decide(const DepthFrame& frame, FrameFacts& facts, std::string detail,
-                           FrameResult& r) {
+void Monitor::Impl::decide(FrameFacts& facts, std::string detail, FrameResult& r) {
   const Judgement j = judge(facts);
   r.evaluated = true;
   r.halt_reasons = j.halt_reasons;
@@ -76,16 +76,16 @@ void Monitor::Impl::decide(const DepthFrame& frame, FrameFacts& facts, std::stri
   if (!j.fault && j.halt_reasons.empty() && j.confirm_needed) {
     detail = std::to_string(r.confirm_requests.size()) + " still region(s) in Z_d";
   }
-  machine.onFrame(verdictOf(j, detail), frame.index, frame.timestamp, r.events);
+  machine.onFrame(verdictOf(j, detail), r.frame, r.timestamp, r.events);
   for (const std::string& name : pending_presses) {
-    machine.note(Reason::kButton, frame.index, frame.timestamp, name, r.events);
+    machine.note(Reason::kButton, r.frame, r.timestamp, name, r.events);
   }
   memory.judgement = j;
   memory.requests = r.confirm_requests;
   memory.evaluated = true;
-  memory.last_frame = frame.index;
-  memory.last_time = frame.timestamp;
-  for (const Command& c : pending_commands) applyCommand(c, frame.timestamp, r.events);
+  memory.last_frame = r.frame;
+  memory.last_time = r.timestamp;
+  for (const Command& c : pending_commands) applyCommand(c, r.timestamp, r.events);
 }
 
 void Monitor::Impl::decideUnevaluated(const FrameFacts& facts, FrameResult& r) {
@@ -107,7 +107,7 @@ void Monitor::Impl::applyCommand(const Command& c, double t, std::vector<Event>&
         accept_heights.push_back(current.height[static_cast<size_t>(cell)]);
       }
     }
-    model.accept(accept_cells, accept_heights, rasteriser);
+    model.accept(accept_cells, accept_heights, cameras);
     machine.note(Reason::kConfirmed, memory.last_frame, t,
                  std::to_string(memory.requests.size()) + " region(s), " +
                      std::to_string(accept_cells.size()) + " cells accepted from " + c.source,

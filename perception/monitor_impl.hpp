@@ -8,6 +8,7 @@
 
 #include "geometry/camera.hpp"
 #include "perception/buttons.hpp"
+#include "perception/camera_stage.hpp"
 #include "perception/decision.hpp"
 #include "perception/monitor.hpp"
 #include "perception/monitor_stages.hpp"
@@ -19,24 +20,24 @@ struct Monitor::Impl {
   Impl(const MonitorSetup& setup, std::optional<BackgroundModel> background);
 
   // The per-frame path (monitor.cpp).
-  bool admit(const DepthFrame& frame, const RobotState& reading, FrameFacts& facts, FrameResult& r);
-  void learn(const DepthFrame& frame, FrameResult& r);
+  FrameResult process(const DepthFrame* const* frames, std::size_t n, const RobotState& reading);
+  bool admit(const DepthFrame* const* frames, std::size_t n, const RobotState& reading,
+             FrameFacts& facts, FrameResult& r);
+  void learn(FrameResult& r);
   void absorbRobotsDoing(FrameResult& r);
   void settleFootprints(double t);  // part of absorbRobotsDoing: the rest footprint
   void measureDistance(FrameResult& r);
 
   // Step 7 (monitor_decide.cpp).
   void gatherFacts(double t, FrameFacts& facts, std::string& detail, FrameResult& r);
-  void decide(const DepthFrame& frame, FrameFacts& facts, std::string detail, FrameResult& r);
+  void decide(FrameFacts& facts, std::string detail, FrameResult& r);
   void decideUnevaluated(const FrameFacts& facts, FrameResult& r);
   void applyCommand(const Command& c, double t, std::vector<Event>& events);
 
   const MonitorSetup setup;  // first: the stages keep a reference to it
   geometry::WorkspaceGrid grid;
-  geometry::PinholeCamera camera;
-  FrameGuard guard;
+  CameraStage cameras;
   SelfFilter self_filter;
-  Rasteriser rasteriser;
   ButtonPanel panel;
   SafetyStateMachine machine;
   RobotStage robot;

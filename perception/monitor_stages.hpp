@@ -21,6 +21,8 @@
 
 namespace cellguard::perception {
 
+class CameraStage;
+
 /// The robot: joint history, pose at the frame, body, zones with footprints, motion.
 class RobotStage {
  public:
@@ -30,6 +32,9 @@ class RobotStage {
   /// Interpolates the pose to t. Returns why it cannot be used (no valid reading, an unknown
   /// object, a reading too old or two readings too far apart), with `detail`; nullopt if usable.
   std::optional<Reason> poseAt(double t, std::string& detail);
+  /// The body at t [s] (another camera's frame time), checked as poseAt checks the pose; the
+  /// frame's pose and everything update() derives stay as they are.
+  std::optional<Reason> bodyAt(double t, geometry::RobotBody& body, std::string& detail) const;
   /// The body, Z_r/Z_d/Z_h with the live footprints, and the self-filter's body, at t.
   void update(double t, SelfFilter& filter);
   /// Makes `area` a footprint (in Z_r) until the robot has left it plus release_settle.
@@ -75,6 +80,10 @@ class RobotStage {
   /// arm (its links cast from the camera onto the place's plane), or partly blocked: such a cell
   /// counts as under the robot's own Z_r, so the footprint keeps it until the shadow has left.
   bool inArmsShadow(int cell) const;
+  /// The arm's links, cast from `eye` onto the plane z [m], cover the cell.
+  bool inShadowFrom(const Eigen::Vector3d& eye, int cell, double z) const;
+  /// Why `pose` cannot be used (poseAt's reasons), with `detail`; nullopt if usable.
+  std::optional<Reason> usable(const PoseAtFrame& pose, std::string& detail) const;
   void updateSpeed(double t);
   /// Records where an object was set down (its top) or picked up, for explains().
   void addPlace(const geometry::OrientedBox& box, bool picked);
@@ -98,10 +107,10 @@ class RobotStage {
   enum class Place : std::uint8_t { kNone, kReleased, kPicked, kRest };
   std::vector<Place> place_;
   std::vector<float> place_top_;
-  geometry::Mask footprint_cells_;      ///< the cells of footprint_list_ as a mask
-  std::vector<std::uint8_t> waiting_;   ///< see waiting()
-  std::vector<std::uint8_t> own_zone_;  ///< see inOwnZone(), for footprint cells
-  const Eigen::Vector3d eye_;           ///< the camera's centre, robot frame [m]
+  geometry::Mask footprint_cells_;           ///< the cells of footprint_list_ as a mask
+  std::vector<std::uint8_t> waiting_;        ///< see waiting()
+  std::vector<std::uint8_t> own_zone_;       ///< see inOwnZone(), for footprint cells
+  const std::vector<Eigen::Vector3d> eyes_;  ///< the cameras' centres, robot frame [m]
   std::optional<geometry::JointVector> last_q_;
   std::vector<Eigen::Vector3d> last_points_;  ///< the control points at the previous frame
   double last_t_ = 0.0;
@@ -116,7 +125,7 @@ struct ChangeStage {
   /// Step 4: marks the changes and drops the thin ones; returns the number of cells kept.
   int compare(const BackgroundModel& model, const HeightRaster& current);
   /// Step 5: the kept changes' points, then their clusters.
-  void cluster(const DepthFrame& frame, const Rasteriser& rasteriser, HeightRaster& current);
+  void cluster(const CameraStage& cameras, HeightRaster& current);
 
   float tau;
   int wide_square;  ///< keepWideChanges' square [cells]
@@ -239,9 +248,9 @@ class ModelStage {
                                       const SafetyStateMachine& machine, FrameResult& r);
   /// A loaded background must match the first evaluated frame: true (once) when it does not.
   bool loadedMismatch(const ChangeClusters& clusters, const RobotStage& robot, std::string& detail);
-  /// Writes heights into the model's columns and the rasteriser's shadow test.
+  /// Writes heights into the model's columns and the cameras' shadow tests.
   void accept(const std::vector<int>& cells, const std::vector<float>& heights,
-              Rasteriser& rasteriser);
+              CameraStage& cameras);
 
  private:
   const MonitorSetup& setup_;

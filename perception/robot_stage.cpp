@@ -19,6 +19,14 @@ const geometry::ObjectConfig* findObject(const MonitorSetup& s, const std::strin
 // A joint that turned less than this between two frames has not moved [rad]: encoder noise.
 constexpr double kStillJoint = 1e-4;
 
+std::vector<Eigen::Vector3d> cameraCentres(const MonitorSetup& s) {
+  std::vector<Eigen::Vector3d> eyes{s.camera.T_robot_camera.translation()};
+  for (const geometry::CameraConfig& c : s.more_cameras) {
+    eyes.push_back(c.T_robot_camera.translation());
+  }
+  return eyes;
+}
+
 }  // namespace
 
 RobotStage::RobotStage(const MonitorSetup& setup, const geometry::WorkspaceGrid& grid)
@@ -31,29 +39,43 @@ RobotStage::RobotStage(const MonitorSetup& setup, const geometry::WorkspaceGrid&
       footprint_cells_(grid.width(), grid.height()),
       waiting_(static_cast<size_t>(grid.size()), 0),
       own_zone_(static_cast<size_t>(grid.size()), 0),
-      eye_(setup.camera.T_robot_camera.translation()) {}
+      eyes_(cameraCentres(setup)) {}
 
-std::optional<Reason> RobotStage::poseAt(double t, std::string& detail) {
-  pose_ = joints_.at(t);
+std::optional<Reason> RobotStage::usable(const PoseAtFrame& pose, std::string& detail) const {
   const auto& fs = setup_.monitor.fail_safe;
-  if (!pose_.valid) {
+  if (!pose.valid) {
     detail = "no valid joint reading";
     return Reason::kUnknownPose;
   }
-  if (!pose_.carried_object.empty() && !findObject(setup_, pose_.carried_object)) {
-    detail = "unknown object '" + pose_.carried_object + "'";
+  if (!pose.carried_object.empty() && !findObject(setup_, pose.carried_object)) {
+    detail = "unknown object '" + pose.carried_object + "'";
     return Reason::kUnknownPose;
   }
-  if (pose_.skew > fs.max_joint_skew) {
-    detail = "joint reading " + std::to_string(pose_.skew) + " s from the frame";
+  if (pose.skew > fs.max_joint_skew) {
+    detail = "joint reading " + std::to_string(pose.skew) + " s from the frame";
     return Reason::kStaleJointState;
   }
   const double max_gap = fs.max_joint_gap * fs.joint_period;
-  if (pose_.gap > max_gap) {
-    detail = "joint readings " + std::to_string(pose_.gap) + " s apart around the frame (limit " +
+  if (pose.gap > max_gap) {
+    detail = "joint readings " + std::to_string(pose.gap) + " s apart around the frame (limit " +
              std::to_string(max_gap) + " s)";
     return Reason::kStaleJointState;
   }
+  return std::nullopt;
+}
+
+std::optional<Reason> RobotStage::poseAt(double t, std::string& detail) {
+  pose_ = joints_.at(t);
+  return usable(pose_, detail);
+}
+
+std::optional<Reason> RobotStage::bodyAt(double t, geometry::RobotBody& body,
+                                         std::string& detail) const {
+  const PoseAtFrame pose = joints_.at(t);
+  if (const std::optional<Reason> why = usable(pose, detail)) return why;
+  const geometry::ObjectConfig* object =
+      pose.carried_object.empty() ? nullptr : findObject(setup_, pose.carried_object);
+  body = model_.bodyAt(pose.q, object);
   return std::nullopt;
 }
 
@@ -152,15 +174,23 @@ bool RobotStage::inArmsShadow(int cell) const {
   // Set down: the object's top; picked up: the surface under it, no higher than the table.
   const double z =
       p == Place::kReleased ? place_top_[static_cast<size_t>(cell)] : setup_.table_height;
-  if (eye_.z() <= z) return false;
+  // Several cameras: shaded for any of them, whose view of the place then still changes.
+  for (const Eigen::Vector3d& eye : eyes_) {
+    if (inShadowFrom(eye, cell, z)) return true;
+  }
+  return false;
+}
+
+bool RobotStage::inShadowFrom(const Eigen::Vector3d& eye, int cell, double z) const {
+  if (eye.z() <= z) return false;
   // The links as the camera's centre C, a point light, casts them: each capsule end e above the
   // plane lands at C + (e - C)·s with s = (z - C.z) / (e.z - C.z), its radius scaled by s.
   const Eigen::Vector2d q = grid_.center(grid_.cellAt(cell));
   const double slack = 0.75 * grid_.cellSize();  // a cell is shaded where any part of it is
   auto land = [&](const Eigen::Vector3d& e, double& scale) {
-    scale = (z - eye_.z()) / (e.z() - eye_.z());
-    return Eigen::Vector2d(eye_.x() + (e.x() - eye_.x()) * scale,
-                           eye_.y() + (e.y() - eye_.y()) * scale);
+    scale = (z - eye.z()) / (e.z() - eye.z());
+    return Eigen::Vector2d(eye.x() + (e.x() - eye.x()) * scale,
+                           eye.y() + (e.y() - eye.y()) * scale);
   };
   for (const geometry::Capsule& link : body_.links) {
     if (std::max(link.a.z(), link.b.z()) + link.radius <= z) continue;

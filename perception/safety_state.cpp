@@ -66,6 +66,8 @@ const char* toString(Reason reason) {
       return "button obstructed";
     case Reason::kStopObstructed:
       return "stop button obstructed";
+    case Reason::kCameraFault:
+      return "camera fault";
     case Reason::kSeparationLost:
       return "protective separation lost";
   }

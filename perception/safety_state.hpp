@@ -44,6 +44,8 @@ enum class Reason {
   kStopObstructed,      ///< the STOP button is obstructed: the operator cannot stop (FAULT)
   kSeparationLost,      ///< speed and separation: a change is closer to the robot than even a
                         ///< standing robot's protective separation
+  kCameraFault,  ///< one of several cameras failed (no, frozen or bad frames, blind, moved): it
+                 ///< is left out; a HALT reason when the others do not see all of Z_d it saw
 };
 
 const char* toString(SafetyState state);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "perception/camera_stage.hpp"
 #include "perception/monitor_stages.hpp"
 #include "perception/unseen_flood.hpp"
 
@@ -64,11 +65,10 @@ int ChangeStage::compare(const BackgroundModel& model, const HeightRaster& curre
   return wide_count;
 }
 
-void ChangeStage::cluster(const DepthFrame& frame, const Rasteriser& rasteriser,
-                          HeightRaster& current) {
+void ChangeStage::cluster(const CameraStage& cameras, HeightRaster& current) {
   const size_t w = static_cast<size_t>(grid.width());
-  rasteriser.fillPoints(frame, wide_changes, current, static_cast<size_t>(wide_rows.first) * w,
-                        static_cast<size_t>(wide_rows.second) * w);
+  cameras.fillPoints(wide_changes, current, static_cast<size_t>(wide_rows.first) * w,
+                     static_cast<size_t>(wide_rows.second) * w);
   clusterer.cluster(wide_changes, current.point, clusters, wide_rows);
 }
 
