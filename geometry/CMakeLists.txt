@@ -11,6 +11,7 @@ add_library(cellguard_geometry
   reach.cpp
   zones.cpp
   identity.cpp
+  coverage.cpp
 )
 target_include_directories(cellguard_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cellguard_geometry PUBLIC cellguard_config_types Eigen3::Eigen
