@@ -31,6 +31,7 @@ target_link_libraries(cellguard_sim PUBLIC cellguard_dataset cellguard_config ce
                       PRIVATE opencv_core opencv_imgcodecs cellguard_warnings)
 
 add_subdirectory(ui)
+add_subdirectory(coverage)
 add_subdirectory(run)
 add_subdirectory(study)
 
@@ -60,7 +61,7 @@ add_executable(cellguard
 )
 target_include_directories(cellguard PRIVATE ${PROJECT_SOURCE_DIR} ${CLI11_INCLUDE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cellguard PRIVATE cellguard_study cellguard_ui_web cellguard_live cellguard_run cellguard_run_sim cellguard_sim cellguard_config cellguard_geometry cellguard_perception
+target_link_libraries(cellguard PRIVATE cellguard_coverage cellguard_study cellguard_ui_web cellguard_live cellguard_run cellguard_run_sim cellguard_sim cellguard_config cellguard_geometry cellguard_perception
                       cellguard_calib cellguard_ui_projector opencv_highgui opencv_videoio spdlog::spdlog cellguard_warnings)
 # The executable sits at the top of the build tree: build/cellguard.
 set_target_properties(cellguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

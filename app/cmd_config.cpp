@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/coverage/coverage_run.hpp"
 #include "config/cell_config.hpp"
 #include "config/config_error.hpp"
 #include "config/separation_check.hpp"
@@ -21,6 +22,9 @@ void addConfigCommand(CLI::App& app) {
     std::string path;
     std::vector<std::string> overrides;
     bool allow_undersized = false;
+    std::string coverage;
+    std::string scenario;
+    std::vector<double> table;
   };
   auto opts = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -36,12 +40,35 @@ void addConfigCommand(CLI::App& app) {
                   "override a value, e.g. --set zones.danger_margin=0.75 (repeatable; list items "
                   "by index: cameras.0.rate_hz=15)");
   addAllowUndersizedFlag(*cmd, opts->allow_undersized);
+  cmd->add_option("--coverage", opts->coverage,
+                  "also compute which workspace cells the cameras see, alone and fused, and which "
+                  "the robot shadows at sampled poses; print the shares and write this map (PNG)");
+  cmd->add_option("--scenario", opts->scenario,
+                  "with --coverage: sample the robot poses along this scenario's trajectory and "
+                  "take its table (default: rest pose + a 360° shoulder-pan sweep)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--table", opts->table,
+                  "with --coverage: the table top X_MIN X_MAX Y_MIN Y_MAX [m], robot frame "
+                  "(overrides the scenario's)")
+      ->expected(4);
   cmd->callback([opts]() {
     try {
+      coverage::CoverageRequest request;
+      if (!opts->coverage.empty()) {
+        request.out_png = opts->coverage;
+        request.scenario = opts->scenario;
+        if (!opts->table.empty()) {
+          request.table = {opts->table[0], opts->table[1], opts->table[2], opts->table[3]};
+        }
+        coverage::checkCoverageRequest(request);
+      } else if (!opts->scenario.empty() || !opts->table.empty()) {
+        throw config::ConfigError("--scenario/--table", "", "only apply with --coverage OUT.png");
+      }
       const config::CellConfig cell = config::loadCellConfig(opts->path, opts->overrides);
       const perception::SeparationReport report = config::separationReport(cell);
       std::cout << "# resolved from " << opts->path << "\n"
                 << config::separationText(cell, report) << config::toYaml(cell);
+      if (!request.out_png.empty()) coverage::runCoverage(cell, request, std::cout);
       config::requireSizedZone(cell, opts->allow_undersized);
     } catch (const config::ConfigError& e) {
       std::cerr << "error: " << e.what() << "\n";
