@@ -9,7 +9,7 @@ namespace {
 // BGR colours of the classes and outlines.
 const cv::Vec3b kSeenAll(235, 235, 235);
 const cv::Vec3b kSeenOnly[2] = {cv::Vec3b(230, 170, 90), cv::Vec3b(80, 170, 250)};
-const cv::Vec3b kSeenSome(120, 200, 200);
+const cv::Vec3b kSeenSome(200, 200, 120);  // teal
 const cv::Vec3b kShadowed(60, 40, 220);
 const cv::Vec3b kNever(40, 40, 40);
 const cv::Vec3b kTableLine(40, 160, 40);
