@@ -150,13 +150,15 @@ void describeFault(Reader& v, FaultConfig& f) {
        {"region", {"invalid_depth"}},
        {"translation", {"camera_bump"}},
        {"rotation_deg", {"camera_bump"}},
-       {"delay", {"joint_delay"}}});
+       {"delay", {"joint_delay"}},
+       {"camera", {"dropped_frames", "frozen_frames", "invalid_depth", "camera_bump"}}});
   v.field("start", f.start, atLeast(0), "s", true);
   v.field("duration", f.duration, greaterThan(0), "s", f.type != "camera_bump");
   v.field("region", f.region, "px, u0, v0, u1, v1 (half-open)", f.type == "invalid_depth");
   v.field("translation", f.translation, {}, "m, camera shift in the robot frame");
   v.field("rotation_deg", f.rotation_deg, {}, "deg, camera tilt about its x axis");
   v.field("delay", f.delay, greaterThan(0), "s, age of the reported pose", f.type == "joint_delay");
+  v.field("camera", f.camera, nonEmpty(), "the one cell camera it hits (default: every camera)");
 }
 
 // A true device's intrinsics against its nominal ones (`of`: "the cell's", "the nominal").
@@ -284,14 +286,29 @@ void checkNames(const ScenarioConfig& s, const std::string& file) {
 }
 
 void checkFaults(const ScenarioConfig& s, const std::string& file) {
-  const auto& k = s.cell.cameras.front().intrinsics;
+  const auto& cameras = s.cell.cameras;
   for (size_t i = 0; i < s.faults.size(); ++i) {
-    const auto& r = s.faults[i].region;
-    if (s.faults[i].type == "invalid_depth" &&
-        !(r[0] >= 0 && r[1] >= 0 && r[0] < r[2] && r[1] < r[3] && r[2] <= k.width &&
-          r[3] <= k.height))
-      throw ConfigError(file, indexed("faults", i, "region"),
-                        "must satisfy 0 <= u0 < u1 <= width and 0 <= v0 < v1 <= height");
+    const FaultConfig& f = s.faults[i];
+    std::string names;
+    bool known = f.camera.empty();
+    for (const auto& c : cameras) {
+      names += (names.empty() ? "" : ", ") + c.name;
+      known = known || c.name == f.camera;
+    }
+    if (!known)
+      throw ConfigError(file, indexed("faults", i, "camera"),
+                        "'" + f.camera + "' is not a camera of the cell (" + names + ")");
+    if (f.type != "invalid_depth") continue;
+    const auto& r = f.region;
+    for (const auto& c : cameras) {
+      const auto& k = c.intrinsics;
+      if (!f.camera.empty() && c.name != f.camera) continue;
+      if (!(r[0] >= 0 && r[1] >= 0 && r[0] < r[2] && r[1] < r[3] && r[2] <= k.width &&
+            r[3] <= k.height))
+        throw ConfigError(file, indexed("faults", i, "region"),
+                          "must satisfy 0 <= u0 < u1 <= width and 0 <= v0 < v1 <= height (camera " +
+                              c.name + ")");
+    }
   }
 }
 

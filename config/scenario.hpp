@@ -109,6 +109,9 @@ struct FaultConfig {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< camera_bump, robot frame [m]
   double rotation_deg = 0.0;  ///< camera_bump, about the camera's x axis [deg]
   double delay = 0.0;         ///< joint_delay: readings show the pose this long ago [s]
+  /// Camera faults (dropped_frames, frozen_frames, invalid_depth, camera_bump): the name of the
+  /// one cell camera it hits (key `camera`); empty: every camera.
+  std::string camera;
 };
 
 /// Where the printed board lies in a calibration scenario with the board on the table, and for

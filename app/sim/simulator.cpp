@@ -18,22 +18,44 @@ Material materialOf(const std::string& name) {
   return name == "dark" ? Material::kDark : Material::kMatte;
 }
 
+// Camera k's depth-noise seed: camera 0 keeps the scenario's seed, so its frames are those of a
+// one-camera cell; the others are spread by a large odd constant (2^64 / golden ratio).
+std::uint64_t cameraSeed(int seed, size_t k) {
+  return static_cast<std::uint64_t>(seed) + 0x9E3779B97F4A7C15ull * k;
+}
+
 }  // namespace
+
+std::vector<perception::DepthFrame> takeFrames(SimFrame& frame) {
+  std::vector<perception::DepthFrame> out;
+  out.reserve(1 + frame.more_cameras.size());
+  out.push_back(std::move(frame.depth));
+  for (auto& f : frame.more_cameras) out.push_back(std::move(f));
+  frame.depth = {};
+  frame.more_cameras.clear();
+  return out;
+}
 
 Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& options)
     : scenario_(scenario),
       options_(options),
       camera_config_(scenario.cell.cameras.front()),
-      camera_(std::make_unique<geometry::PinholeCamera>(camera_config_)),
-      renderer_(std::make_unique<Renderer>(*camera_)),
       grid_(scenario.cell.workspace.grid),
       model_(scenario.cell.robot),
-      noise_(options.noise, camera_config_.min_range, camera_config_.max_range),
-      rng_(static_cast<std::uint64_t>(scenario.seed)),
       ir_rng_(static_cast<std::uint32_t>(scenario.seed) + 7919u) {
+  const auto& cameras = scenario_.cell.cameras;
+  views_.resize(cameras.size());
+  for (size_t k = 0; k < cameras.size(); ++k) {
+    CameraView& v = views_[k];
+    v.config = cameras[k];
+    v.camera = std::make_unique<geometry::PinholeCamera>(v.config);
+    v.renderer = std::make_unique<Renderer>(*v.camera);
+    v.noise = std::make_unique<DepthNoise>(options.noise, v.config.min_range, v.config.max_range);
+    v.rng.seed(cameraSeed(scenario.seed, k));
+  }
   if (scenario_.calibration.present) {
     true_camera_ = std::make_unique<geometry::PinholeCamera>(config::trueCamera(scenario_));
-    renderer_ = std::make_unique<Renderer>(*true_camera_);
+    views_[0].renderer = std::make_unique<Renderer>(*true_camera_);
     if (scenario_.calibration.projector.present) {
       projector_ = std::make_unique<ProjectorLight>(config::trueProjector(scenario_),
                                                     scenario_.calibration.projector.gain);
@@ -189,9 +211,19 @@ void Simulator::emitReadings(double /*t_from*/, double t_to, SimFrame& frame) {
   frame.robot_state = last_reading_;
 }
 
+bool Simulator::hits(const config::FaultConfig& f, int k) const {
+  return f.camera.empty() || f.camera == view(k).config.name;
+}
+
 bool Simulator::faultActive(const std::string& type, double t) const {
+  for (int k = 0; k < cameraCount(); ++k)
+    if (faultActive(type, t, k)) return true;
+  return false;
+}
+
+bool Simulator::faultActive(const std::string& type, double t, int k) const {
   for (const auto& f : scenario_.faults) {
-    if (f.type != type || t < f.start) continue;
+    if (f.type != type || t < f.start || !hits(f, k)) continue;
     if (type == "camera_bump" || t < f.start + f.duration) return true;
   }
   return false;
@@ -262,45 +294,68 @@ void Simulator::placeBoard() {
   board_ = b;
 }
 
-void Simulator::renderDepth(double t, SimFrame& frame) {
-  const Renderer* renderer = renderer_.get();
-  if (faultActive("camera_bump", t)) {
-    if (!bumped_renderer_) {
-      geometry::CameraConfig moved = camera_config_;
-      for (const auto& f : scenario_.faults) {
-        if (f.type != "camera_bump") continue;
-        moved.T_robot_camera.translation() += f.translation;
-        moved.T_robot_camera.linear() =
-            moved.T_robot_camera.linear() *
-            Eigen::AngleAxisd(f.rotation_deg * kPi / 180.0, Eigen::Vector3d::UnitX()).matrix();
-      }
-      bumped_camera_ = std::make_unique<geometry::PinholeCamera>(moved);
-      bumped_renderer_ = std::make_unique<Renderer>(*bumped_camera_);
+const Renderer& Simulator::rendererAt(int k, double t) {
+  CameraView& v = views_[static_cast<size_t>(k)];
+  if (!faultActive("camera_bump", t, k)) return *v.renderer;
+  if (!v.bumped_renderer) {
+    geometry::CameraConfig moved = v.config;
+    for (const auto& f : scenario_.faults) {
+      if (f.type != "camera_bump" || !hits(f, k)) continue;
+      moved.T_robot_camera.translation() += f.translation;
+      moved.T_robot_camera.linear() =
+          moved.T_robot_camera.linear() *
+          Eigen::AngleAxisd(f.rotation_deg * kPi / 180.0, Eigen::Vector3d::UnitX()).matrix();
     }
-    renderer = bumped_renderer_.get();
+    v.bumped_camera = std::make_unique<geometry::PinholeCamera>(moved);
+    v.bumped_renderer = std::make_unique<Renderer>(*v.bumped_camera);
   }
-  renderer->render(scene_, render_);
-  auto& depth = frame.depth.depth_mm;
-  noise_.apply(render_, scene_, rng_, depth);
-  if (faultActive("frozen_frames", t) && !last_delivered_.empty()) depth = last_delivered_;
-  const int w = render_.width;
+  return *v.bumped_renderer;
+}
+
+void Simulator::renderView(int k, double t, perception::DepthFrame& out) {
+  CameraView& v = views_[static_cast<size_t>(k)];
+  rendererAt(k, t).render(scene_, v.render);
+  auto& depth = out.depth_mm;
+  // A dropped frame is still drawn with noise, so the noise stream is the same with or without
+  // the fault.
+  v.noise->apply(v.render, scene_, v.rng, depth);
+  if (faultActive("frozen_frames", t, k) && !v.last_delivered.empty()) depth = v.last_delivered;
+  const int w = v.render.width;
   for (const auto& f : scenario_.faults) {
-    if (f.type != "invalid_depth" || t < f.start || t >= f.start + f.duration) continue;
-    for (int v = static_cast<int>(f.region[1]); v < static_cast<int>(f.region[3]); ++v)
+    if (f.type != "invalid_depth" || t < f.start || t >= f.start + f.duration || !hits(f, k))
+      continue;
+    for (int row = static_cast<int>(f.region[1]); row < static_cast<int>(f.region[3]); ++row)
       for (int u = static_cast<int>(f.region[0]); u < static_cast<int>(f.region[2]); ++u)
-        depth[static_cast<size_t>(v * w + u)] = 0;
+        depth[static_cast<size_t>(row * w + u)] = 0;
+  }
+  if (faultActive("dropped_frames", t, k))
+    depth.clear();
+  else
+    v.last_delivered = depth;
+}
+
+void Simulator::renderDepth(double t, SimFrame& frame) {
+  frame.more_cameras.resize(views_.size() - 1);
+  bool any = false;
+  for (int k = 0; k < cameraCount(); ++k) {
+    perception::DepthFrame& out = k == 0 ? frame.depth : frame.more_cameras[k - 1];
+    renderView(k, t, out);
+    any = any || !out.depth_mm.empty();
   }
   if (board_) {
     std::vector<PrintedBoard> boards{*board_};
     const ProjectorLight* light = projector_ && projector_->lit() ? projector_.get() : nullptr;
     if (light) projector_->prepare(scene_);
-    renderIr(render_, renderer->camera(), scene_, boards, ir_, ir_rng_, frame.ir, light);
+    renderIr(views_[0].render, rendererAt(0, t).camera(), scene_, boards, ir_, ir_rng_, frame.ir,
+             light);
+    if (frame.depth.depth_mm.empty()) frame.ir.clear();
   }
-  frame.delivered = !faultActive("dropped_frames", t);
-  if (frame.delivered)
-    last_delivered_ = depth;
-  else
-    depth.clear(), frame.ir.clear();
+  frame.delivered = any;
+}
+
+const geometry::PinholeCamera& Simulator::seenFrom(int k) const {
+  const CameraView& v = view(k);
+  return faultActive("camera_bump", time_, k) && v.bumped_camera ? *v.bumped_camera : *v.camera;
 }
 
 void Simulator::computeTruth(const std::vector<bool>& person_ids, SimFrame& frame) const {
@@ -321,16 +376,17 @@ void Simulator::computeTruth(const std::vector<bool>& person_ids, SimFrame& fram
   t.min_distance_xy_m = distanceXY(capsules, body);
   t.min_distance_m = distance3D(capsules, body);
   t.contact = p && t.robot_moving && t.min_distance_m <= 0.0;
-  t.person_visible_cells =
-      p && options_.render
-          ? visibleCells(grid_, faultActive("camera_bump", time_) ? *bumped_camera_ : *camera_,
-                         render_, person_ids)
-          : 0;
+  t.person_visible_cells = 0;
+  if (p && options_.render) {
+    geometry::Mask seen(grid_.width(), grid_.height());
+    for (int k = 0; k < cameraCount(); ++k)
+      markVisibleCells(grid_, seenFrom(k), view(k).render, person_ids, seen);
+    t.person_visible_cells = seen.count();
+  }
   if (p)
-    buttonTruth(
-        grid_, scenario_.cell.buttons, scenario_.cell.workspace.table_height,
-        (faultActive("camera_bump", time_) && bumped_camera_ ? *bumped_camera_ : *camera_).origin(),
-        {p->handPosition(Hand::kLeft), p->handPosition(Hand::kRight)}, capsules, t);
+    buttonTruth(grid_, scenario_.cell.buttons, scenario_.cell.workspace.table_height,
+                seenFrom(0).origin(), {p->handPosition(Hand::kLeft), p->handPosition(Hand::kRight)},
+                capsules, t);
   t.objects_mask = geometry::Mask(grid_.width(), grid_.height());
   for (const auto& o : objects_)
     if (o.in_scene && o.holder == Holder::kNone) rasteriseBoxXY(grid_, o.box, t.objects_mask);
@@ -348,11 +404,16 @@ SimFrame Simulator::step(const RobotCommand& command) {
   buildScene(person_ids);
   if (options_.render) renderDepth(t, frame);
   computeTruth(person_ids, frame);
-  frame.depth.index = next_frame_;
-  frame.depth.timestamp = t;
-  frame.depth.camera = 0;
-  frame.depth.width = render_.width;
-  frame.depth.height = render_.height;
+  frame.more_cameras.resize(views_.size() - 1);
+  for (int k = 0; k < cameraCount(); ++k) {
+    perception::DepthFrame& out = k == 0 ? frame.depth : frame.more_cameras[k - 1];
+    out.index = next_frame_;
+    out.timestamp = t;
+    out.camera = k;
+    // Before the first rendered step the size is 0, as it always was for camera 0.
+    out.width = view(k).render.width;
+    out.height = view(k).render.height;
+  }
   ++next_frame_;
   return frame;
 }

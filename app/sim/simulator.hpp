@@ -29,12 +29,21 @@ struct RobotCommand {
 };
 
 /// What the sensors deliver for one frame, and the truth behind it.
+///
+/// Every camera of the cell is rendered at the same instant (camera 0's frame times). A camera
+/// that delivered nothing for this frame (a dropped_frames fault on it) keeps its slot: its
+/// DepthFrame has index, timestamp, camera, width and height set and an empty depth_mm.
 struct SimFrame {
-  /// False when a dropped_frames fault swallowed this frame: `depth` is then empty.
+  /// False when a dropped_frames fault swallowed this frame on every camera: every frame
+  /// (depth and more_cameras) is then empty. A fault on some cameras only leaves this true.
   bool delivered = true;
+  /// Camera 0's frame (depth.camera = 0); empty depth_mm when camera 0 delivered nothing.
   perception::DepthFrame depth;
-  /// The amplitude (IR) image beside the depth, the same pixels (row-major); empty unless the
-  /// scenario has a calibration section (or a dropped frame).
+  /// The frames of cameras 1..N-1 in the cell's order (.camera = its index, the same index and
+  /// timestamp as `depth`); empty for a one-camera cell.
+  std::vector<perception::DepthFrame> more_cameras;
+  /// Camera 0's amplitude (IR) image beside its depth, the same pixels (row-major); empty unless
+  /// the scenario has a calibration section (or camera 0 delivered nothing).
   std::vector<std::uint16_t> ir;
   /// Joint readings that arrived since the previous frame, in time order, at their own rate.
   std::vector<perception::RobotState> joint_readings;
@@ -43,13 +52,18 @@ struct SimFrame {
   FrameTruth truth;
 };
 
+/// Moves every camera's frame out of `frame` as one vector in camera order (depth, then
+/// more_cameras): the set a multi-camera monitor takes. `frame.depth` and `frame.more_cameras`
+/// are left empty.
+std::vector<perception::DepthFrame> takeFrames(SimFrame& frame);
+
 /// Knobs that are not part of a scenario file.
 struct SimOptions {
   DepthNoiseConfig noise;
   PersonBody body;
   double substep = 0.002;  ///< physics step of robot and person [s]
-  /// False: truth and joint readings only, no depth image (fast scripted-event checks);
-  /// person_visible_cells is then 0.
+  /// False: truth and joint readings only, no depth image of any camera (fast scripted-event
+  /// checks); person_visible_cells is then 0.
   bool render = true;
   /// Empty: the arm is drawn as the monitor's capsules (geometry::RobotModel::bodyAt), which
   /// needs nothing outside the project. Otherwise a folder with UR's collision meshes
@@ -59,9 +73,11 @@ struct SimOptions {
   std::filesystem::path robot_meshes;
 };
 
-/// The workcell simulator: steps a scenario frame by frame at the camera's rate, rendering the
-/// first camera of the cell. Closed loop: the caller passes the monitor's command each step;
-/// open loop: pass the default command.
+/// The workcell simulator: steps a scenario frame by frame at the first camera's rate, rendering
+/// every camera of the cell from its own pose with its own noise stream (camera 0's stream is
+/// seeded with the scenario seed, so its frames do not depend on the other cameras), which
+/// costs one render per camera and frame. Closed loop: the caller passes the monitor's command each
+/// step; open loop: pass the default command.
 ///
 /// The safety chain is modelled (docs/simulator.md, "The safety chain"): the command passed to
 /// step() is the decision made on the frame the previous step() returned (captured at t); it
@@ -99,12 +115,17 @@ class Simulator {
 
   const config::ScenarioConfig& scenario() const { return scenario_; }
   const geometry::WorkspaceGrid& grid() const { return grid_; }
-  /// The calibrated camera (what the monitor is told), not a bumped one.
-  const geometry::PinholeCamera& camera() const { return *camera_; }
-  /// The camera the frames are rendered from: camera() unless a calibration scenario moves it
-  /// (config::trueCamera), the truth a calibration must recover.
+  /// Camera 0 as calibrated (what the monitor is told), not a bumped one.
+  const geometry::PinholeCamera& camera() const { return camera(0); }
+  /// Camera k (an index into the cell's cameras) as calibrated. Throws std::out_of_range for a
+  /// camera the cell does not have.
+  const geometry::PinholeCamera& camera(int k) const { return *view(k).camera; }
+  /// Number of cameras rendered: the cell's cameras.
+  int cameraCount() const { return static_cast<int>(views_.size()); }
+  /// The camera camera 0's frames are rendered from: camera() unless a calibration scenario
+  /// moves it (config::trueCamera), the truth a calibration must recover.
   const geometry::PinholeCamera& renderCamera() const {
-    return true_camera_ ? *true_camera_ : *camera_;
+    return true_camera_ ? *true_camera_ : camera();
   }
   /// A calibration scenario's projector (config::trueProjector): what it is shown lights the
   /// following frames' IR images. Null when the scenario has none.
@@ -116,9 +137,11 @@ class Simulator {
   const ChainTiming& chain() const { return chain_; }
   const RobotMotion& robot() const { return *motion_; }
   const Person* person() const;
-  /// The scene and exact render of the last step.
+  /// The scene and camera 0's exact render of the last step.
   const Scene& lastScene() const { return scene_; }
-  const RenderImage& lastRender() const { return render_; }
+  const RenderImage& lastRender() const { return lastRender(0); }
+  /// Camera k's exact render of the last step (empty before the first rendered step).
+  const RenderImage& lastRender(int k) const { return view(k).render; }
   const std::vector<MovableObject>& objects() const { return objects_; }
   /// The signals the scripts raise and wait for; a driver may raise its own (the study's
   /// operator model releases the robot's `wait` waypoints this way).
@@ -144,20 +167,40 @@ class Simulator {
   void buildScene(std::vector<bool>& person_ids);
   /// Places a calibration scenario's board for the current time and adds it to the scene.
   void placeBoard();
+  /// One camera's view: its cameras, renderer, noise stream and last frames.
+  struct CameraView {
+    geometry::CameraConfig config;
+    std::unique_ptr<geometry::PinholeCamera> camera;  ///< as calibrated
+    std::unique_ptr<Renderer> renderer;               ///< from camera, or camera 0's true camera
+    std::unique_ptr<geometry::PinholeCamera> bumped_camera;  ///< made at the first bump
+    std::unique_ptr<Renderer> bumped_renderer;
+    std::unique_ptr<DepthNoise> noise;
+    std::mt19937_64 rng;
+    RenderImage render;
+    std::vector<std::uint16_t> last_delivered;
+  };
+  const CameraView& view(int k) const { return views_.at(static_cast<size_t>(k)); }
+  /// Renders camera k into `out` (its depth; empty when dropped) at frame time t.
+  void renderView(int k, double t, perception::DepthFrame& out);
+  /// Camera k's renderer at time t: its bumped one while a camera_bump fault hits it.
+  const Renderer& rendererAt(int k, double t);
   void renderDepth(double t, SimFrame& frame);
   void computeTruth(const std::vector<bool>& person_ids, SimFrame& frame) const;
+  /// The camera whose view camera k's render is (bumped or as calibrated), for the truth.
+  const geometry::PinholeCamera& seenFrom(int k) const;
   std::string activeFaults(double t) const;
+  /// Any fault of `type` active at t (on any camera for camera faults).
   bool faultActive(const std::string& type, double t) const;
+  /// A fault of `type` active at t that hits camera k (its `camera` key is empty or k's name).
+  bool faultActive(const std::string& type, double t, int k) const;
+  bool hits(const config::FaultConfig& f, int k) const;
   const geometry::ObjectConfig* cellObject(const std::string& name) const;
 
   config::ScenarioConfig scenario_;
   SimOptions options_;
-  geometry::CameraConfig camera_config_;
-  std::unique_ptr<geometry::PinholeCamera> camera_;
-  std::unique_ptr<Renderer> renderer_;
+  geometry::CameraConfig camera_config_;  // camera 0: the frame rate
+  std::vector<CameraView> views_;         // one per camera of the cell, in its order
   std::unique_ptr<geometry::PinholeCamera> true_camera_;  // calibration scenarios only
-  std::unique_ptr<geometry::PinholeCamera> bumped_camera_;
-  std::unique_ptr<Renderer> bumped_renderer_;
   geometry::WorkspaceGrid grid_;
   geometry::RobotModel model_;
   ChainTiming chain_;
@@ -166,8 +209,6 @@ class Simulator {
   std::unique_ptr<RobotMotion> motion_;
   std::unique_ptr<PersonScript> person_;
   std::unique_ptr<RobotMeshes> robot_meshes_;  ///< null: capsules
-  DepthNoise noise_;
-  std::mt19937_64 rng_;
   int capability_cells_ = 25;
   std::uint64_t frame_count_ = 0;
   std::uint64_t next_frame_ = 0;
@@ -176,11 +217,9 @@ class Simulator {
   std::deque<Sample> history_;
   std::optional<geometry::JointVector> external_q_;
   perception::RobotState last_reading_;
-  std::vector<std::uint16_t> last_delivered_;
   std::vector<MovableObject> objects_;
   Scene static_scene_;
   Scene scene_;
-  RenderImage render_;
   std::optional<PrintedBoard> board_;
   std::unique_ptr<ProjectorLight> projector_;
   IrConfig ir_;

@@ -187,6 +187,13 @@ double distance3D(const std::vector<geometry::Capsule>& person, const geometry::
 int visibleCells(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
                  const RenderImage& image, const std::vector<bool>& ids) {
   geometry::Mask seen(grid.width(), grid.height());
+  markVisibleCells(grid, camera, image, ids, seen);
+  return seen.count();
+}
+
+void markVisibleCells(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
+                      const RenderImage& image, const std::vector<bool>& ids,
+                      geometry::Mask& seen) {
   const auto& rays = camera.robotRays();
   for (size_t i = 0; i < image.id.size(); ++i) {
     const auto id = image.id[i];
@@ -194,7 +201,6 @@ int visibleCells(const geometry::WorkspaceGrid& grid, const geometry::PinholeCam
     const Eigen::Vector3d p = camera.origin() + image.depth[i] * rays[i].cast<double>();
     if (const auto cell = grid.cellOf(p.x(), p.y())) seen.set(cell->ix, cell->iy);
   }
-  return seen.count();
 }
 
 void dangerTruth(const geometry::WorkspaceGrid& grid, const geometry::Zones& zones,

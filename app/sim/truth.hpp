@@ -64,6 +64,11 @@ double distanceXY(const std::vector<geometry::Capsule>& person, const geometry::
 /// 3-D distance [m] between any capsule and the robot body (capsules and object box); 0 when they
 /// touch or overlap, +infinity for no capsules or an empty body.
 double distance3D(const std::vector<geometry::Capsule>& person, const geometry::RobotBody& robot);
+/// Sets in `seen` (a mask of `grid`) the cells where a pixel's first hit belongs to one of `ids`
+/// (ids[k] true), from an exact render of `camera`; calls for several cameras give the cells
+/// seen by any of them.
+void markVisibleCells(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
+                      const RenderImage& image, const std::vector<bool>& ids, geometry::Mask& seen);
 /// Cells where a pixel's first hit belongs to one of `ids` (ids[k] true), from an exact render.
 int visibleCells(const geometry::WorkspaceGrid& grid, const geometry::PinholeCamera& camera,
                  const RenderImage& image, const std::vector<bool>& ids);
