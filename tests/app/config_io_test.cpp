@@ -42,6 +42,33 @@ TEST(ScenarioConfigTest, ErrorsNameTheFileAndKey) {
   EXPECT_NE(errorOf("mode: fast\n").find("bad.yaml: mode: must be one of"), std::string::npos);
 }
 
+TEST(ScenarioConfigTest, FaultCameraKeyNamesACellCamera) {
+  const std::string head =
+      "name: t\ncell: " + config::shippedConfig("cells/engine_assembly.yaml").string() + "\n";
+  const config::ScenarioConfig s = config::parseScenario(
+      head + "faults: [{type: frozen_frames, start: 1, duration: 1, camera: kinect_ceiling}]\n",
+      "ok.yaml", ".");
+  EXPECT_EQ(s.faults.at(0).camera, "kinect_ceiling");
+  const std::string unknown = errorOf(
+      "faults: [{type: dropped_frames, start: 1, duration: 1}, "
+      "{type: camera_bump, start: 2, camera: side}]\n");
+  EXPECT_NE(unknown.find("bad.yaml: faults[1].camera: 'side' is not a camera of the cell "
+                         "(kinect_ceiling)"),
+            std::string::npos)
+      << unknown;
+  const std::string joints =
+      errorOf("faults: [{type: joints_stop, start: 1, duration: 1, camera: kinect_ceiling}]\n");
+  EXPECT_NE(joints.find("bad.yaml: faults[0].camera: does not apply to 'joints_stop'"),
+            std::string::npos)
+      << joints;
+  EXPECT_NE(errorOf("faults: [{type: frozen_frames, start: 1, duration: 1, camera: ''}]\n")
+                .find("bad.yaml: faults[0].camera"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults: [{type: frozen_frames, start: 1, duration: 1, camera: [a]}]\n")
+                .find("bad.yaml: faults[0].camera"),
+            std::string::npos);
+}
+
 TEST(ScenarioConfigTest, AllShippedScenariosParse) {
   for (const char* name :
        {"engine_assembly", "intrusions", "static_object", "buttons", "empty_cell", "faults"})
