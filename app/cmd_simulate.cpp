@@ -43,7 +43,7 @@ void runSimulation(const SimulateOptions& o) {
   sim::SimOptions options;
   options.robot_meshes = o.robot_meshes;
   sim::Simulator simulator(scenario, options);
-  sim::SimDatasetWriter writer(o.out, scenario.cell, simulator.camera(), {o.pcd, 1});
+  sim::SimDatasetWriter writer(o.out, scenario.cell, {o.pcd, 1});
   sim::StandInController controller(scenario.cell);
   const bool closed = scenario.mode == "closed_loop";
   const auto start = std::chrono::steady_clock::now();
@@ -73,7 +73,7 @@ void runSimulation(const SimulateOptions& o) {
   writer.finish(info);
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "simulate: wrote " << writer.framesWritten() << " depth frames of "
+  std::cerr << "simulate: wrote " << writer.framesWritten() << " frames of "
             << simulator.frameCount() << " to " << o.out << " in " << secs << " s ("
             << simulator.frameCount() / std::max(secs, 1e-9) << " frames/s)";
   if (closed)
@@ -88,8 +88,9 @@ void addSimulateCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Simulate a workcell scenario (a ceiling Kinect V2 watching a UR5 and a person) and write "
-      "it as a dataset: depth/NNNNNN.png (16-bit mm), frames.csv, joints.csv, truth.csv, truth "
-      "masks, cell.yaml and dataset.yaml (docs/simulator.md). In closed-loop mode the robot obeys "
+      "it as a dataset: depth/NNNNNN.png (16-bit mm; every further camera of the cell in "
+      "depth_<camera name>/), frames.csv, joints.csv, truth.csv, truth masks, cell.yaml and "
+      "dataset.yaml (docs/simulator.md). In closed-loop mode the robot obeys "
       "a truth-based stand-in for the monitor: it stops when the person is truly in the danger "
       "zone or presses STOP, and moves again only after ENABLE+GO with the danger zone clear, as "
       "the real monitor does; the real monitor closes the loop in 'cellguard demo'.");
@@ -101,7 +102,10 @@ void addSimulateCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--duration", opts->duration, "seconds to simulate (default: the scenario's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--pcd", opts->pcd, "also write organized clouds/NNNNNN.pcd (camera frame, m)");
+  cmd->add_flag(
+      "--pcd", opts->pcd,
+      "also write organized clouds/NNNNNN.pcd (camera frame, m; clouds_<camera name>/ for further "
+      "cameras)");
   cmd->add_flag("--open-loop", opts->open_loop, "play the robot trajectory without stopping");
   addAllowUndersizedFlag(*cmd, opts->allow_undersized);
   cmd->add_flag("--force", opts->force, "write into a non-empty --out folder (replaces a dataset)");

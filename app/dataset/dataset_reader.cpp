@@ -40,29 +40,66 @@ void checkTimeline(const fs::path& file, const std::vector<int>& lines, const Li
   }
 }
 
+// One camera's folder for the listing: its depth or cloud folder.
+fs::path cameraFolder(const config::DatasetCamera& cam, const ListOptions& o, const fs::path& dir) {
+  if (o.clouds && cam.cloud_dir.empty()) {
+    throw InputError((dir / "dataset.yaml").string() + ": the dataset has no clouds" + " (camera " +
+                     cam.name + ")");
+  }
+  return dir / (o.clouds ? cam.cloud_dir : cam.depth_dir);
+}
+
+// A timestamp field of frames.csv: empty (that camera delivered nothing) when `may_be_empty`.
+bool timestampField(const std::string& field, bool may_be_empty, double& t, bool& present) {
+  present = !field.empty();
+  t = 0.0;
+  return present ? toDouble(field, t) : may_be_empty;
+}
+
+// Parses one frames.csv row into `ref`; false for a bad row.
+bool parseFrameRow(const std::string& row, const std::vector<fs::path>& folders, bool clouds,
+                   FrameRef& ref) {
+  const auto f = splitCsv(row);
+  const size_t n = folders.size();
+  if (f.size() != n + 1 || !toIndex(f[0], ref.index)) return false;
+  char stem[32];
+  std::snprintf(stem, sizeof(stem), "%06llu", static_cast<unsigned long long>(ref.index));
+  const std::string name = std::string(stem) + (clouds ? ".pcd" : ".png");
+  bool any = false;
+  std::vector<CameraRef> cams(n);
+  for (size_t k = 0; k < n; ++k) {
+    bool present = false;
+    if (!timestampField(f[k + 1], n > 1, cams[k].timestamp, present)) return false;
+    if (present) cams[k].file = folders[k] / name;
+    if (present && !any) ref.timestamp = cams[k].timestamp;
+    any = any || present;
+  }
+  ref.file = cams[0].file;
+  ref.more.assign(cams.begin() + 1, cams.end());
+  return any;
+}
+
 void listFramesCsv(const ListOptions& o, DatasetListing& d) {
   const fs::path csv = d.dir / "frames.csv";
   if (!fs::exists(csv))
     throw InputError(csv.string() + ": missing (every dataset lists its frames)");
-  const config::DatasetCamera& cam = d.info->cameras.front();
-  const bool clouds = o.clouds;
-  if (clouds && cam.cloud_dir.empty()) {
-    throw InputError((d.dir / "dataset.yaml").string() + ": the dataset has no clouds");
+  std::vector<fs::path> folders;
+  std::string header = "index,timestamp";
+  for (size_t k = 0; k < d.info->cameras.size(); ++k) {
+    folders.push_back(cameraFolder(d.info->cameras[k], o, d.dir));
+    if (k > 0) header += ",timestamp_" + d.info->cameras[k].name;
   }
-  const fs::path folder = d.dir / (clouds ? cam.cloud_dir : cam.depth_dir);
-  char stem[32];
+  const std::string expected =
+      header + (folders.size() > 1 ? " (a field per camera, empty: it delivered nothing)" : "");
   std::vector<int> lines;
-  for (const auto& [n, row] : csvRows(csv, "index,timestamp")) {
-    const auto f = splitCsv(row);
+  for (const auto& [n, row] : csvRows(csv, header)) {
     FrameRef ref;
-    if (f.size() != 2 || !toIndex(f[0], ref.index) || !toDouble(f[1], ref.timestamp)) {
+    if (!parseFrameRow(row, folders, o.clouds, ref)) {
       const FrameRef* last = d.frames.empty() ? nullptr : &d.frames.back();
-      d.issues.push_back({where(csv, n) + "bad row '" + row + "' (expected index,timestamp)",
+      d.issues.push_back({where(csv, n) + "bad row '" + row + "' (expected " + expected + ")",
                           last ? last->index + 1 : 0, last ? last->timestamp : 0.0});
       continue;
     }
-    std::snprintf(stem, sizeof(stem), "%06llu", static_cast<unsigned long long>(ref.index));
-    ref.file = folder / (std::string(stem) + (clouds ? ".pcd" : ".png"));
     d.frames.push_back(ref);
     lines.push_back(n);
   }
@@ -244,6 +281,32 @@ perception::DepthFrame readFrame(const FrameRef& ref, int width, int height) {
     readCloud(ref, width, height, out);
   } else {
     readImage(ref, width, height, out);
+  }
+  return out;
+}
+
+std::vector<perception::DepthFrame> readFrameSet(
+    const FrameRef& ref, const std::vector<config::DatasetCamera>& cameras) {
+  if (cameras.empty() || ref.more.size() + 1 != cameras.size()) {
+    throw InputError(frameLabel(ref) + "lists " + std::to_string(ref.more.size() + 1) +
+                     " cameras, the dataset has " + std::to_string(cameras.size()));
+  }
+  std::vector<perception::DepthFrame> out;
+  out.reserve(cameras.size());
+  for (size_t k = 0; k < cameras.size(); ++k) {
+    const CameraRef cam = k == 0 ? CameraRef{ref.file, ref.timestamp} : ref.more[k - 1];
+    const int w = cameras[k].width, h = cameras[k].height;
+    if (cam.file.empty()) {
+      perception::DepthFrame empty;
+      empty.index = ref.index;
+      empty.timestamp = ref.timestamp;  // the set's time, as the simulator gives an empty slot
+      empty.width = w;
+      empty.height = h;
+      out.push_back(std::move(empty));
+    } else {
+      out.push_back(readFrame(FrameRef(ref.index, cam.timestamp, cam.file), w, h));
+    }
+    out.back().camera = static_cast<int>(k);
   }
   return out;
 }

@@ -12,9 +12,20 @@ namespace fs = std::filesystem;
 using dataset::checkWritten;
 
 SimDatasetWriter::SimDatasetWriter(const fs::path& dir, const config::CellConfig& cell,
+                                   const dataset::DatasetWriterOptions& options)
+    : writer_(dir, cell, options), png_compression_(options.png_compression) {
+  start();
+}
+
+SimDatasetWriter::SimDatasetWriter(const fs::path& dir, const config::CellConfig& cell,
                                    const geometry::PinholeCamera& camera,
                                    const dataset::DatasetWriterOptions& options)
     : writer_(dir, cell, camera, options), png_compression_(options.png_compression) {
+  start();
+}
+
+void SimDatasetWriter::start() {
+  const fs::path& dir = writer_.dir();
   fs::create_directories(dir / "truth");
   truth_ = std::fopen((dir / "truth.csv").c_str(), "w");
   checkWritten(truth_ != nullptr, dir / "truth.csv");
@@ -33,7 +44,12 @@ void SimDatasetWriter::writeMask(const geometry::Mask& mask, const fs::path& pat
 }
 
 void SimDatasetWriter::write(const SimFrame& frame) {
-  if (frame.delivered) writer_.writeFrame(frame.depth);
+  if (frame.delivered) {
+    std::vector<const perception::DepthFrame*> set{&frame.depth};
+    for (const auto& f : frame.more_cameras) set.push_back(&f);
+    set.resize(static_cast<size_t>(writer_.cameraCount()));  // a one-camera writer: depth only
+    writer_.writeFrames(set);
+  }
   for (const auto& r : frame.joint_readings) writer_.writeJoint(r);
   const FrameTruth& t = frame.truth;
   checkWritten(writeTruthRow(truth_, t, t.frame, t.timestamp), writer_.dir() / "truth.csv");

@@ -101,7 +101,7 @@ TEST(DatasetWriterTest, WritesTheLayout) {
   sim::Simulator sim(s);
   const auto dir = std::filesystem::temp_directory_path() / "cellguard_dataset_writer_test";
   std::filesystem::remove_all(dir);
-  sim::SimDatasetWriter writer(dir, s.cell, sim.camera(), {true, 1});
+  sim::SimDatasetWriter writer(dir, s.cell, {true, 1});
   sim::SimFrame first;
   while (!sim.done()) {
     const sim::SimFrame f = sim.step();
