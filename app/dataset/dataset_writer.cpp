@@ -1,6 +1,7 @@
 #include "app/dataset/dataset_writer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -35,6 +36,17 @@ std::vector<Eigen::Vector3f> cameraRays(const geometry::PinholeCamera& camera) {
   return rays;
 }
 
+// A camera name that becomes part of a folder name and a CSV column.
+void checkFileName(const std::string& name) {
+  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
+  if (!ok)
+    throw std::invalid_argument("camera name '" + name +
+                                "': a dataset needs letters, digits, '_', '-' or '.' only (it "
+                                "names the camera's folder and frames.csv column)");
+}
+
 }  // namespace
 
 DatasetWriter::DatasetWriter(const fs::path& dir, const config::CellConfig& cell,
@@ -43,6 +55,7 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const config::CellConfig& cell
   for (size_t k = 0; k < cell.cameras.size(); ++k) {
     Stream s;
     s.config = cell.cameras[k];
+    if (k > 0) checkFileName(s.config.name);
     const std::string suffix = k == 0 ? "" : "_" + s.config.name;
     s.depth_dir = "depth" + suffix;
     s.cloud_dir = "clouds" + suffix;

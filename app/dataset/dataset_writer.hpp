@@ -38,7 +38,8 @@ struct DatasetWriterOptions {
 class DatasetWriter {
  public:
   /// A dataset of all of `cell`'s cameras, in its order. Creates `dir` and its subfolders (it may
-  /// exist; files of an earlier dataset are replaced).
+  /// exist; files of an earlier dataset are replaced). Throws std::invalid_argument when a camera
+  /// k >= 1 has a name that cannot be a folder name (letters, digits, '_', '-', '.' only).
   DatasetWriter(const std::filesystem::path& dir, const config::CellConfig& cell,
                 const DatasetWriterOptions& options = {});
   /// A one-camera dataset of `camera` (the live recorder's), whatever `cell` holds.
