@@ -49,14 +49,22 @@ Loaded load(const fs::path& dir, ProcessOptions& o) {
 }
 
 void checkCamera(const Loaded& l) {
-  const auto& in = l.cell.cameras.at(0).intrinsics;
   if (!l.listing.info) return;
-  const config::DatasetCamera& c = l.listing.info->cameras.at(0);
-  if (c.width != in.width || c.height != in.height) {
-    throw InputError((l.listing.dir / "dataset.yaml").string() + ": camera " + c.name + " is " +
-                     std::to_string(c.width) + "x" + std::to_string(c.height) +
-                     ", the cell's camera " + std::to_string(in.width) + "x" +
-                     std::to_string(in.height));
+  const fs::path yaml = l.listing.dir / "dataset.yaml";
+  const auto& recorded = l.listing.info->cameras;
+  if (l.cell.cameras.size() > recorded.size()) {
+    throw InputError(yaml.string() + ": " + std::to_string(recorded.size()) +
+                     " camera(s) recorded, the cell has " + std::to_string(l.cell.cameras.size()) +
+                     "; give a cell of these cameras");
+  }
+  for (size_t k = 0; k < l.cell.cameras.size(); ++k) {
+    const auto& in = l.cell.cameras[k].intrinsics;
+    const config::DatasetCamera& c = recorded[k];
+    if (c.width != in.width || c.height != in.height) {
+      throw InputError(yaml.string() + ": camera " + c.name + " is " + std::to_string(c.width) +
+                       "x" + std::to_string(c.height) + ", the cell's camera " +
+                       std::to_string(in.width) + "x" + std::to_string(in.height));
+    }
   }
 }
 
@@ -145,14 +153,21 @@ class Replay {
                             " at t = " + std::to_string(ref.timestamp) + " s");
       }
     }
-    const auto& in = l_.cell.cameras[0].intrinsics;
-    perception::DepthFrame depth;
     try {
-      depth = dataset::readFrame(ref, in.width, in.height);
+      if (l_.cell.cameras.size() > 1) {
+        // Every camera of the cell; a dataset with more cameras than the cell gives the first.
+        std::vector<config::DatasetCamera> cameras = l_.listing.info->cameras;
+        cameras.resize(l_.cell.cameras.size());
+        dataset::FrameRef only = ref;
+        only.more.resize(cameras.size() - 1);
+        runner_.process(dataset::readFrameSet(only, cameras), latest_);
+      } else {
+        const auto& in = l_.cell.cameras[0].intrinsics;
+        runner_.process(dataset::readFrame(ref, in.width, in.height), latest_);
+      }
     } catch (const InputError& e) {
       return bad(ref, e.what());
     }
-    runner_.process(depth, latest_);
   }
 
   const Loaded& l_;

@@ -18,7 +18,7 @@ constexpr int kVideoScale = 2;  // video pixels per grid cell
 constexpr size_t kMaxVideoAnchors = 10000;
 
 perception::MonitorSetup setupFor(const config::CellConfig& cell, bool robot_obeys) {
-  perception::MonitorSetup s = config::monitorSetup(cell, 0);
+  perception::MonitorSetup s = config::monitorSetup(cell);  // every camera, fused
   s.robot_obeys = robot_obeys;
   return s;
 }
@@ -140,6 +140,16 @@ void Runner::overlays(const perception::FrameResult& r) {
 const perception::FrameResult& Runner::process(const perception::DepthFrame& frame,
                                                const perception::RobotState& robot) {
   last_ = monitor_->process(frame, robot);
+  return logged();
+}
+
+const perception::FrameResult& Runner::process(const perception::FrameSet& frames,
+                                               const perception::RobotState& robot) {
+  last_ = monitor_->process(frames, robot);
+  return logged();
+}
+
+const perception::FrameResult& Runner::logged() {
   const double latency = options_.deliver ? options_.deliver(last_) : std::nan("");
   // The views right after the robot: a halt's key frame (written in logEvents) takes tens of
   // ms, which the operator would otherwise wait for on the screen.
@@ -151,7 +161,7 @@ const perception::FrameResult& Runner::process(const perception::DepthFrame& fra
   keep(record);
   clusters_.write(last_);
   overlays(last_);
-  progress(frame.index, frame.timestamp);
+  progress(last_.frame, last_.timestamp);
   if (options_.on_frame) options_.on_frame(last_);
   return last_;
 }

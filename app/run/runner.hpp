@@ -73,6 +73,9 @@ class Runner {
   /// Processes one frame and logs it. The result stays valid until the next call.
   const perception::FrameResult& process(const perception::DepthFrame& frame,
                                          const perception::RobotState& robot);
+  /// The same for the frames of one moment from several cameras (perception::FrameSet).
+  const perception::FrameResult& process(const perception::FrameSet& frames,
+                                         const perception::RobotState& robot);
   /// The watchdog between frames (a gap in delivery); logs the events it causes. Returns them.
   std::vector<perception::Event> tick(double now);
   /// Records a frame that was not processed (bad input, --keep-going): a fault event and a
@@ -99,6 +102,8 @@ class Runner {
   RunSummary finish(const std::vector<TruthSample>& truth);
 
  private:
+  /// Delivers, shows and logs last_, the result process() just got.
+  const perception::FrameResult& logged();
   void logEvents(const std::vector<perception::Event>& events, const perception::FrameResult* r);
   /// Adds an event to the report's list, with an overlay of `r` when there is one.
   void reportEvent(std::uint64_t frame, double time, EventKind kind, const std::string& label,

@@ -56,13 +56,15 @@ ScenarioResult runScenario(const std::filesystem::path& file, ScenarioRunOptions
   sim::RobotCommand command;
   ScenarioResult result;
   while (!simulator.done()) {
-    const sim::SimFrame frame = simulator.step(command);
+    sim::SimFrame frame = simulator.step(command);
     for (const auto& reading : frame.joint_readings) runner.addJoint(reading);
     const sim::FrameTruth& t = frame.truth;
     truth.push_back({t.frame, t.timestamp, t.person_in_danger, t.danger_overlap_cells > 0,
                      !t.fault.empty(), t.contact, t.min_distance_m});
-    if (frame.delivered) {
+    if (frame.delivered && frame.more_cameras.empty()) {
       runner.process(frame.depth, frame.robot_state);
+    } else if (frame.delivered) {
+      runner.process(sim::takeFrames(frame), frame.robot_state);
     } else {
       runner.tick(frame.truth.timestamp);
     }

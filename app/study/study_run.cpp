@@ -49,7 +49,14 @@ class Controller {
     }
     for (const auto& reading : frame.joint_readings) runner_->addJoint(reading);
     if (frame.delivered) {
-      const perception::FrameResult& r = runner_->process(frame.depth, frame.robot_state);
+      perception::FrameSet more;
+      if (!frame.more_cameras.empty()) {
+        more.push_back(frame.depth);
+        more.insert(more.end(), frame.more_cameras.begin(), frame.more_cameras.end());
+      }
+      const perception::FrameResult& r = more.empty()
+                                             ? runner_->process(frame.depth, frame.robot_state)
+                                             : runner_->process(more, frame.robot_state);
       // The projector outlines the regions offered for CONFIRM, in WAIT_CONFIRM and in HALT.
       if (r.evaluated) display_.confirm_pending = !r.confirm_requests.empty();
     } else {

@@ -6,6 +6,7 @@ file(GLOB RUN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 # truth CSV and report tests are fast.
 cellguard_add_test(cellguard_run_tests LABEL fast
                    EXCEPT BadInputTest.* ProcessTest.* ScenarioRunTest.* RealDataTest.* OverlayVideoTest.*
+                          MultiCameraScenario.*
                    SOURCES ${RUN_TEST_SOURCES} run_support.cpp
                    LIBS cellguard_run cellguard_run_sim cellguard_sim cellguard_config opencv_core opencv_imgcodecs opencv_videoio
                    pcl_io pcl_common)
