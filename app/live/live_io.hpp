@@ -65,6 +65,17 @@ class FrameSource {
   virtual SourceStatus next(double deadline, perception::DepthFrame& frame,
                             std::vector<perception::RobotState>& joints) = 0;
 
+  /// How many of the cell's cameras the source delivers: camera 0 in next()'s frame, cameras 1..
+  /// in moreFrames(). A live device is one camera.
+  virtual int cameraCount() const { return 1; }
+  /// The other cameras' frames of the moment next() returned last: cameras 1 .. cameraCount()-1
+  /// in order, with DepthFrame::camera set (an empty depth_mm: that camera delivered nothing).
+  /// Empty for a source of one camera. Valid until the next call of next().
+  virtual const perception::FrameSet& moreFrames() const {
+    static const perception::FrameSet none;
+    return none;
+  }
+
   /// A closed-loop source (sim) learns the decision made on the frame it returned last.
   virtual void decided(bool robot_may_move) { (void)robot_may_move; }
 

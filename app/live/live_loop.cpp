@@ -42,6 +42,13 @@ LiveLoop::LiveLoop(const config::CellConfig& cell, FrameSource& source,
       clock_(clock),
       options_(std::move(options)),
       period_(1.0 / cell.cameras.at(0).rate_hz) {
+  const int cameras = static_cast<int>(cell.cameras.size());
+  if (source.cameraCount() < cameras) {
+    throw std::runtime_error(source.health().name + " delivers " +
+                             std::to_string(source.cameraCount()) + " camera(s), the cell has " +
+                             std::to_string(cameras) +
+                             ": give a cell with the cameras the source has");
+  }
   for (auto& link : links_) {
     if (!joint_link_ && link->providesJoints()) joint_link_ = link.get();
   }
@@ -204,10 +211,21 @@ void LiveLoop::onFrame(perception::DepthFrame& frame, SteadyTime arrived) {
   pollLinks();  // the readings that arrived while the source waited for this frame
   feedJoints(frame.timestamp);
   arrived_ = arrived;
-  runner_->process(frame, latest_joint_);  // deliver() keeps the result's reasons and distance
+  const perception::FrameSet& more = source_.moreFrames();
+  const size_t others = cell_.cameras.size() - 1;  // the source may have more than the cell
+  if (others == 0) {
+    runner_->process(frame, latest_joint_);  // deliver() keeps the result's reasons and distance
+  } else {
+    set_.assign(1, frame);
+    const size_t n = std::min(others, more.size());
+    set_.insert(set_.end(), more.begin(), more.begin() + static_cast<std::ptrdiff_t>(n));
+    for (perception::DepthFrame& f : set_) f.timestamp = dataset::roundMicro(f.timestamp);
+    runner_->process(set_, latest_joint_);
+  }
   fps_.add(clock_.now());
   ++frames_;
-  if (recorder_) recorder_->frame(frame);
+  if (recorder_ && others == 0) recorder_->frame(frame);
+  if (recorder_ && others > 0) recorder_->frames(set_);
   last_frame_ = static_cast<std::int64_t>(frame.index);
   last_frame_time_ = frame.timestamp;
   have_frame_ = true;

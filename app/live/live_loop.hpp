@@ -99,6 +99,7 @@ class LiveLoop {
   LiveOptions options_;
   double period_;
   std::unique_ptr<Recorder> recorder_;
+  perception::FrameSet set_;  // several cameras: this moment's frames, as the monitor got them
   std::unique_ptr<run::Runner> runner_;
   RobotLink* joint_link_ = nullptr;  // the first link that reads the robot's joints
   std::deque<perception::RobotState> pending_joints_;

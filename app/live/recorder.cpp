@@ -5,8 +5,7 @@ namespace cellguard::live {
 Recorder::Recorder(const std::filesystem::path& dir, const config::CellConfig& cell,
                    std::string name, bool robot_obeys)
     : dir_(dir),
-      camera_(cell.cameras.at(0)),
-      writer_(dir, cell, camera_),
+      writer_(dir, cell),
       inputs_(dir / "live_inputs.csv"),
       name_(std::move(name)),
       robot_obeys_(robot_obeys),
@@ -14,7 +13,7 @@ Recorder::Recorder(const std::filesystem::path& dir, const config::CellConfig& c
 
 Recorder::~Recorder() { drain(); }
 
-void Recorder::frame(const perception::DepthFrame& frame) {
+Recorder::Item Recorder::frameItem(const perception::DepthFrame& frame) {
   Item item;
   item.is_frame = true;
   {
@@ -30,6 +29,14 @@ void Recorder::frame(const perception::DepthFrame& frame) {
   item.frame.timestamp = frame.timestamp;
   item.frame.index = frame.index;
   item.frame.camera = frame.camera;
+  return item;
+}
+
+void Recorder::frame(const perception::DepthFrame& frame) { push(frameItem(frame)); }
+
+void Recorder::frames(const perception::FrameSet& frames) {
+  Item item = frameItem(frames.front());
+  item.more.assign(frames.begin() + 1, frames.end());
   push(std::move(item));
 }
 
@@ -67,7 +74,13 @@ void Recorder::work() {
     lock.unlock();
     try {
       if (item.is_frame) {
-        writer_.writeFrame(item.frame);
+        if (item.more.empty()) {
+          writer_.writeFrame(item.frame);
+        } else {
+          std::vector<const perception::DepthFrame*> set{&item.frame};
+          for (const perception::DepthFrame& f : item.more) set.push_back(&f);
+          writer_.writeFrames(set);
+        }
         writer_.flush();
       } else {
         writer_.writeJoint(item.joint);

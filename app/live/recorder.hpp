@@ -43,6 +43,9 @@ class Recorder {
   Recorder& operator=(const Recorder&) = delete;
 
   void frame(const perception::DepthFrame& frame);
+  /// The frames of one moment of a cell with several cameras (one frames.csv row, one depth
+  /// folder per camera).
+  void frames(const perception::FrameSet& frames);
   void joint(const perception::RobotState& reading);
   void input(const dataset::LiveInput& input);
   /// Writes what is queued, then dataset.yaml; `duration` [s].
@@ -54,8 +57,11 @@ class Recorder {
   struct Item {
     bool is_frame = false;
     perception::DepthFrame frame;
+    perception::FrameSet more;  // cameras 1.. of a cell with several
     perception::RobotState joint;
   };
+  /// An item with a copy of `frame` (in a spare buffer when there is one).
+  Item frameItem(const perception::DepthFrame& frame);
   void push(Item item);
   void work();
   /// Waits until the thread has written everything queued and stops it; idempotent.
@@ -63,7 +69,6 @@ class Recorder {
   void rethrow();
 
   std::filesystem::path dir_;
-  geometry::PinholeCamera camera_;
   dataset::DatasetWriter writer_;
   dataset::LiveInputWriter inputs_;
   std::string name_;

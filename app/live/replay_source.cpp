@@ -1,5 +1,6 @@
 #include "app/live/replay_source.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "app/live/paced_wait.hpp"
@@ -9,21 +10,29 @@ namespace cellguard::live {
 
 ReplaySource::ReplaySource(const std::filesystem::path& dataset, const config::CellConfig& cell,
                            bool paced, const MonitorClock& clock)
-    : width_(cell.cameras.at(0).intrinsics.width),
-      height_(cell.cameras.at(0).intrinsics.height),
-      paced_(paced),
-      clock_(clock),
-      name_("replay:" + dataset.string() + (paced ? "" : "@max")) {
+    : paced_(paced), clock_(clock), name_("replay:" + dataset.string() + (paced ? "" : "@max")) {
   dataset::ListOptions list;
   list.rate_hz = cell.cameras.at(0).rate_hz;
   listing_ = dataset::listDataset(dataset, list);
-  if (listing_.info && !listing_.info->cameras.empty()) {
-    const config::DatasetCamera& c = listing_.info->cameras[0];
-    if (c.width != width_ || c.height != height_) {
-      throw dataset::InputError((dataset / "dataset.yaml").string() + ": camera is " +
-                                std::to_string(c.width) + "x" + std::to_string(c.height) +
-                                ", the cell's camera " + std::to_string(width_) + "x" +
-                                std::to_string(height_));
+  const auto& own = cell.cameras.front().intrinsics;
+  if (!listing_.info || listing_.info->cameras.empty()) {
+    config::DatasetCamera plain;
+    plain.name = cell.cameras.front().name;
+    plain.width = own.width;
+    plain.height = own.height;
+    cameras_.push_back(plain);
+  } else {
+    cameras_ = listing_.info->cameras;
+    cameras_.resize(std::min(cameras_.size(), cell.cameras.size()));
+  }
+  for (size_t k = 0; k < cameras_.size(); ++k) {
+    const config::DatasetCamera& c = cameras_[k];
+    const auto& in = cell.cameras[k].intrinsics;
+    if (c.width != in.width || c.height != in.height) {
+      throw dataset::InputError((dataset / "dataset.yaml").string() + ": camera " + c.name +
+                                " is " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                                ", the cell's camera " + std::to_string(in.width) + "x" +
+                                std::to_string(in.height));
     }
   }
   for (const auto& issue : listing_.issues) std::cerr << name_ << ": " << issue.message << "\n";
@@ -59,12 +68,22 @@ SourceStatus ReplaySource::next(double deadline, perception::DepthFrame& frame,
       joints.push_back({due, run::kUprightJoints, 0.0, "", true});
     }
     try {
-      frame = dataset::readFrame(ref, width_, height_);
+      if (cameras_.size() > 1) {
+        dataset::FrameRef only = ref;
+        only.more.resize(cameras_.size() - 1);
+        more_ = dataset::readFrameSet(only, cameras_);
+        frame = std::move(more_.front());
+        more_.erase(more_.begin());
+      } else {
+        frame = dataset::readFrame(ref, cameras_[0].width, cameras_[0].height);
+      }
     } catch (const dataset::InputError& e) {
       detail_ = std::string("skipped a frame: ") + e.what();
       std::cerr << name_ << ": " << detail_ << "\n";
       continue;
     }
+    // Each camera keeps its recorded offset from the set's time.
+    for (perception::DepthFrame& m : more_) m.timestamp += due - ref.timestamp;
     frame.timestamp = due;
     last_message_ = due;
     rate_.add(clock_.now());

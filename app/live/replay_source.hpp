@@ -18,8 +18,9 @@ namespace cellguard::live {
 /// skipped with a message in health().detail; the monitor's watchdog sees the gap.
 class ReplaySource : public FrameSource {
  public:
-  /// Throws dataset::InputError for a dataset that cannot be listed or whose camera size is not
-  /// the cell's, config::ConfigError for a bad dataset.yaml.
+  /// Throws dataset::InputError for a dataset that cannot be listed or whose cameras' sizes are
+  /// not the cell's, config::ConfigError for a bad dataset.yaml. Replays as many of the
+  /// recorded cameras as the cell has (cameraCount()).
   ReplaySource(const std::filesystem::path& dataset, const config::CellConfig& cell, bool paced,
                const MonitorClock& clock);
 
@@ -28,11 +29,15 @@ class ReplaySource : public FrameSource {
   bool robotObeys() const override;
   bool unpaced() const override { return !paced_; }
   bool timestampIsArrival() const override { return false; }
+  int cameraCount() const override { return static_cast<int>(cameras_.size()); }
+  const perception::FrameSet& moreFrames() const override { return more_; }
   LinkHealth health() const override;
 
  private:
   dataset::DatasetListing listing_;
-  int width_, height_;
+  /// The recorded cameras the cell has (its first ones; a plain folder: the cell's first).
+  std::vector<config::DatasetCamera> cameras_;
+  perception::FrameSet more_;
   bool paced_;
   const MonitorClock& clock_;
   double offset_ = 0.0;  // monitor time - recorded time [s]

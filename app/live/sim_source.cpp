@@ -90,6 +90,11 @@ SourceStatus SimSource::next(double deadline, perception::DepthFrame& frame,
     frame.timestamp = follow_time_ ? *follow_time_ : frame.timestamp + offset_ + cycle_start;
     writeTruth(f, frame.timestamp);
     frame.index += frame_base_;
+    more_ = std::move(f.more_cameras);
+    for (perception::DepthFrame& m : more_) {  // rendered at the same moment
+      m.timestamp = frame.timestamp;
+      m.index = frame.index;
+    }
     last_message_ = frame.timestamp;
     rate_.add(clock_.now());
     return SourceStatus::kFrame;

@@ -45,6 +45,8 @@ class SimSource : public FrameSource {
   void record(const std::filesystem::path& dir) override;
   /// A calibration scenario's IR image (sim::SimFrame::ir); empty otherwise.
   const std::vector<std::uint16_t>& amplitude() const override { return ir_; }
+  int cameraCount() const override { return static_cast<int>(scenario_.cell.cameras.size()); }
+  const perception::FrameSet& moreFrames() const override { return more_; }
 
   const sim::Simulator& simulator() const { return *sim_; }
   /// The calibration scenario's projector (what it shows lights the next frames); null without.
@@ -72,6 +74,7 @@ class SimSource : public FrameSource {
   mutable MessageRate rate_;
   std::FILE* truth_ = nullptr;  // truth.csv while recording
   std::vector<std::uint16_t> ir_;
+  perception::FrameSet more_;  // cameras 1.. of the frame next() returned last
 };
 
 }  // namespace cellguard::live
