@@ -44,6 +44,7 @@ add_executable(cellguard
   calibrate/extrinsics_cmd.cpp
   calibrate/projector_cmd.cpp
   calibrate/check_cmd.cpp
+  calibrate/cameras_cmd.cpp
   calibrate/wizard_cmd.cpp
   calibrate/live_capture.cpp
   calibrate/board_capture.cpp

@@ -15,6 +15,7 @@ add_library(cellguard_calib
   charuco.cpp
   visp_camera.cpp
   robot_check.cpp
+  camera_agreement.cpp
   steps_intrinsics.cpp
   steps_extrinsics.cpp
   steps_projector.cpp

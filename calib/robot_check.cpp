@@ -48,19 +48,17 @@ std::string summarise(const RobotCheckResult& r, const RobotCheckOptions& o) {
 
 }  // namespace
 
-RobotCheckResult checkRobotSurface(const std::vector<uint16_t>& depth_mm,
-                                   const geometry::CameraConfig& camera,
-                                   const geometry::RobotBody& body,
-                                   const RobotCheckOptions& options) {
+RobotSurfacePoints robotSurfacePoints(const std::vector<uint16_t>& depth_mm,
+                                      const geometry::CameraConfig& camera,
+                                      const geometry::RobotBody& body,
+                                      const RobotCheckOptions& options) {
   const auto& k = camera.intrinsics;
   if (depth_mm.size() != static_cast<size_t>(k.width) * static_cast<size_t>(k.height))
-    throw std::invalid_argument("checkRobotSurface: depth size does not match the camera");
+    throw std::invalid_argument("robot check: depth size does not match the camera");
   const geometry::PinholeCamera cam(camera);
   const auto& rays = cam.robotRays();
   const int stride = std::max(1, options.stride);
-  std::vector<double> abs_d;
-  std::vector<Eigen::Vector3d> near;
-  double sum = 0;
+  RobotSurfacePoints out;
   for (int v = 0; v < k.height; v += stride)
     for (int u = 0; u < k.width; u += stride) {
       const size_t i =
@@ -70,10 +68,23 @@ RobotCheckResult checkRobotSurface(const std::vector<uint16_t>& depth_mm,
       if (p.z() < options.min_z) continue;
       const double d = body.signedDistance(p);
       if (std::abs(d) > options.near_distance) continue;
-      abs_d.push_back(std::abs(d));
-      near.push_back(p);
-      sum += d;
+      out.points.push_back(p);
+      out.distance.push_back(d);
     }
+  return out;
+}
+
+RobotCheckResult checkRobotSurface(const std::vector<uint16_t>& depth_mm,
+                                   const geometry::CameraConfig& camera,
+                                   const geometry::RobotBody& body,
+                                   const RobotCheckOptions& options) {
+  const RobotSurfacePoints near = robotSurfacePoints(depth_mm, camera, body, options);
+  std::vector<double> abs_d;
+  double sum = 0;
+  for (const double d : near.distance) {
+    abs_d.push_back(std::abs(d));
+    sum += d;
+  }
   RobotCheckResult r;
   r.points = static_cast<int>(abs_d.size());
   if (!abs_d.empty()) {
@@ -81,7 +92,7 @@ RobotCheckResult checkRobotSurface(const std::vector<uint16_t>& depth_mm,
     r.p95_m = quantile(abs_d, 0.95);
     r.mean_signed_m = sum / static_cast<double>(abs_d.size());
   }
-  r.offset = fitOffset(near, body);
+  r.offset = fitOffset(near.points, body);
   r.pass = r.points >= options.min_points && r.median_m <= options.max_median &&
            r.offset.norm() <= options.max_offset;
   r.summary = summarise(r, options);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -35,6 +36,21 @@ struct RobotCheckResult {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
   std::string summary;  ///< one line with the figures, the limit and PASS/FAIL
 };
+
+/// The depth points near a body: every stride-th valid pixel deprojected into the robot frame
+/// with `camera`, kept when it lies above options.min_z and within options.near_distance of
+/// `body`'s surface. `distance` holds each point's signed distance to the body [m].
+struct RobotSurfacePoints {
+  std::vector<Eigen::Vector3d> points;  ///< robot frame [m]
+  std::vector<double> distance;         ///< signed distance of points[i] (> 0: outside) [m]
+};
+
+/// The points checkRobotSurface judges (same selection). Throws std::invalid_argument when
+/// depth_mm's size does not match the camera.
+RobotSurfacePoints robotSurfacePoints(const std::vector<uint16_t>& depth_mm,
+                                      const geometry::CameraConfig& camera,
+                                      const geometry::RobotBody& body,
+                                      const RobotCheckOptions& options = {});
 
 /// Deprojects every stride-th valid depth pixel into the robot frame with `camera` and
 /// compares the points near `body` (the robot at its known joint state) with its surface.

@@ -16,6 +16,7 @@ void addExtrinsicsCommand(CLI::App* parent);
 void addProjectorCommand(CLI::App* parent);
 void addCheckCommand(CLI::App* parent);
 void addWizardCommand(CLI::App* parent);
+void addCamerasCommand(CLI::App* parent);
 
 /// --board, --square (and, with charuco, --marker and --dict when `charuco` is set).
 inline void addBoardOptions(CLI::App* cmd, calib::BoardChoice& b, bool charuco = false) {

@@ -1,6 +1,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(REMOVE_ITEM APP_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/coverage_command_test.cpp)
+list(REMOVE_ITEM APP_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/coverage_command_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cameras_command_test.cpp)
 # Slow: the scenario tests, each of which simulates a whole scenario.
 cellguard_add_test(cellguard_app_tests LABEL fast EXCEPT ScenariosTest.* CalibrationScene.* SOURCES ${APP_TEST_SOURCES} LIBS cellguard_sim
                    cellguard_config cellguard_calib opencv_core opencv_imgcodecs)
@@ -12,6 +13,14 @@ cellguard_add_test(cellguard_coverage_command_tests LABEL slow SOURCES coverage_
 target_include_directories(cellguard_coverage_command_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(cellguard_coverage_command_tests cellguard)
 target_compile_definitions(cellguard_coverage_command_tests PRIVATE
+                           CELLGUARD_EXE="$<TARGET_FILE:cellguard>")
+
+# Runs the cellguard executable: `cellguard simulate` (3 s of the two-camera cell) and
+# `cellguard calibrate cameras` on it.
+cellguard_add_test(cellguard_cameras_command_tests LABEL slow SOURCES cameras_command_test.cpp
+                   LIBS cellguard_config)
+add_dependencies(cellguard_cameras_command_tests cellguard)
+target_compile_definitions(cellguard_cameras_command_tests PRIVATE
                            CELLGUARD_EXE="$<TARGET_FILE:cellguard>")
 
 # Google Benchmark of the simulator's per-frame cost; not a ctest test, and not in the sanitizer
