@@ -132,7 +132,7 @@ void addCamerasCommand(CLI::App* parent) {
       "workspace centre, angle between the normals) and of the robot's heights where both see "
       "it (median |dz|, p95, horizontal offset). Prints PASS or FAIL per line with the limits; "
       "exits 1 on FAIL. See docs/calibration.md, \"Several cameras\".");
-  cmd->add_option("dataset", a->dataset, "the recording (a dataset folder)")->required();
+  cmd->add_option("DATASET", a->dataset, "the recording (a dataset folder)")->required();
   cmd->add_option("--cell", a->cell, "cell config YAML (default: the dataset's cell.yaml)");
   cmd->add_option("--frames", a->frames, "frame sets used, spread over the recording")
       ->capture_default_str()

@@ -2,6 +2,7 @@
 // two-camera engine cell (the arm moving, nobody in the cell) with the cell as simulated, and
 // with camera 1's pose 3 cm off.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -31,14 +32,24 @@ std::string slurp(const fs::path& file) {
   return s.str();
 }
 
+// One folder per process (CTest runs each test as a process of its own, maybe at once), removed
+// when the process ends.
+struct WorkDir {
+  fs::path path =
+      fs::temp_directory_path() / ("cellguard_cameras_cmd_" + std::to_string(::getpid()));
+  WorkDir() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~WorkDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
 const fs::path& workDir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / "cellguard_cameras_cmd";
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const WorkDir dir;
+  return dir.path;
 }
 
 Result run(const std::string& args) {
