@@ -230,20 +230,22 @@ AgreementReport CameraAgreement::report() const {
 std::string pairTable(const PairAgreement& p, const std::string& name_a, const std::string& name_b,
                       const CameraAgreementOptions& o) {
   const auto verdict = [](bool pass) { return pass ? "PASS" : "FAIL"; };
+  char height_limit[32];  // "±" is two bytes: %13s fills 12 columns
+  std::snprintf(height_limit, sizeof height_limit, "±%.1f mm", o.table.max_height_error * 1e3);
   char buf[1600];
   std::snprintf(
       buf, sizeof buf,
       "pair %s / %s: %s\n"
       "  %-44s %14s %12s\n"
-      "  %-44s %+11.1f mm %9.1f mm  %s\n"
+      "  %-44s %+11.1f mm %13s  %s\n"
       "  %-44s %10.2f deg %8.2f deg  %s\n"
       "  %-44s %11.1f mm %9.1f mm  %s\n"
       "  %-44s %11.1f mm %12s\n"
       "  %-44s %11.1f mm %9.1f mm  %s\n",
       name_a.c_str(), name_b.c_str(), verdict(p.pass), "figure", "value", "limit",
-      "table height difference (a - b, at centre)", p.height_diff_m * 1e3,
-      o.table.max_height_error * 1e3, verdict(p.height_pass), "angle between the table normals",
-      p.angle_deg, o.table.max_tilt_deg, verdict(p.tilt_pass),
+      "table height difference (a - b, at centre)", p.height_diff_m * 1e3, height_limit,
+      verdict(p.height_pass), "angle between the table normals", p.angle_deg, o.table.max_tilt_deg,
+      verdict(p.tilt_pass),
       ("robot heights |dz| median (" + std::to_string(p.common_cells) + " cells)").c_str(),
       p.robot_median_m * 1e3, o.max_robot_median * 1e3, verdict(p.robot_pass),
       "robot heights |dz| p95", p.robot_p95_m * 1e3, "",
