@@ -133,22 +133,27 @@ void CameraStage::checkHealth(Camera& c, const geometry::Zones& zones, const Bac
              " Z_d cells it saw have no depth for " + std::to_string(c.blind.run()) + " frames",
          true, machine, r);
   }
-  // Moved: the table check on its own raster, against the fused background.
+  // Moved: the table check on its own raster, against the fused background. A share of the
+  // whole static scene: every third row and column of it tells as well as all of it.
+  constexpr int kStride = 3;
   const float tau = static_cast<float>(setup_.detection.change_threshold);
   const std::vector<float>& bg = model.heights();
   const std::vector<std::uint8_t>& observed = model.observed();
   int known = 0, changed = 0;
-  for (size_t i = 0; i < in.height.size(); ++i) {
-    const float h = in.height[i];
-    if (!(h == h) || zones.robot.at(static_cast<int>(i)) || !observed[i]) continue;
-    ++known;
-    changed += std::abs(h - bg[i]) >= tau ? 1 : 0;
+  for (int y = 0; y < grid_.height(); y += kStride) {
+    for (int x = 0; x < grid_.width(); x += kStride) {
+      const size_t i = static_cast<size_t>(y * grid_.width() + x);
+      const float h = in.height[i];
+      if (!(h == h) || zones.robot.at(static_cast<int>(i)) || !observed[i]) continue;
+      ++known;
+      changed += std::abs(h - bg[i]) >= tau ? 1 : 0;
+    }
   }
   const double moved_share = known > 0 ? static_cast<double>(changed) / known : 0.0;
   if (c.moved.update(moved_share >= fs.camera_moved_share)) {
     fail(c, Reason::kCameraMoved,
          std::to_string(changed) + " of the " + std::to_string(known) +
-             " static cells it sees changed; recalibrate it",
+             " static cells it sees changed (every third row and column); recalibrate it",
          true, machine, r);
   }
 }

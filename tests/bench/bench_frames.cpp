@@ -51,6 +51,15 @@ const SetSpec kChanged{"changed",
                        10,
                        true};
 
+// The two-camera engine cell's own scenario: the operator's hand under the raised arm, which the
+// arm hides from the ceiling camera and the second camera sees (the first reach, 6.0-8.0 s).
+const SetSpec kBehind{"reach_2cam",
+                      "behind_the_arm_2cam.yaml 6.0-8.0 s: a hand under the raised arm",
+                      "datasets/scenarios/behind_the_arm_2cam.yaml",
+                      6.0,
+                      60,
+                      false};
+
 /// Ray casting plus the Kinect V2 noise model, for one camera.
 class FrameRenderer {
  public:
@@ -154,6 +163,47 @@ std::vector<FrameSet> renderSet(const SetSpec& spec, const std::vector<double>& 
   return out;
 }
 
+/// The spec's frames from every camera of its scenario's cell: camera 0 in BenchFrame::depth,
+/// the others in BenchFrame::more.
+FrameSet renderCameras(const SetSpec& spec) {
+  const config::ScenarioConfig scenario =
+      config::loadScenario(std::string(CELLGUARD_SOURCE_DIR) + "/" + spec.scenario);
+  const config::CellConfig& cell = scenario.cell;
+  FrameSet set;
+  set.name = spec.name;
+  set.description = spec.description;
+  set.setup = config::monitorSetup(cell);
+  set.setup.robot_obeys = false;  // the scenario's robot obeys no monitor here
+  std::vector<std::unique_ptr<FrameRenderer>> renderers;
+  for (size_t k = 0; k < cell.cameras.size(); ++k)
+    renderers.push_back(std::make_unique<FrameRenderer>(cell.cameras[k], 2000 + 17 * k));
+  auto frameOf = [&](const sim::SimFrame& f, const sim::Scene& scene) {
+    BenchFrame b = makeFrame(f, renderers[0]->render(scene));
+    for (size_t k = 1; k < renderers.size(); ++k) {
+      b.more.push_back(renderers[k]->render(scene));
+      b.more.back().camera = static_cast<int>(k);
+    }
+    return b;
+  };
+  sim::SimOptions options;
+  options.render = false;  // scenes and truth only; the renderers above draw the images
+  config::ScenarioConfig empty = scenario;
+  empty.person.present = false;
+  sim::Simulator learn(empty, options);
+  for (int i = 0; i < set.setup.monitor.background.frames; ++i) {
+    const sim::SimFrame f = learn.step();
+    set.background.push_back(frameOf(f, learn.lastScene()));
+  }
+  sim::Simulator simulator(scenario, options);
+  const long first = std::lround(spec.t0 * set.setup.camera.rate_hz);
+  for (long i = 0; i < first; ++i) simulator.step();
+  for (int i = 0; i < spec.count; ++i) {
+    const sim::SimFrame f = simulator.step();
+    set.frames.push_back(frameOf(f, simulator.lastScene()));
+  }
+  return set;
+}
+
 BenchData render() {
   const auto start = std::chrono::steady_clock::now();
   std::fprintf(stderr, "bench: rendering the frames (simulator, Kinect V2 noise)...\n");
@@ -164,6 +214,7 @@ BenchData render() {
   d.scaled.push_back(std::move(reach[1]));
   d.sets.push_back(std::move(renderSet(kEmpty, {1.0})[0]));
   d.sets.push_back(std::move(renderSet(kChanged, {1.0})[0]));
+  d.two_cameras = renderCameras(kBehind);
   d.render_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "bench: frames ready in %.1f s\n", d.render_seconds);
@@ -177,8 +228,15 @@ const BenchData& benchData() {
   return data;
 }
 
+perception::FrameSet frameSetOf(const BenchFrame& frame) {
+  perception::FrameSet set{frame.depth};
+  set.insert(set.end(), frame.more.begin(), frame.more.end());
+  return set;
+}
+
 const FrameSet& frameSet(const std::string& name) {
   const BenchData& d = benchData();
+  if (name == d.two_cameras.name) return d.two_cameras;
   for (const auto* list : {&d.sets, &d.scaled})
     for (const FrameSet& s : *list)
       if (s.name == name) return s;
@@ -188,6 +246,10 @@ const FrameSet& frameSet(const std::string& name) {
 void stamp(BenchFrame& frame, std::uint64_t i, double rate_hz) {
   frame.depth.index = i;
   frame.depth.timestamp = static_cast<double>(i) / rate_hz;
+  for (perception::DepthFrame& m : frame.more) {
+    m.index = i;
+    m.timestamp = frame.depth.timestamp;
+  }
   frame.robot.timestamp = frame.depth.timestamp - frame.joint_age;
 }
 
@@ -195,7 +257,11 @@ std::unique_ptr<perception::Monitor> learnedMonitor(const FrameSet& set, std::ui
   auto monitor = std::make_unique<perception::Monitor>(set.setup);
   for (BenchFrame f : set.background) {
     stamp(f, next++, set.setup.camera.rate_hz);
-    monitor->process(f.depth, f.robot);
+    if (f.more.empty()) {
+      monitor->process(f.depth, f.robot);
+    } else {
+      monitor->process(frameSetOf(f), f.robot);
+    }
   }
   if (monitor->learning())
     throw std::runtime_error("bench: " + set.name + ": the monitor did not learn a background");

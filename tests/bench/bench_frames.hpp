@@ -17,7 +17,10 @@ namespace cellguard::bench {
 
 /// One frame as the sensors deliver it, with what the simulator knows about it.
 struct BenchFrame {
-  perception::DepthFrame depth;   ///< index and timestamp are set by stamp()
+  perception::DepthFrame depth;  ///< index and timestamp are set by stamp()
+  /// A set of several cameras: the other cameras' frames of the same moment (stamp() sets
+  /// their index and timestamp too); empty otherwise.
+  std::vector<perception::DepthFrame> more;
   perception::RobotState robot;   ///< the latest joint reading; its timestamp is set by stamp()
   double joint_age = 0.0;         ///< how much older the joint reading is than the frame [s]
   double scenario_time = 0.0;     ///< the frame's time in its scenario [s]
@@ -37,6 +40,9 @@ struct FrameSet {
 struct BenchData {
   std::vector<FrameSet> sets;    ///< reach, empty, changed at 512x424
   std::vector<FrameSet> scaled;  ///< reach at 1/4 and 1/2 of the resolution per axis
+  /// Frames of the two-camera engine cell's scenario (behind_the_arm_2cam.yaml): a hand under
+  /// the raised arm; BenchFrame::more holds the second camera's frames ("reach_2cam").
+  FrameSet two_cameras;
   double render_seconds = 0.0;
 };
 const BenchData& benchData();
@@ -46,8 +52,11 @@ const FrameSet& frameSet(const std::string& name);  ///< from sets or scaled; th
 /// joint reading's age. Monitors see frames in the order they are stamped.
 void stamp(BenchFrame& frame, std::uint64_t i, double rate_hz);
 
+/// The frame (and the other cameras' frames) as the monitor takes them.
+perception::FrameSet frameSetOf(const BenchFrame& frame);
+
 /// A monitor that has learnt its background from the set's empty-cell frames (stamped 0 ..
-/// n-1); `next` is the index to stamp the next frame with.
+/// n-1; every camera's for a set of several); `next` is the index to stamp the next frame with.
 std::unique_ptr<perception::Monitor> learnedMonitor(const FrameSet& set, std::uint64_t& next);
 
 /// The per-frame decision the baselines must reproduce: this frame alone keeps the robot stopped

@@ -257,6 +257,19 @@ nlohmann::json Report::json() const {
   for (const char* b : kBaselines)
     if (!pooled(b).empty()) j["baselines"][b] = pipelineJson(b, cg);
   j["scaling"] = scalingJson();
+  if (const SetRecord* r = find("cellguard_fused2", "reach")) {
+    nlohmann::json f = {{"median_ms", median(r->frame_ms)},
+                        {"p99_ms", percentile(r->frame_ms, 0.99)},
+                        {"cpu_median_ms", median(r->cpu_ms)},
+                        {"frames", r->frame_ms.size()},
+                        {"halt_frames", r->stops},
+                        {"mode",
+                         "one monitor fusing the two cameras of the two-camera engine cell; each "
+                         "cycle gives it both cameras' 512x424 frames of one moment of the reach "
+                         "set"}};
+    for (const auto& [name, v] : r->steps_us) f["steps"][name] = stats(v, "us");
+    j["fused_2cam"] = f;
+  }
   j["mismatches"] = mismatches();
   for (const FrameSet& s : benchData().sets) {
     int stop = 0, truth = 0, missed = 0;

@@ -108,6 +108,35 @@ void BM_CellguardCameras(benchmark::State& state, int n) {
   state.counters["cycle_ms_p50"] = percentile(rec.frame_ms, 0.5);
 }
 
+/// One monitor fusing two cameras (the two-camera engine cell), two 512x424 frames per cycle:
+/// bench.json `fused_2cam`.
+void BM_CellguardFused(benchmark::State& state) {
+  const FrameSet& set = frameSet("reach_2cam");
+  std::fprintf(stderr, "bench: cellguard fusing %zu cameras\n", 1 + set.frames.front().more.size());
+  SetRecord& rec = Report::get().begin("cellguard_fused2", "reach");
+  std::uint64_t next = 0;
+  const auto monitor = learnedMonitor(set, next);
+  std::vector<BenchFrame> frames = set.frames;
+  std::vector<perception::FrameSet> sets;
+  for (const BenchFrame& f : frames) sets.push_back(frameSetOf(f));
+  size_t i = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % frames.size();
+    stamp(frames[k], next++, set.setup.camera.rate_hz);
+    for (perception::DepthFrame& f : sets[k]) {
+      f.index = frames[k].depth.index;
+      f.timestamp = frames[k].depth.timestamp;
+    }
+    const FrameTimer timer;
+    const perception::FrameResult r = monitor->process(sets[k], frames[k].robot);
+    timer.stop(rec);
+    benchmark::DoNotOptimize(r.state);
+    recordSteps(r.times, rec);
+    if (i <= frames.size() && stops(r)) ++rec.stops;  // the first pass over the frames
+  }
+  setCounters(state, rec);
+}
+
 // Steps 1-3 (the fused pass) on their own over the reach or changed frames, each with the robot at
 // the frame's pose and the learnt background (for the shadow test), as in the monitor.
 struct FusedFixture {
@@ -196,6 +225,10 @@ void registerMonitorBenchmarks() {
         ->Unit(us)
         ->Iterations(kScaledFrames);
   }
+  benchmark::RegisterBenchmark("cellguard/fused_2cam", BM_CellguardFused)
+      ->Unit(us)
+      ->Iterations(
+          static_cast<benchmark::IterationCount>(cycles() * frameSet("reach").frames.size()));
   for (const int n : kCameraCounts) {
     benchmark::RegisterBenchmark(("cellguard/cameras:" + std::to_string(n)).c_str(),
                                  BM_CellguardCameras, n)
