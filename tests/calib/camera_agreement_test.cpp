@@ -8,28 +8,15 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/sim/renderer.hpp"
-#include "app/sim/scene.hpp"
 #include "config/cell_config.hpp"
+#include "tests/support/exact_depth.hpp"
 
 namespace cellguard::calib {
 namespace {
 
 std::vector<uint16_t> renderDepth(const geometry::CameraConfig& cam,
                                   const geometry::RobotBody& body) {
-  sim::Scene scene;
-  const auto table = scene.addObject("table", sim::ObjectKind::kBackground, sim::Material::kMatte);
-  scene.addBox(table, sim::makeBox(Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.4, -0.025)),
-                                   Eigen::Vector3d(2.4, 1.9, 0.05)));
-  const auto robot = scene.addObject("robot", sim::ObjectKind::kRobot, sim::Material::kMatte);
-  for (const auto& c : body.links) scene.addCapsule(robot, c);
-  const geometry::PinholeCamera camera(cam);
-  sim::RenderImage img;
-  sim::Renderer(camera).render(scene, img);
-  std::vector<uint16_t> mm(img.depth.size());
-  for (size_t i = 0; i < mm.size(); ++i)
-    mm[i] = static_cast<uint16_t>(std::lround(img.depth[i] * 1000.0f));
-  return mm;
+  return test::exactDepth(cam, body, {0.0, 0.4, -0.025}, {2.4, 1.9, 0.05});
 }
 
 struct Rendered {

@@ -4,8 +4,7 @@
 
 #include <cmath>
 
-#include "app/sim/renderer.hpp"
-#include "app/sim/scene.hpp"
+#include "tests/support/exact_depth.hpp"
 
 namespace cellguard::calib {
 namespace {
@@ -23,19 +22,7 @@ geometry::CameraConfig ceilingCamera() {
 // The robot's capsules and the table (top at z = 0) rendered exactly, as depth in mm.
 std::vector<uint16_t> renderDepth(const geometry::CameraConfig& cam,
                                   const geometry::RobotBody& body) {
-  sim::Scene scene;
-  const auto table = scene.addObject("table", sim::ObjectKind::kBackground, sim::Material::kMatte);
-  scene.addBox(table, sim::makeBox(Eigen::Isometry3d(Eigen::Translation3d(0.3, 0, -0.02)),
-                                   Eigen::Vector3d(1.6, 1.4, 0.04)));
-  const auto robot = scene.addObject("robot", sim::ObjectKind::kRobot, sim::Material::kMatte);
-  for (const auto& c : body.links) scene.addCapsule(robot, c);
-  const geometry::PinholeCamera camera(cam);
-  sim::RenderImage img;
-  sim::Renderer(camera).render(scene, img);
-  std::vector<uint16_t> mm(img.depth.size());
-  for (size_t i = 0; i < mm.size(); ++i)
-    mm[i] = static_cast<uint16_t>(std::lround(img.depth[i] * 1000.0f));
-  return mm;
+  return test::exactDepth(cam, body, {0.3, 0, -0.02}, {1.6, 1.4, 0.04});
 }
 
 class RobotCheck : public ::testing::Test {
