@@ -19,6 +19,7 @@ add_library(cellguard_sim
   sim/truth_csv.cpp
   sim/scripted_trajectory.cpp
   sim/simulator.cpp
+  sim/simulator_render.cpp
   sim/standin_controller.cpp
   sim/safety_chain.cpp
   sim/sim_dataset_writer.cpp
