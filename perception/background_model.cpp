@@ -269,11 +269,23 @@ void BackgroundBuilder::reset() {
 
 void BackgroundBuilder::seenHeights(int c, std::vector<float>& column) const {
   column.clear();
+  const float under = table_height_ - static_cast<float>(kUnderSurfaceDepth);
+  int top = 0;
   for (int f = 0; f < frames_; ++f) {
     const float h =
         samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) + static_cast<size_t>(c)];
-    if (!std::isnan(h)) column.push_back(h);
+    if (std::isnan(h)) continue;
+    column.push_back(h);
+    top += h >= under ? 1 : 0;
   }
+  // A surface at the table plane or above, seen in more than a stray frame or two, cannot be
+  // seen lower than it is: readings far below the plane in the other frames are views under
+  // it (a camera looking from the side, past the table's edge, under its top), not the cell's
+  // surface. They count as unseen.
+  const int n = static_cast<int>(column.size());
+  if (top == n || 10 * top < n) return;
+  column.erase(std::remove_if(column.begin(), column.end(), [under](float h) { return h < under; }),
+               column.end());
 }
 
 std::vector<std::uint8_t> BackgroundBuilder::unstable(float threshold) const {
@@ -294,30 +306,25 @@ int BackgroundBuilder::neededFrames() const {
   return std::max(1, static_cast<int>(std::ceil(config_.min_valid_share * std::max(1, frames_))));
 }
 
-int BackgroundBuilder::seen(int c) const {
-  int n = 0;
-  for (int f = 0; f < frames_; ++f) {
-    n +=
-        std::isnan(
-            samples_[static_cast<size_t>(f) * static_cast<size_t>(cells_) + static_cast<size_t>(c)])
-            ? 0
-            : 1;
-  }
-  return n;
+int BackgroundBuilder::seen(int c, std::vector<float>& column) const {
+  seenHeights(c, column);
+  return static_cast<int>(column.size());
 }
 
 std::vector<std::uint8_t> BackgroundBuilder::observed() const {
   std::vector<std::uint8_t> out(static_cast<size_t>(cells_), 0);
   const int needed = neededFrames();
-  for (int c = 0; c < cells_; ++c) out[static_cast<size_t>(c)] = seen(c) >= needed ? 1 : 0;
+  std::vector<float> column;
+  for (int c = 0; c < cells_; ++c) out[static_cast<size_t>(c)] = seen(c, column) >= needed ? 1 : 0;
   return out;
 }
 
 std::vector<std::uint8_t> BackgroundBuilder::robotHidden() const {
   std::vector<std::uint8_t> out(static_cast<size_t>(cells_), 0);
   const int needed = neededFrames();
+  std::vector<float> column;
   for (int c = 0; c < cells_; ++c) {
-    const int seen_frames = seen(c);
+    const int seen_frames = seen(c, column);
     const int hidden = hidden_[static_cast<size_t>(c)];
     out[static_cast<size_t>(c)] =
         seen_frames < needed && hidden > 0 && 2 * hidden >= frames_ - seen_frames ? 1 : 0;

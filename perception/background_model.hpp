@@ -119,8 +119,10 @@ class BackgroundBuilder {
   BackgroundConfig config_;
   float table_height_;
   int frames_ = 0;
-  int seen(int cell) const;
-  /// The heights of cell `c` in the frames that saw it, into `column` (cleared first).
+  /// Frames that saw cell `c` (`column` is scratch).
+  int seen(int cell, std::vector<float>& column) const;
+  /// The heights of cell `c` in the frames that saw its surface, into `column` (cleared first):
+  /// not those far below a surface at the table plane it shows in other frames.
   void seenHeights(int c, std::vector<float>& column) const;
 
   std::vector<float> samples_;  // frames × cells

@@ -224,8 +224,8 @@ void CameraStage::fillPoints(const std::vector<std::uint8_t>& cells, HeightRaste
   }
 }
 
-void CameraStage::setBackground(const std::vector<float>& heights) {
-  for (auto& c : cameras_) c->rasteriser.setBackground(heights);
+void CameraStage::setBackground(const BackgroundModel& model) {
+  for (auto& c : cameras_) c->rasteriser.setBackground(model.heights(), model.observed());
 }
 
 void CameraStage::updateBackground(const std::vector<int>& cells,

@@ -57,7 +57,7 @@ class CameraStage {
   void fillPoints(const std::vector<std::uint8_t>& cells, HeightRaster& out, std::size_t begin,
                   std::size_t end) const;
 
-  void setBackground(const std::vector<float>& heights);
+  void setBackground(const BackgroundModel& model);
   void updateBackground(const std::vector<int>& cells, const std::vector<float>& heights);
 
   /// No camera has delivered a fresh frame within the watchdog limit before `now` [s].

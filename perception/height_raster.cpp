@@ -107,10 +107,13 @@ void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) c
   std::uint8_t* occluded = out.occluded.data();
   const int* surface = surface_pixel_.data();
   const std::uint8_t* robot_pixel = robot_pixel_.data();
+  const std::uint8_t* top = top_.data();
   const std::uint16_t min_mm = min_mm_, max_mm = max_mm_;
+  const float under = under_;
   int known = 0;
   for (size_t c = 0, n = out.height.size(); c < n; ++c) {
-    if (height[c] != kNone) {
+    // A highest point far below the surface this cell is known to have was seen under it.
+    if (height[c] != kNone && !(top[c] && height[c] < under)) {
       hidden[c] = 0;
       ++known;
       continue;

@@ -54,9 +54,16 @@ class Rasteriser {
              double table_height, double max_height, double mixed_pixel_gap = 0.0);
 
   /// The background surface I_S [m, one per cell, NaN = unknown: the table plane is used], for
-  /// the shadow test. Call it again (or updateBackground) whenever the model changes.
-  void setBackground(const std::vector<float>& heights);
-  /// As setBackground, for the listed cells only (heights[i] belongs to cells[i]).
+  /// the shadow test, and which cells of it were measured (`observed`, one per cell; empty =
+  /// every cell with a height). In a measured cell whose surface stands at the table plane or
+  /// above, a point more than kUnderSurfaceDepth below the plane was seen under that surface
+  /// (the floor under the table's top, past its edge, from a camera at the side): it is not
+  /// kept, and the cell is unseen unless another point shows its surface. Until the first call
+  /// every point is kept. Call it again (or updateBackground) whenever the model changes.
+  void setBackground(const std::vector<float>& heights,
+                     const std::vector<std::uint8_t>& observed = {});
+  /// As setBackground, for the listed cells only (heights[i] belongs to cells[i]); they count
+  /// as measured.
   void updateBackground(const std::vector<int>& cells, const std::vector<float>& heights);
 
   /// Steps 1-3 in one pass, the monitor's per-frame path: deprojects each pixel of the spans
@@ -110,11 +117,14 @@ class Rasteriser {
   float table_height_;
   float z_min_;
   float z_max_;
+  float under_;  // [m] points below this height in a top_ cell are dropped
   std::uint16_t gap_mm_;
   std::uint16_t min_mm_;
   std::uint16_t max_mm_;
   std::vector<int> table_cell_;     // per pixel, -1 when the ray misses the grid
   std::vector<int> surface_pixel_;  // per cell, the pixel imaging its background; -1 = none
+  std::vector<std::uint8_t> top_;   // per cell, 1 = a measured surface at the table plane or
+                                    // above stands there (points far below it are dropped)
   // Per pixel, the Reach, as int16 for vector compares. Most pixels of the spans see the floor
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;

@@ -55,6 +55,7 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
       table_height_(static_cast<float>(table_height)),
       z_min_(static_cast<float>(table_height - kBelowTableMargin)),
       z_max_(static_cast<float>(table_height + max_height)),
+      under_(static_cast<float>(table_height - kUnderSurfaceDepth)),
       gap_mm_(millimetres(mixed_pixel_gap)),
       min_mm_(millimetres(camera.config().min_range)),
       max_mm_(millimetres(camera.config().max_range)) {
@@ -105,6 +106,7 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
   row_z_.assign(static_cast<size_t>(camera.width()), 0.0f);
   row_near_body_.assign(static_cast<size_t>(camera.width()), 0);
   setBackground({});
+  top_.assign(static_cast<size_t>(grid_.size()), 0);
 }
 
 Rasteriser::Reach Rasteriser::reachOf(const Eigen::Vector3f& ray) const {
@@ -143,11 +145,16 @@ int Rasteriser::surfacePixel(int cell, float height) const {
   return static_cast<int>(v * camera_.width() + u);
 }
 
-void Rasteriser::setBackground(const std::vector<float>& heights) {
-  surface_pixel_.resize(static_cast<size_t>(grid_.size()));
-  for (int c = 0; c < grid_.size(); ++c) {
-    const size_t i = static_cast<size_t>(c);
-    surface_pixel_[i] = surfacePixel(c, i < heights.size() ? heights[i] : table_height_);
+void Rasteriser::setBackground(const std::vector<float>& heights,
+                               const std::vector<std::uint8_t>& observed) {
+  const size_t n = static_cast<size_t>(grid_.size());
+  surface_pixel_.resize(n);
+  top_.assign(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const float h = i < heights.size() ? heights[i] : table_height_;
+    surface_pixel_[i] = surfacePixel(static_cast<int>(i), h);
+    const bool measured = i < heights.size() && (observed.empty() || observed[i]);
+    top_[i] = measured && h >= under_ ? 1 : 0;  // NaN compares false
   }
 }
 
@@ -156,6 +163,7 @@ void Rasteriser::updateBackground(const std::vector<int>& cells,
   for (size_t k = 0; k < cells.size() && k < heights.size(); ++k) {
     const size_t c = static_cast<size_t>(cells[k]);
     surface_pixel_[c] = surfacePixel(cells[k], heights[k]);
+    top_[c] = heights[k] >= under_ ? 1 : 0;
   }
 }
 

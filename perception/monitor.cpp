@@ -75,7 +75,7 @@ Monitor::Impl::Impl(const MonitorSetup& s, std::optional<BackgroundModel> backgr
   current.height.assign(cells, NAN);
   current.hidden.assign(cells, 0);
   current.occluded.assign(cells, 0);
-  if (model.ready()) cameras.setBackground(model.model().heights());
+  if (model.ready()) cameras.setBackground(model.model());
 }
 
 bool Monitor::Impl::admit(const DepthFrame* const* frames, std::size_t n, const RobotState& reading,
@@ -101,7 +101,7 @@ void Monitor::Impl::learn(FrameResult& r) {
   const std::optional<geometry::Mask> rest =
       model.learn(current, robot.movedLastFrame(), r.frame, r.timestamp, machine, r);
   if (!model.ready()) return;
-  cameras.setBackground(model.model().heights());
+  cameras.setBackground(model.model());
   if (rest) robot.addRestFootprint(*rest, r.timestamp);
 }
 

@@ -110,6 +110,13 @@ struct MonitorSetup {
 /// other surface, and a table that reads lower than it is (a camera that moved) is a change.
 constexpr double kBelowTableMargin = 1.5;
 
+/// A reading this far below the table plane, in a cell whose surface stands at the table plane
+/// or above, was seen under that surface [m]: a camera looking from the side sees the floor
+/// under the table's top past its edge. It is no view of the cell's surface and counts as
+/// unseen. Far more than a table that reads low (a camera that moved a few centimetres, which
+/// the table check must see as a change) and far less than a table's height above the floor.
+constexpr double kUnderSurfaceDepth = 0.25;
+
 /// Self-filter padding [m] for a config (formula above).
 inline double selfFilterPadding(const SelfFilterConfig& s, const FailSafeConfig& f) {
   return s.base_padding + s.max_body_speed * f.max_joint_skew;

@@ -158,7 +158,8 @@ struct FusedFixture {
       robot_zones.push_back(geometry::computeZones(grid, bodies.back(), set.setup.zones).robot);
     }
     std::uint64_t next = 0;
-    rasteriser.setBackground(learnedMonitor(set, next)->background().heights());
+    const auto learnt = learnedMonitor(set, next);
+    rasteriser.setBackground(learnt->background().heights(), learnt->background().observed());
   }
 };
 

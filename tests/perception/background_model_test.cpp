@@ -159,6 +159,32 @@ TEST(BackgroundBuilder, MedianOverFramesAndTableWhereRarelySeen) {
   EXPECT_EQ(builder.observed(), (std::vector<std::uint8_t>{1, 0, 0}));
 }
 
+// A camera at the side sees the floor under the table's top (-0.75) in the frames where none of
+// its points lands on the top in that cell. A cell that shows a surface at the table plane in
+// at least a tenth of the frames has that surface: the readings far below it are views under it
+// and count as unseen (the median, the spread and the observed share leave them out). A floor
+// cell with one stray reading at the table plane among 20 keeps its floor.
+TEST(BackgroundBuilder, ReadingsFarBelowASurfaceAtTheTablePlaneAreViewsUnderIt) {
+  BackgroundConfig cfg;
+  cfg.frames = 20;
+  cfg.min_valid_share = 0.5;
+  BackgroundBuilder builder(4, cfg, 0.0);
+  for (int f = 0; f < cfg.frames; ++f) {
+    const float under = -0.75f - 0.002f * static_cast<float>(f % 3);
+    // cell 0: the top in 14 of 20 frames; cell 1: in 6 of 20; cell 2: the floor, one stray
+    // reading at the table plane; cell 3: the table top, 3 mm of noise.
+    const float top = 0.001f * static_cast<float>(f % 4);
+    builder.add({f % 10 < 7 ? top : under, f % 10 < 3 ? top : under, f == 5 ? 0.0f : under, top});
+  }
+  const auto h = builder.heights();
+  EXPECT_NEAR(h[0], 0.0f, 0.004f);
+  EXPECT_NEAR(h[1], 0.0f, 0.004f);  // 6 of 20 < 50 %: modelled as the table, not the floor
+  EXPECT_NEAR(h[2], -0.75f, 0.005f);
+  EXPECT_NEAR(h[3], 0.0f, 0.004f);
+  EXPECT_EQ(builder.observed(), (std::vector<std::uint8_t>{1, 0, 1, 1}));
+  EXPECT_EQ(builder.unstable(0.04f), (std::vector<std::uint8_t>{0, 0, 0, 0}));
+}
+
 /// Cells of the box in scene() and a ring of table around it never seen while learning.
 std::vector<std::uint8_t> observedMask(const geometry::WorkspaceGrid& grid) {
   std::vector<std::uint8_t> obs(static_cast<size_t>(grid.size()), 1);

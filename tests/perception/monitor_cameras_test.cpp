@@ -19,22 +19,9 @@ namespace {
 using test::AlignedBox;
 using test::Scene;
 
-// A camera at `eye` looking at `target` (robot frame, m), image y pointing downwards.
-geometry::CameraConfig lookingAt(geometry::CameraConfig c, const std::string& name,
-                                 const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  c.name = name;
-  c.T_robot_camera = Eigen::Isometry3d::Identity();
-  c.T_robot_camera.linear() << x, y, z;
-  c.T_robot_camera.translation() = eye;
-  return c;
-}
-
 // The operator's side of the table, 2 m up, looking at the robot's base.
 geometry::CameraConfig sideCamera(const MonitorSetup& s) {
-  return lookingAt(s.camera, "side", {0.0, 1.6, 2.0}, {0.0, 0.2, 0.0});
+  return test::lookingAt(s.camera, "side", {0.0, 1.6, 2.0}, {0.0, 0.2, 0.0});
 }
 
 geometry::CameraConfig ceilingCopy(const MonitorSetup& s) {

@@ -211,6 +211,18 @@ geometry::Mask cellsIn(const geometry::WorkspaceGrid& g, double x0, double x1, d
   return m;
 }
 
+geometry::CameraConfig lookingAt(geometry::CameraConfig c, const std::string& name,
+                                 const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  c.name = name;
+  c.T_robot_camera = Eigen::Isometry3d::Identity();
+  c.T_robot_camera.linear() << x, y, z;
+  c.T_robot_camera.translation() = eye;
+  return c;
+}
+
 perception::MonitorSetup fastLearningSetup() {
   perception::MonitorSetup setup = engineSetup();
   setup.monitor.background.frames = 10;

@@ -81,6 +81,11 @@ class MonitorHarness {
   double time_ = 10.0;
 };
 
+/// `c` renamed and moved to `eye`, looking at `target` (robot frame, m), image x level and
+/// image y pointing downwards.
+geometry::CameraConfig lookingAt(geometry::CameraConfig c, const std::string& name,
+                                 const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+
 /// The engine cell learning its background from 10 frames (fast tests).
 perception::MonitorSetup fastLearningSetup();
 

@@ -6,6 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "app/run/scenario_run.hpp"
 #include "app/sim/simulator.hpp"
@@ -108,6 +112,38 @@ TEST(MultiCameraScenario, TheScenarioHaltsEveryReachAndTheEmptyCellHasNoFalseHal
   EXPECT_GT(evaluated, 400);
   EXPECT_EQ(halting, 0);
   EXPECT_EQ(monitor.state(), perception::SafetyState::kRun);
+}
+
+// intrusions.yaml's scene (a 0.6 m column near the table's +x edge, seven intrusions) watched by
+// the two-camera cell. The corner camera sees the floor under the table's top past that edge,
+// in the cells the column hides from the ceiling camera: those views under the top must neither
+// stop the monitor from learning (it learns in its first 30 frames, before the operator walks
+// in) nor read as changes once it runs.
+TEST(MultiCameraScenario, TheIntrusionsSceneLearnsAndHaltsEveryIntrusionWithTwoCameras) {
+  const std::filesystem::path dir = test::freshDir("intrusions_2cam");
+  std::ifstream in(test::sourcePath("datasets/scenarios/intrusions.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string cell = "cell: ../../config/cells/engine_assembly.yaml";
+  const size_t at = yaml.find(cell);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, cell.size(),
+               "cell: " + test::sourcePath("config/cells/engine_assembly_2cam.yaml").string());
+  std::ofstream(dir / "intrusions_2cam.yaml") << yaml;
+
+  ScenarioRunOptions o;
+  o.runner.out = dir / "out";
+  o.runner.video = false;
+  o.runner.progress = false;
+  const ScenarioResult result = runScenario(dir / "intrusions_2cam.yaml", o);
+  const RunSummary& s = result.summary;
+  EXPECT_GE(s.evaluated, s.frames - 35);  // learnt from the first frames, then every frame
+  ASSERT_TRUE(s.truth.has_value());
+  EXPECT_EQ(s.truth->intrusions, 7);
+  EXPECT_EQ(s.truth->missed_intrusions, 0);
+  EXPECT_EQ(s.truth->false_halts, 0);
+  EXPECT_EQ(s.faults, 0);
 }
 
 }  // namespace
