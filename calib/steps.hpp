@@ -48,6 +48,9 @@ struct IntrinsicsStep {
   BoardChoice board;
   bool fix_aspect = false, zero_tangent = false, fix_k3 = false;
   double max_tilt = 75, max_edge = 5.0;
+  /// Not empty: the camera's name in its cell, written into OUT (key `camera`) so that a cell
+  /// refuses the file for another of its cameras.
+  std::string camera_name;
 };
 /// Calibrates, prints the report and writes OUT, OUT_ros.yaml and OUT_coverage.png.
 IntrinsicsResult runIntrinsicsStep(const IntrinsicsStep& step, std::ostream& log);

@@ -124,7 +124,7 @@ void runExtrinsicsStep(const ExtrinsicsStep& s, std::ostream& log) {
     const geometry::Intrinsics& k = r.intrinsics;
     log << format("intrinsics refined with the robot's poses: fx %.3f fy %.3f cx %.3f cy %.3f px\n",
                   k.fx, k.fy, k.cx, k.cy);
-    config::saveCameraOpenCv(s.refine_intrinsics, k);
+    config::saveCameraOpenCv(s.refine_intrinsics, k, s.camera_name);
     config::saveCameraInfoRos(sibling(s.refine_intrinsics, "_ros.yaml"), k,
                               std::filesystem::path(s.refine_intrinsics).stem().string());
     log << "wrote " << s.refine_intrinsics << "\n";

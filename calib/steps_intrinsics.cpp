@@ -107,7 +107,7 @@ IntrinsicsResult runIntrinsicsStep(const IntrinsicsStep& s, std::ostream& log) {
   }
   printIntrinsics(r, log);
   const fs::path out = s.out;
-  config::saveCameraOpenCv(out, r.intrinsics);
+  config::saveCameraOpenCv(out, r.intrinsics, s.camera_name);
   config::saveCameraInfoRos(sibling(out, "_ros.yaml"), r.intrinsics, out.stem().string());
   writeCoverageImage(sibling(out, "_coverage.png"), usedCorners(s, r), r.intrinsics.width,
                      r.intrinsics.height);

@@ -102,6 +102,14 @@ CameraFile loadCameraFile(const std::filesystem::path& path) {
     }
     result.has_image_size = true;
   }
+  if (const YAML::Node node = root["camera"]) {
+    if (!node.IsScalar()) {
+      throw ConfigError(file, "camera",
+                        "expected the name of the camera it calibrates (line " +
+                            std::to_string(node.Mark().line + 1) + ")");
+    }
+    result.camera = node.as<std::string>();
+  }
   if (result.has_image_size) {
     const std::string why = geometry::validate(result.intrinsics);
     if (!why.empty()) throw ConfigError(file, k_key, why);
@@ -149,10 +157,12 @@ void saveCameraInfoRos(const std::filesystem::path& path, const geometry::Intrin
                  {in.fx, 0, in.cx, 0, 0, in.fy, in.cy, 0, 0, 0, 1, 0});
 }
 
-void saveCameraOpenCv(const std::filesystem::path& path, const geometry::Intrinsics& in) {
+void saveCameraOpenCv(const std::filesystem::path& path, const geometry::Intrinsics& in,
+                      const std::string& camera) {
   std::ofstream out = openForWrite(path);
   const auto& d = in.distortion;
   out << "%YAML:1.0\n---\nimage_width: " << in.width << "\nimage_height: " << in.height << "\n";
+  if (!camera.empty()) out << "camera: \"" << camera << "\"\n";
   writeOpenCvMatrix(out, "camera_matrix", 3, 3, {in.fx, 0, in.cx, 0, in.fy, in.cy, 0, 0, 1});
   writeOpenCvMatrix(out, "distortion_coefficients", 1, 5, {d[0], d[1], d[2], d[3], d[4]});
 }

@@ -12,6 +12,10 @@ struct CameraFile {
   geometry::Intrinsics intrinsics;
   bool has_image_size = false;  ///< false when the file gives no width/height (e.g. iai_kinect2)
   std::string format;           ///< "opencv" or "ros"
+  /// The camera it calibrates, as its cell names it (key `camera`, which cellguard's calibration
+  /// writes); empty: not recorded (files from other tools; a ROS file's `camera_name` is the
+  /// driver's name and is not this).
+  std::string camera;
 };
 
 /// Loads intrinsics from either layout, recognised by its keys:
@@ -29,7 +33,10 @@ CameraFile loadCameraFile(const std::filesystem::path& path);
 void saveCameraInfoRos(const std::filesystem::path& path, const geometry::Intrinsics& intrinsics,
                        const std::string& camera_name);
 /// Writes intrinsics as OpenCV FileStorage YAML (camera_matrix, distortion_coefficients,
-/// image_width, image_height), readable by cv::FileStorage and by loadCameraFile.
-void saveCameraOpenCv(const std::filesystem::path& path, const geometry::Intrinsics& intrinsics);
+/// image_width, image_height, and `camera` when `camera` is not empty: the name of the camera in
+/// its cell, so that a cell refuses the file for another of its cameras), readable by
+/// cv::FileStorage and by loadCameraFile.
+void saveCameraOpenCv(const std::filesystem::path& path, const geometry::Intrinsics& intrinsics,
+                      const std::string& camera = "");
 
 }  // namespace cellguard::config

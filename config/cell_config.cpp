@@ -25,8 +25,9 @@ void describeIntrinsics(V& v, geometry::Intrinsics& k) {
 }
 
 // Intrinsics come inline or from an OpenCV / ROS calibration file next to the cell file; the
-// resolved printout always inlines them.
-void readCameraIntrinsics(Reader& r, geometry::Intrinsics& k) {
+// resolved printout always inlines them. A file that names the camera it calibrates (key
+// `camera`, as cellguard's calibration writes it) must name this one.
+void readCameraIntrinsics(Reader& r, geometry::Intrinsics& k, const std::string& camera) {
   const bool inline_given = r.has("intrinsics");
   if (inline_given == r.has("intrinsics_file"))
     r.error("intrinsics", "give exactly one of 'intrinsics' and 'intrinsics_file'");
@@ -42,6 +43,11 @@ void readCameraIntrinsics(Reader& r, geometry::Intrinsics& k) {
   std::filesystem::path path = file;
   if (path.is_relative()) path = r.baseDir() / path;
   CameraFile cam = loadCameraFile(path);
+  if (!cam.camera.empty() && cam.camera != camera) {
+    r.error("intrinsics_file", path.string() + " is the calibration of camera '" + cam.camera +
+                                   "', not of this camera '" + camera +
+                                   "': a calibration for another camera is refused");
+  }
   if (size[0] > 0 && size[1] > 0) {
     cam.intrinsics.width = static_cast<int>(size[0]);
     cam.intrinsics.height = static_cast<int>(size[1]);
@@ -80,7 +86,7 @@ template <class V>
 void describeCamera(V& v, geometry::CameraConfig& c) {
   v.field("name", c.name, nonEmpty(), "label in messages and events");
   if constexpr (V::kReading) {
-    readCameraIntrinsics(v, c.intrinsics);
+    readCameraIntrinsics(v, c.intrinsics, c.name);
   } else {
     v.section("intrinsics", [&](V& s) { describeIntrinsics(s, c.intrinsics); });
   }

@@ -12,6 +12,9 @@ void addIntrinsicsCommand(CLI::App* parent) {
       "(ROS camera_info) and OUT_coverage.png.");
   cmd->add_option("--images", a->images, "folder of images (png, jpg, bmp, tif, pgm)")->required();
   cmd->add_option("--out", a->out, "output calibration, e.g. camera.yaml")->required();
+  cmd->add_option("--camera-name", a->camera_name,
+                  "the camera's name in its cell, recorded in OUT: a cell then refuses the file "
+                  "for another camera");
   addBoardOptions(cmd, a->board, true);
   cmd->add_flag("--fix-aspect", a->fix_aspect, "force fx = fy");
   cmd->add_flag("--zero-tangent", a->zero_tangent, "force p1 = p2 = 0");

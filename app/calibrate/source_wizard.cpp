@@ -359,6 +359,7 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
     a.images = (o.out / "intrinsics").string();
     a.out = (o.out / "camera.yaml").string();
     a.board = s.board;
+    a.camera_name = s.cell.cameras.front().name;
     calib::runIntrinsicsStep(a, out);
   });
   stepOnce(s, 3, "camera in the robot frame", o.out / "extrinsics.yaml", [&] {

@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "config/camera_file.hpp"
 #include "config/config_error.hpp"
 #include "config/extrinsics_file.hpp"
 #include "tests/support/data.hpp"
@@ -210,6 +211,42 @@ TEST(CellConfig, IntrinsicsFromAFileNextToTheCell) {
                                                "intrinsics_file: cam.yaml\n"
                                                "    intrinsics: {");
   EXPECT_THROW(loadCellConfig(dir / "both.yaml"), ConfigError);
+  std::filesystem::remove_all(dir);
+}
+
+// Tamper-evident: an OpenCV intrinsics file cellguard's calibration wrote for another camera is
+// refused, naming both cameras; one written for this camera, or naming none (another tool's),
+// is taken, and loadCameraFile reads the name back.
+TEST(CellConfig, IntrinsicsFileOfAnotherCameraIsRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / "cellguard_cell_intrinsics_id_test";
+  std::filesystem::create_directories(dir);
+  geometry::Intrinsics k;
+  k.width = 640;
+  k.height = 480;
+  k.fx = k.fy = 500;
+  k.cx = 320;
+  k.cy = 240;
+  saveCameraOpenCv(dir / "left.yaml", k, "kinect_left");
+  saveCameraOpenCv(dir / "mine.yaml", k, "cam");
+  saveCameraOpenCv(dir / "anonymous.yaml", k);
+  EXPECT_EQ(loadCameraFile(dir / "left.yaml").camera, "kinect_left");
+  EXPECT_EQ(loadCameraFile(dir / "anonymous.yaml").camera, "");
+  const std::string inline_k =
+      "intrinsics: {width: 512, height: 424, fx: 365, fy: 365, cx: 256, cy: 212}";
+  for (const char* name : {"left", "mine", "anonymous"}) {
+    std::ofstream(dir / (std::string(name) + "_cell.yaml"))
+        << replaced(inline_k, std::string("intrinsics_file: ") + name + ".yaml");
+  }
+  try {
+    loadCellConfig(dir / "left_cell.yaml");
+    ADD_FAILURE() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cameras[0].intrinsics_file"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("calibration of camera 'kinect_left', not of this camera 'cam'"));
+  }
+  EXPECT_DOUBLE_EQ(loadCellConfig(dir / "mine_cell.yaml").cameras[0].intrinsics.fx, 500.0);
+  EXPECT_DOUBLE_EQ(loadCellConfig(dir / "anonymous_cell.yaml").cameras[0].intrinsics.fx, 500.0);
   std::filesystem::remove_all(dir);
 }
 
