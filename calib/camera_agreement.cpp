@@ -47,7 +47,7 @@ struct CameraAgreement::Camera {
   long robot_cells = 0;
 };
 
-CameraAgreement::CameraAgreement(std::vector<geometry::CameraConfig> cameras,
+CameraAgreement::CameraAgreement(const std::vector<geometry::CameraConfig>& cameras,
                                  const geometry::WorkspaceGrid& grid,
                                  const CameraAgreementOptions& options)
     : grid_(grid), options_(options) {

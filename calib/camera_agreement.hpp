@@ -79,8 +79,8 @@ class CameraAgreement {
  public:
   /// `cameras` at least 2 (std::invalid_argument otherwise); `grid` is the workspace raster the
   /// robot heights are compared on (the monitor's).
-  CameraAgreement(std::vector<geometry::CameraConfig> cameras, const geometry::WorkspaceGrid& grid,
-                  const CameraAgreementOptions& options = {});
+  CameraAgreement(const std::vector<geometry::CameraConfig>& cameras,
+                  const geometry::WorkspaceGrid& grid, const CameraAgreementOptions& options = {});
   ~CameraAgreement();
   CameraAgreement(const CameraAgreement&) = delete;
   CameraAgreement& operator=(const CameraAgreement&) = delete;

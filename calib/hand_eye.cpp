@@ -210,6 +210,7 @@ HandEyeResult calibrateHandEye(const std::vector<HandEyeView>& views,
   }
   fillResiduals(views, cams, result.intrinsics, setup, options, result);
   std::vector<Eigen::Isometry3d> grippers;
+  grippers.reserve(views.size());
   for (const auto& v : views) grippers.push_back(v.T_robot_gripper);
   result.warning = poseWarning(poseSpread(grippers));
   return result;

@@ -27,6 +27,7 @@ CvCalibration runCalibration(const std::vector<const ViewCorners*>& used, cv::Si
   const std::vector<cv::Point3f> obj = toCv(boardPoints(o.board));
   std::vector<std::vector<cv::Point3f>> objects(used.size(), obj);
   std::vector<std::vector<cv::Point2f>> points;
+  points.reserve(used.size());
   for (const ViewCorners* v : used) points.push_back(toCv(v->corners));
   int flags = 0;
   if (o.fix_aspect_ratio) flags |= cv::CALIB_FIX_ASPECT_RATIO;

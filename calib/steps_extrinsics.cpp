@@ -44,6 +44,7 @@ std::vector<HandEyeView> handEyeViews(const ExtrinsicsStep& s) {
   const auto poses =
       s.visp.empty() ? config::loadRobotPoses(s.poses) : config::loadVispFolder(s.visp);
   std::vector<HandEyeView> views;
+  views.reserve(poses.size());
   for (const auto& p : poses) views.push_back(viewOf(p, s));
   return views;
 }

@@ -281,6 +281,8 @@ void checkCell(const CellConfig& c, const std::string& file) {
 
 namespace {
 
+// `root` by value: a handle to the tree that the overrides write into.
+// NOLINTNEXTLINE(performance-unnecessary-value-param)
 CellConfig parseNode(YAML::Node root, const std::string& file_label,
                      const std::filesystem::path& base_dir,
                      const std::vector<std::string>& overrides) {

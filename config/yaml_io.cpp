@@ -115,9 +115,10 @@ ConfigError::ConfigError(const std::string& file, const std::string& key_path,
       key_path_(key_path),
       reason_(reason) {}
 
-Reader::Reader(YAML::Node node, std::string file, std::string path, std::filesystem::path base_dir,
+Reader::Reader(const YAML::Node& node, std::string file, std::string path,
+               std::filesystem::path base_dir,
                std::shared_ptr<const std::set<std::string>> overridden)
-    : node_(std::move(node)),
+    : node_(node),
       file_(std::move(file)),
       path_(std::move(path)),
       base_dir_(std::move(base_dir)),
@@ -358,6 +359,8 @@ YAML::Node loadYamlFile(const std::filesystem::path& path) {
   return parseYamlText(content, path.string());
 }
 
+// A YAML::Node is a handle to a shared tree: by value, as it writes into the tree it refers to.
+// NOLINTNEXTLINE(performance-unnecessary-value-param)
 void setKeyPath(YAML::Node root, const std::string& key_path, const std::string& value,
                 const std::string& file) {
   if (key_path.empty()) throw ConfigError(file, "", "--set needs key=value");

@@ -39,7 +39,7 @@ class Reader {
 
   /// `overridden` lists the --set "key.path=value" strings (list items by index); errors under
   /// their keys name the override instead of a line number.
-  Reader(YAML::Node node, std::string file, std::string path, std::filesystem::path base_dir,
+  Reader(const YAML::Node& node, std::string file, std::string path, std::filesystem::path base_dir,
          std::shared_ptr<const std::set<std::string>> overridden = nullptr);
 
   void field(const char* key, double& value, const Check<double>& check = {}, const char* doc = "",

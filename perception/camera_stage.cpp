@@ -130,7 +130,7 @@ bool CameraStage::admitSeveral(const DepthFrame* const* frames, std::size_t n, F
     any |= c->status.used;
     if (c->status.used) all_late &= c->late;
   }
-  if (faults.size() > 0 && !any && complete) {  // every camera is out
+  if (!faults.empty() && !any && complete) {  // every camera is out
     facts.not_evaluated = Reason::kCameraFault;
     facts.not_evaluated_detail = "frame " + std::to_string(r.frame) + ": no camera works" + faults;
     return false;

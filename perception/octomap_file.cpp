@@ -29,9 +29,7 @@ std::string readHeader(std::istream& s, OctomapFileInfo& info) {
       if (!have_res) return "the header has no res";
       return "";
     }
-    if (token.compare(0, 1, "#") == 0) {
-      skipLine(s);
-    } else if (token == "id") {
+    if (token == "id") {
       s >> info.id;
     } else if (token == "size") {
       have_size = static_cast<bool>(s >> info.size);
@@ -40,7 +38,7 @@ std::string readHeader(std::istream& s, OctomapFileInfo& info) {
       have_res = static_cast<bool>(s >> info.resolution);
       if (!have_res) return "res is not a number";
     } else {
-      skipLine(s);  // OctoMap skips unknown keywords too
+      skipLine(s);  // a comment (#) or an unknown keyword: OctoMap skips them too
     }
   }
   return "the header never reaches 'data'";
