@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "perception/cell_key.hpp"
 #include "perception/mixed_pixels.hpp"
 #include "perception/row_locate.hpp"
 
@@ -19,8 +20,7 @@ struct Rasteriser::Pass {
   Pass(const Rasteriser& r, const SelfFilter& f, HeightRaster& out)
       : filter(f),
         table_cell(r.table_cell_.data()),
-        best(out.height.data()),
-        source(out.source.data()),
+        key(r.key_.data()),
         hidden(out.hidden.data()),
         robot_pixel(r.robot_pixel_.data()),
         robot_list(r.robot_list_) {
@@ -67,19 +67,14 @@ struct Rasteriser::Pass {
     if (shadow >= 0) hidden[shadow] = 1;
   }
 
-  void keep(int cell, float z, int i) {
-    // Branch-free max: which of two noisy neighbours is higher is a coin toss for the predictor.
-    // (The compiler turns a ternary back into a branch; masks and maxss it cannot.)
-    const float old = best[cell];
-    const int keep = -static_cast<int>(!(z > old));
-    best[cell] = std::max(old, z);
-    source[cell] = (source[cell] & keep) | (i & ~keep);
-  }
+  // The highest point per cell, and of two at one height the lower pixel index (the first in
+  // the image's order): one branch-free max of keys (which of two noisy neighbours is higher is
+  // a coin toss for the predictor).
+  void keep(int cell, float z, int i) { key[cell] = std::max(key[cell], cellKey(z, i)); }
 
   const SelfFilter& filter;
   const int* table_cell;
-  float* best;
-  int* source;
+  std::uint64_t* key;  // Rasteriser::key_, all 0 between passes
   std::uint8_t* hidden;
   std::uint8_t* robot_pixel;
   std::vector<int>& robot_list;
@@ -89,37 +84,96 @@ struct Rasteriser::Pass {
 
 void Rasteriser::begin(HeightRaster& out) const {
   const size_t cells = static_cast<size_t>(grid_.size());
-  out.height.assign(cells, -std::numeric_limits<float>::infinity());
+  out.height.resize(cells);
   out.source.resize(cells);
   out.hidden.assign(cells, 0);
-  out.occluded.assign(cells, 0);
+  out.occluded.resize(cells);
   robot_list_.clear();
 }
 
 void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) const {
-  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-  constexpr float kNone = -std::numeric_limits<float>::infinity();
+  out.known_cells = unpackCells(out);
+  judgeUnseen(frame, out);
+  out.robot_points = robot;
+  // Cleared pixel by pixel: the robot covers a small part of the image.
+  for (const int i : robot_list_) robot_pixel_[static_cast<size_t>(i)] = 0;
+}
+
+namespace {
+
+// unpackCells' two steps over one block of cells, each a loop the compiler vectorises (built
+// for AVX2 and for the baseline, chosen when the program loads; integer and compare operations
+// only, so both give the same results). Restrict: the arrays are distinct.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void unpackKeys(std::uint64_t* __restrict key, float* __restrict height, int* __restrict source,
+                std::size_t n) {
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::uint64_t k = key[c];
+    key[c] = 0;
+    height[c] = keyHeight(k);  // NaN when no point was kept
+    source[c] = keyPixel(k);   // -1 then
+  }
+}
+
+// Drops the highest points seen far below a measured surface (under `under`, in a cell with
+// top = 1); marks each cell seen or not. Returns the number of seen cells.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __restrict hidden,
+             std::uint8_t* __restrict unseen, const std::uint8_t* __restrict top, float under,
+             std::size_t n) {
+  int known = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    const float z = height[c];
+    const int under_surface = top[c] & (z < under);  // NaN compares false
+    const int seen = (z == z) & (under_surface ^ 1);
+    height[c] = under_surface ? std::numeric_limits<float>::quiet_NaN() : z;
+    source[c] |= -under_surface;
+    hidden[c] &= static_cast<std::uint8_t>(seen ^ 1);
+    unseen[c] = static_cast<std::uint8_t>(seen ^ 1);
+    known += seen;
+  }
+  return known;
+}
+
+}  // namespace
+
+int Rasteriser::unpackCells(HeightRaster& out) const {
+  // In blocks that stay in the L1 cache between the two steps.
+  constexpr std::size_t kBlock = 1024;
+  int known = 0;
+  for (std::size_t c = 0, n = out.height.size(); c < n; c += kBlock) {
+    const std::size_t m = std::min(kBlock, n - c);
+    unpackKeys(key_.data() + c, out.height.data() + c, out.source.data() + c, m);
+    // out.occluded holds the unseen marks for judgeUnseen, which replaces them.
+    known += markSeen(out.height.data() + c, out.source.data() + c, out.hidden.data() + c,
+                      out.occluded.data() + c, top_.data() + c, under_, m);
+  }
+  return known;
+}
+
+void Rasteriser::judgeUnseen(const DepthFrame* frame, HeightRaster& out) const {
+  // The unseen cells only (about a third of the reference cell's grid, in long runs), each by
+  // the pixel that would image its background surface: the robot there makes it robot-hidden;
+  // a depth reading there, something else in front (occluded).
   const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
-  // Plain pointers: stores through them could alias the vectors' own members.
-  float* height = out.height.data();
-  int* source = out.source.data();
   std::uint8_t* hidden = out.hidden.data();
-  std::uint8_t* occluded = out.occluded.data();
+  std::uint8_t* occluded = out.occluded.data();  // 1 = unseen, from unpackCells
   const int* surface = surface_pixel_.data();
   const std::uint8_t* robot_pixel = robot_pixel_.data();
-  const std::uint8_t* top = top_.data();
   const std::uint16_t min_mm = min_mm_, max_mm = max_mm_;
-  const float under = under_;
-  int known = 0;
-  for (size_t c = 0, n = out.height.size(); c < n; ++c) {
-    // A highest point far below the surface this cell is known to have was seen under it.
-    if (height[c] != kNone && !(top[c] && height[c] < under)) {
-      hidden[c] = 0;
-      ++known;
+  for (size_t c = 0, n = out.occluded.size(); c < n; ++c) {
+    // Eight cells at a time past the seen ones.
+    std::uint64_t word = 0;
+    if (c % 8 == 0 && c + 8 <= n && (std::memcpy(&word, occluded + c, 8), word == 0)) {
+      c += 7;
       continue;
     }
-    height[c] = kNaN;
-    source[c] = -1;
+    if (!occluded[c]) continue;
+    occluded[c] = 0;
     const int pixel = surface[c];
     if (pixel < 0) continue;
     if (robot_pixel[pixel]) {
@@ -129,10 +183,6 @@ void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) c
       occluded[c] = d != 0 && d >= min_mm && d <= max_mm;
     }
   }
-  out.robot_points = robot;
-  out.known_cells = known;
-  // Cleared pixel by pixel: the robot covers a small part of the image.
-  for (const int i : robot_list_) robot_pixel_[static_cast<size_t>(i)] = 0;
 }
 
 void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint8_t>& cells,

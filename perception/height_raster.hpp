@@ -106,6 +106,11 @@ class Rasteriser {
 
   void begin(HeightRaster& out) const;
   void finish(int robot, const DepthFrame* frame, HeightRaster& out) const;
+  /// finish(), part 1: the keys into heights and sources, under-surface points dropped; marks
+  /// the unseen cells in out.occluded for part 2. Returns the number of seen cells.
+  int unpackCells(HeightRaster& out) const;
+  /// finish(), part 2: robot-hidden and occluded for the unseen cells.
+  void judgeUnseen(const DepthFrame* frame, HeightRaster& out) const;
 
   int surfacePixel(int cell, float height) const;
   Reach reachOf(const Eigen::Vector3f& ray) const;
@@ -129,7 +134,8 @@ class Rasteriser {
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;
   std::vector<std::int16_t> reach_hi_;
-  mutable std::vector<std::uint8_t> inbox_;          // one image row: the depth is within the reach
+  mutable std::vector<std::uint64_t> key_;   // per cell, the pass's highest point (cell_key.hpp)
+  mutable std::vector<std::uint8_t> inbox_;  // one image row: the depth is within the reach
   mutable std::vector<std::uint8_t> robot_pixel_;    // per pixel, this frame: the robot is seen
   mutable std::vector<int> robot_list_;              // the pixels set in robot_pixel_
   mutable std::vector<std::uint8_t> mixed_;          // one image row of mixed-pixel flags

@@ -84,6 +84,7 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
     if (cell) table_cell_[i] = grid_.index(*cell);
   }
   robot_pixel_.assign(rays.size(), 0);
+  key_.assign(static_cast<size_t>(grid_.size()), 0);
   reach_lo_.assign(rays.size(), 1);
   reach_hi_.assign(rays.size(), 0);
   for (size_t i = 0; i < rays.size(); ++i) {
