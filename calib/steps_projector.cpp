@@ -68,8 +68,10 @@ void runProjectorStep(const ProjectorStep& s, std::ostream& log) {
   o.board = chessboardSpec(s.board);
   o.table_plane = s.table_plane;
   const std::vector<ProjectorView> views = projectorViews(s.views, o);
+  // The pose is in the robot frame through this camera's extrinsics: the pose file names it.
+  const config::ExtrinsicsFile camera_pose = config::loadExtrinsicsFile(s.extrinsics);
   const ProjectorResult r =
-      calibrateProjector(views, loadIntrinsics(s.camera), config::loadExtrinsics(s.extrinsics), o);
+      calibrateProjector(views, loadIntrinsics(s.camera), camera_pose.transform, o);
   const auto& k = r.intrinsics;
   log << detail::format(
       "projector fx %.2f fy %.2f cx %.2f cy %.2f, RMS %.3f px over %zu "
@@ -77,10 +79,10 @@ void runProjectorStep(const ProjectorStep& s, std::ostream& log) {
       k.fx, k.fy, k.cx, k.cy, r.rms_px, views.size());
   const fs::path out = s.out;
   config::saveCameraOpenCv(out, k);
-  config::saveExtrinsics(
-      sibling(out, "_pose.yaml"), r.T_robot_projector,
-      {"inverse camera calibration", static_cast<int>(views.size()), r.rms_px, -1, -1, ""},
-      "T_robot_projector", r.H_projector_table);
+  config::saveExtrinsics(sibling(out, "_pose.yaml"), r.T_robot_projector,
+                         {"inverse camera calibration", static_cast<int>(views.size()), r.rms_px,
+                          -1, -1, camera_pose.metadata.camera},
+                         "T_robot_projector", r.H_projector_table, r.table_plane);
   log << "wrote " << out.string() << " (intrinsics) and " << sibling(out, "_pose.yaml").string()
       << " (T_robot_projector, H_projector_table)\n";
 }

@@ -79,14 +79,10 @@ ExtrinsicsFile loadExtrinsicsFile(const std::filesystem::path& path, const std::
   const YAML::Node root = loadYamlFile(path);
   const std::string file = path.string();
   if (!root.IsMap()) throw ConfigError(file, "", "expected a map with " + key);
-  const std::set<std::string> known = {key,
-                                       "H_projector_table",
-                                       "method",
-                                       "views",
-                                       "rms_reprojection_px",
-                                       "max_residual_mm",
-                                       "max_residual_deg",
-                                       "camera"};
+  const std::set<std::string> known = {
+      key,     "H_projector_table",   "table_plane",     "method",
+      "views", "rms_reprojection_px", "max_residual_mm", "max_residual_deg",
+      "camera"};
   for (const auto& kv : root) {
     if (!kv.first.IsScalar()) throw ConfigError(file, "", "a key is not a name" + lineOf(kv.first));
     const std::string k = kv.first.as<std::string>();
@@ -98,6 +94,14 @@ ExtrinsicsFile loadExtrinsicsFile(const std::filesystem::path& path, const std::
   if (root["H_projector_table"])
     result.table_homography =
         readMatrix(root["H_projector_table"], file, "H_projector_table", 3, 3);
+  if (root["table_plane"]) {
+    const Eigen::Vector4d plane = readMatrix(root["table_plane"], file, "table_plane", 1, 4).row(0);
+    if (!plane.allFinite() || !(std::abs(plane.head<3>().norm() - 1.0) < 1e-6) || !(plane.z() > 0))
+      throw ConfigError(
+          file, "table_plane",
+          "not a plane n·p + d = 0 with an upward unit normal" + lineOf(root["table_plane"]));
+    result.table_plane = plane;
+  }
   ExtrinsicsMetadata& md = result.metadata;
   readScalar(root, "method", file, md.method);
   readScalar(root, "views", file, md.views);
@@ -114,12 +118,14 @@ Eigen::Isometry3d loadExtrinsics(const std::filesystem::path& path) {
 
 void saveExtrinsics(const std::filesystem::path& path, const Eigen::Isometry3d& transform,
                     const ExtrinsicsMetadata& md, const std::string& key,
-                    const std::optional<Eigen::Matrix3d>& table_homography) {
+                    const std::optional<Eigen::Matrix3d>& table_homography,
+                    const std::optional<Eigen::Vector4d>& table_plane) {
   std::ofstream out(path);
   if (!out) throw ConfigError(path.string(), "", "cannot write file");
   out << std::setprecision(17) << "%YAML:1.0\n---\n";
   writeMatrix(out, key, transform.matrix());
   if (table_homography) writeMatrix(out, "H_projector_table", *table_homography);
+  if (table_plane) writeMatrix(out, "table_plane", table_plane->transpose());
   out << "method: \"" << md.method << "\"\nviews: " << md.views
       << "\nrms_reprojection_px: " << md.rms_reprojection_px
       << "\nmax_residual_mm: " << md.max_residual_mm

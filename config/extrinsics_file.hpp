@@ -26,6 +26,9 @@ struct ExtrinsicsFile {
   /// Optional 3×3 homography (key H_projector_table) from table-plane robot (x, y) [m] to
   /// projector pixels, written by the projector calibration.
   std::optional<Eigen::Matrix3d> table_homography;
+  /// Optional table plane (key table_plane, 1×4: n·p + d = 0 in the robot frame [m], n.z > 0)
+  /// that table_homography maps, written with it by the projector calibration.
+  std::optional<Eigen::Vector4d> table_plane;
 };
 
 /// Loads the transform stored under `key` (default T_robot_camera, which maps camera coordinates
@@ -43,6 +46,7 @@ Eigen::Isometry3d loadExtrinsics(const std::filesystem::path& path);
 /// when the file cannot be written.
 void saveExtrinsics(const std::filesystem::path& path, const Eigen::Isometry3d& transform,
                     const ExtrinsicsMetadata& metadata, const std::string& key = "T_robot_camera",
-                    const std::optional<Eigen::Matrix3d>& table_homography = std::nullopt);
+                    const std::optional<Eigen::Matrix3d>& table_homography = std::nullopt,
+                    const std::optional<Eigen::Vector4d>& table_plane = std::nullopt);
 
 }  // namespace cellguard::config

@@ -17,3 +17,8 @@ views: 0
 rms_reprojection_px: 0
 max_residual_mm: -1
 max_residual_deg: -1
+table_plane: !!opencv-matrix
+   rows: 1
+   cols: 4
+   dt: d
+   data: [ 0.0, 0.0, 1.0, 0.0 ]

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "config/extrinsics_file.hpp"
 
 namespace cellguard::test {
 
@@ -75,6 +78,13 @@ void expectCalibrationWithinLimits(const std::filesystem::path& report_json) {
   const std::filesystem::path dir = report_json.parent_path();
   for (const char* f : {"projector.yaml", "projector_pose.yaml", "check_projector.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // The pose belongs to this cell: it names the camera it came through and the table it maps.
+  const config::ExtrinsicsFile pose =
+      config::loadExtrinsicsFile(dir / "projector_pose.yaml", "T_robot_projector");
+  EXPECT_EQ(pose.metadata.camera, "kinect_ceiling");
+  ASSERT_TRUE(pose.table_plane.has_value());
+  EXPECT_LT(std::abs(pose.table_plane->w()), 0.01);  // the engine cell's table, at z = 0
+  EXPECT_GT(pose.table_plane->z(), 0.9999);
   EXPECT_TRUE(report["check"]["passed"].get<bool>());
   EXPECT_GE(report["capture"]["views"].get<int>(), 15);
 }

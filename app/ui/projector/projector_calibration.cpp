@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "config/camera_file.hpp"
+#include "config/cell_config.hpp"
 #include "config/config_error.hpp"
 #include "config/extrinsics_file.hpp"
 
@@ -91,17 +93,58 @@ calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& fil
   r.intrinsics = cam.intrinsics;
   r.T_robot_projector = ext.transform;
   r.H_projector_table = *ext.table_homography;
+  if (ext.table_plane) r.table_plane = *ext.table_plane;
   r.rms_px = ext.metadata.rms_reprojection_px;
   if (!r.H_projector_table.allFinite() || std::abs(r.H_projector_table.determinant()) < 1e-12)
     throw config::ConfigError(pose.string(), "H_projector_table", "singular or not finite");
   return r;
 }
 
+void checkProjectorForCell(const std::filesystem::path& file, const config::CellConfig& cell) {
+  const std::filesystem::path pose = projectorPoseFile(file);
+  const config::ExtrinsicsFile ext = config::loadExtrinsicsFile(pose, "T_robot_projector");
+  const std::string& camera = ext.metadata.camera;
+  if (!camera.empty()) {
+    std::string names;
+    bool found = false;
+    for (const auto& c : cell.cameras) {
+      names += (names.empty() ? "'" : ", '") + c.name + "'";
+      found |= c.name == camera;
+    }
+    if (!found)
+      throw config::ConfigError(pose.string(), "camera",
+                                "calibrated through camera '" + camera + "', which cell '" +
+                                    cell.name + "' does not have (its cameras: " + names +
+                                    "): recalibrate the projector in this cell");
+  }
+  if (!ext.table_plane) return;
+  // Limits of calib::TableCheckOptions' PASS: what a calibrated camera's view of the table
+  // passes with.
+  constexpr double kHeightTolerance = 0.01;  // [m]
+  constexpr double kTiltTolerance = 0.5;     // [deg]
+  const Eigen::Vector4d& p = *ext.table_plane;
+  const auto& g = cell.workspace.grid;
+  const double x = g.origin_x + 0.5 * g.width * g.cell_size;
+  const double y = g.origin_y + 0.5 * g.height * g.cell_size;
+  const double z = -(p[3] + p[0] * x + p[1] * y) / p[2];
+  const double tilt = std::acos(std::min(1.0, p[2])) * 180.0 / M_PI;
+  const double expected = cell.workspace.table_height;
+  if (std::abs(z - expected) > kHeightTolerance || tilt > kTiltTolerance) {
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "the table homography maps a table at z = %.3f m tilted %.2f deg at the grid's "
+                  "centre; cell '%s' has its table at z = %.3f m (limits 0.01 m, 0.5 deg): "
+                  "recalibrate the projector in this cell",
+                  z, tilt, cell.name.c_str(), expected);
+    throw config::ConfigError(pose.string(), "table_plane", why);
+  }
+}
+
 void saveProjectorCalibration(const std::filesystem::path& file, const calib::ProjectorResult& c) {
   config::saveCameraOpenCv(file, c.intrinsics);
   config::saveExtrinsics(projectorPoseFile(file), c.T_robot_projector,
                          {"synthetic", 0, c.rms_px, -1, -1, ""}, "T_robot_projector",
-                         c.H_projector_table);
+                         c.H_projector_table, c.table_plane);
 }
 
 }  // namespace cellguard::ui::projector

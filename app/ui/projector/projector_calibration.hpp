@@ -8,6 +8,10 @@
 #include "calib/projector.hpp"
 #include "geometry/camera.hpp"
 
+namespace cellguard::config {
+struct CellConfig;
+}
+
 namespace cellguard::ui::projector {
 
 /// A calibrated projector as the projected UI uses it: an inverse camera (intrinsics, pose) and
@@ -50,6 +54,15 @@ ProjectorImage projectorImage(const calib::ProjectorResult& calibration);
 /// missing T_robot_projector or H_projector_table key or an unknown key is a config::ConfigError
 /// naming the file and the key.
 calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& file);
+
+/// Refuses a projector calibration made for another cell. The pose file beside `file` names the
+/// camera whose extrinsics put the projector in the robot frame (key `camera`) and the table
+/// plane its homography maps (key `table_plane`). A camera the cell does not have, or a plane
+/// whose height at the grid's centre differs from the cell's table_height by more than 1 cm or
+/// that is tilted by more than 0.5° (the limits `cellguard calibrate check` passes a table
+/// with), is a config::ConfigError naming the pose file, the key and both values. A file
+/// without these keys (a nominal or another tool's calibration) is taken.
+void checkProjectorForCell(const std::filesystem::path& file, const config::CellConfig& cell);
 
 /// The pose file that belongs to an intrinsics file: "dir/projector.yaml" ->
 /// "dir/projector_pose.yaml".

@@ -1,7 +1,8 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 # Fast: the renderer, its contours, the sink and the calibration files, in memory.
 cellguard_add_test(cellguard_ui_projector_tests LABEL fast
-                   SOURCES projector_renderer_test.cpp projector_sink_test.cpp registration_markers_test.cpp
+                   SOURCES projector_identity_test.cpp projector_renderer_test.cpp projector_sink_test.cpp
+                           registration_markers_test.cpp
                    LIBS cellguard_ui_projector cellguard_config opencv_core opencv_imgproc
                         opencv_imgcodecs)
 
