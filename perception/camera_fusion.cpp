@@ -114,14 +114,16 @@ void CameraStage::checkHealth(Camera& c, const geometry::Zones& zones, const Bac
                               SafetyStateMachine& machine, FrameResult& r) {
   const auto& fs = setup_.monitor.fail_safe;
   const HeightRaster& in = c.raster;
-  // Blind: of the Z_d cells this camera saw in its first frames, those without depth now that
-  // neither the robot nor something in front explains.
+  // Blind: of the Z_d cells this camera saw in its first frames and the model measured, those
+  // without depth now that neither the robot nor something in front explains. (A cell the model
+  // never measured says nothing about the sensor, as with one camera.)
+  const std::vector<std::uint8_t>& observed = model.observed();
   int watch = 0, blind = 0;
   const geometry::CellBox& box = zones.bounds;
   for (int y = box.y0; y < box.y1; ++y) {
     for (int i = y * grid_.width() + box.x0, end = y * grid_.width() + box.x1; i < end; ++i) {
       const size_t u = static_cast<size_t>(i);
-      if (!zones.danger.at(i) || !c.covered[u]) continue;
+      if (!zones.danger.at(i) || !c.covered[u] || !observed[u]) continue;
       ++watch;
       blind += std::isnan(in.height[u]) && !in.hidden[u] && !in.occluded[u] ? 1 : 0;
     }
@@ -138,7 +140,6 @@ void CameraStage::checkHealth(Camera& c, const geometry::Zones& zones, const Bac
   constexpr int kStride = 3;
   const float tau = static_cast<float>(setup_.detection.change_threshold);
   const std::vector<float>& bg = model.heights();
-  const std::vector<std::uint8_t>& observed = model.observed();
   int known = 0, changed = 0;
   for (int y = 0; y < grid_.height(); y += kStride) {
     for (int x = 0; x < grid_.width(); x += kStride) {

@@ -118,13 +118,13 @@ void unpackKeys(std::uint64_t* __restrict key, float* __restrict height, int* __
 }
 
 // Drops the highest points seen far below a measured surface (under `under`, in a cell with
-// top = 1); marks each cell seen or not. Returns the number of seen cells.
+// top = 1); marks the unseen cells to judge (judged = 1). Returns the number of seen cells.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __restrict hidden,
-             std::uint8_t* __restrict unseen, const std::uint8_t* __restrict top, float under,
-             std::size_t n) {
+             std::uint8_t* __restrict unseen, const std::uint8_t* __restrict top,
+             const std::uint8_t* __restrict judged, float under, std::size_t n) {
   int known = 0;
   for (std::size_t c = 0; c < n; ++c) {
     const float z = height[c];
@@ -133,7 +133,7 @@ int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __r
     height[c] = under_surface ? std::numeric_limits<float>::quiet_NaN() : z;
     source[c] |= -under_surface;
     hidden[c] &= static_cast<std::uint8_t>(seen ^ 1);
-    unseen[c] = static_cast<std::uint8_t>(seen ^ 1);
+    unseen[c] = static_cast<std::uint8_t>((seen ^ 1) & judged[c]);
     known += seen;
   }
   return known;
@@ -150,18 +150,18 @@ int Rasteriser::unpackCells(HeightRaster& out) const {
     unpackKeys(key_.data() + c, out.height.data() + c, out.source.data() + c, m);
     // out.occluded holds the unseen marks for judgeUnseen, which replaces them.
     known += markSeen(out.height.data() + c, out.source.data() + c, out.hidden.data() + c,
-                      out.occluded.data() + c, top_.data() + c, under_, m);
+                      out.occluded.data() + c, top_.data() + c, judged_.data() + c, under_, m);
   }
   return known;
 }
 
 void Rasteriser::judgeUnseen(const DepthFrame* frame, HeightRaster& out) const {
-  // The unseen cells only (about a third of the reference cell's grid, in long runs), each by
-  // the pixel that would image its background surface: the robot there makes it robot-hidden;
-  // a depth reading there, something else in front (occluded).
+  // The unseen cells to judge only (a few in the reference cell: most unseen cells were never
+  // seen while learning), each by the pixel that would image its background surface: the robot
+  // there makes it robot-hidden; a depth reading there, something else in front (occluded).
   const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
   std::uint8_t* hidden = out.hidden.data();
-  std::uint8_t* occluded = out.occluded.data();  // 1 = unseen, from unpackCells
+  std::uint8_t* occluded = out.occluded.data();  // 1 = unseen and judged, from unpackCells
   const int* surface = surface_pixel_.data();
   const std::uint8_t* robot_pixel = robot_pixel_.data();
   const std::uint16_t min_mm = min_mm_, max_mm = max_mm_;

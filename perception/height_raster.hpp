@@ -30,8 +30,13 @@ struct HeightRaster {
   std::vector<std::uint8_t> occluded;  ///< 1 = no valid point, but the pixel that would see the
                                        ///< cell's background has a depth reading: something
                                        ///< else is in the way (not a sensor dropout)
-  int robot_points = 0;                ///< points the self-filter removed this frame
-  int known_cells = 0;                 ///< cells with a height (not NaN)
+  // Both are judged by the background's surface pixel only in cells whose background was
+  // measured (Rasteriser::setBackground's observed), or everywhere before a background is set:
+  // a never-seen cell's surface is assumed, so its pixel tells nothing (and every rule that
+  // reads these flags excuses such a cell). Elsewhere hidden marks the robot's own points and
+  // their table shadows only, and occluded is 0.
+  int robot_points = 0;  ///< points the self-filter removed this frame
+  int known_cells = 0;   ///< cells with a height (not NaN)
 
   bool known(int cell) const { return !std::isnan(height[static_cast<size_t>(cell)]); }
   /// True when the cell has no valid point (unknown or robot-hidden): "unseen is not empty".
@@ -58,8 +63,10 @@ class Rasteriser {
   /// every cell with a height). In a measured cell whose surface stands at the table plane or
   /// above, a point more than kUnderSurfaceDepth below the plane was seen under that surface
   /// (the floor under the table's top, past its edge, from a camera at the side): it is not
-  /// kept, and the cell is unseen unless another point shows its surface. Until the first call
-  /// every point is kept. Call it again (or updateBackground) whenever the model changes.
+  /// kept, and the cell is unseen unless another point shows its surface. Cells with
+  /// observed = 0 (an assumed surface) are not judged for robot-hidden or occluded (see
+  /// HeightRaster::hidden). Until the first call every point is kept and every cell judged.
+  /// Call it again (or updateBackground) whenever the model changes.
   void setBackground(const std::vector<float>& heights,
                      const std::vector<std::uint8_t>& observed = {});
   /// As setBackground, for the listed cells only (heights[i] belongs to cells[i]); they count
@@ -107,7 +114,7 @@ class Rasteriser {
   void begin(HeightRaster& out) const;
   void finish(int robot, const DepthFrame* frame, HeightRaster& out) const;
   /// finish(), part 1: the keys into heights and sources, under-surface points dropped; marks
-  /// the unseen cells in out.occluded for part 2. Returns the number of seen cells.
+  /// the unseen cells to judge in out.occluded for part 2. Returns the number of seen cells.
   int unpackCells(HeightRaster& out) const;
   /// finish(), part 2: robot-hidden and occluded for the unseen cells.
   void judgeUnseen(const DepthFrame* frame, HeightRaster& out) const;
@@ -126,10 +133,12 @@ class Rasteriser {
   std::uint16_t gap_mm_;
   std::uint16_t min_mm_;
   std::uint16_t max_mm_;
-  std::vector<int> table_cell_;     // per pixel, -1 when the ray misses the grid
-  std::vector<int> surface_pixel_;  // per cell, the pixel imaging its background; -1 = none
-  std::vector<std::uint8_t> top_;   // per cell, 1 = a measured surface at the table plane or
-                                    // above stands there (points far below it are dropped)
+  std::vector<int> table_cell_;       // per pixel, -1 when the ray misses the grid
+  std::vector<int> surface_pixel_;    // per cell, the pixel imaging its background; -1 = none
+  std::vector<std::uint8_t> top_;     // per cell, 1 = a measured surface at the table plane or
+                                      // above stands there (points far below it are dropped)
+  std::vector<std::uint8_t> judged_;  // per cell, 1 = unseen, it is judged for robot-hidden
+                                      // and occluded (its background was measured)
   // Per pixel, the Reach, as int16 for vector compares. Most pixels of the spans see the floor
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;

@@ -150,11 +150,13 @@ void Rasteriser::setBackground(const std::vector<float>& heights,
   const size_t n = static_cast<size_t>(grid_.size());
   surface_pixel_.resize(n);
   top_.assign(n, 0);
+  judged_.assign(n, 1);
   for (size_t i = 0; i < n; ++i) {
     const float h = i < heights.size() ? heights[i] : table_height_;
     surface_pixel_[i] = surfacePixel(static_cast<int>(i), h);
     const bool measured = i < heights.size() && (observed.empty() || observed[i]);
     top_[i] = measured && h >= under_ ? 1 : 0;  // NaN compares false
+    judged_[i] = heights.empty() || observed.empty() || observed[i] ? 1 : 0;
   }
 }
 
@@ -164,6 +166,7 @@ void Rasteriser::updateBackground(const std::vector<int>& cells,
     const size_t c = static_cast<size_t>(cells[k]);
     surface_pixel_[c] = surfacePixel(cells[k], heights[k]);
     top_[c] = heights[k] >= under_ ? 1 : 0;
+    judged_[c] = 1;
   }
 }
 

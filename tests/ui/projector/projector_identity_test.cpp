@@ -35,8 +35,8 @@ class ProjectorIdentity : public ::testing::Test {
   void writePose(const std::string& camera, const std::optional<Eigen::Vector4d>& plane) const {
     const calib::ProjectorResult c = testing::engineProjector();
     config::ExtrinsicsMetadata md{"inverse camera calibration", 4, 0.3, -1, -1, camera};
-    config::saveExtrinsics(projectorPoseFile(file()), c.T_robot_projector, md,
-                           "T_robot_projector", c.H_projector_table, plane);
+    config::saveExtrinsics(projectorPoseFile(file()), c.T_robot_projector, md, "T_robot_projector",
+                           c.H_projector_table, plane);
   }
 
   /// checkProjectorForCell's error, or "" when it takes the calibration.
@@ -64,8 +64,8 @@ TEST_F(ProjectorIdentity, FilesThatNameNothingAreTaken) {
   writePose("", std::nullopt);
   EXPECT_EQ(refusal(), "");
   // The nominal calibration shipped with the engine cell records its table, at z = 0.
-  EXPECT_NO_THROW(checkProjectorForCell(test::sourcePath("config/cells/engine_assembly_projector.yaml"),
-                                        cell_));
+  EXPECT_NO_THROW(checkProjectorForCell(
+      test::sourcePath("config/cells/engine_assembly_projector.yaml"), cell_));
 }
 
 TEST_F(ProjectorIdentity, AnotherCellsCameraIsRefused) {
