@@ -173,6 +173,8 @@ TEST_F(Steps, RasterKeepsTheHighestPointAndMarksUnknownAndRobotHiddenCells) {
 // - Table cells behind the tall box are occluded (their surface pixel has a valid, non-robot
 //   depth) and not robot-hidden; only when the depth frame is passed.
 // - Cells whose surface pixel reads 0 (a dead patch) are neither; seen cells are neither.
+// - Cells the background never saw (observed 0: an assumed surface) are judged by no pixel:
+//   neither robot-hidden there nor occluded.
 TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
   test::Scene base;
   base.table_height = -0.75;                                     // the floor
@@ -207,8 +209,10 @@ TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
   Cloud cloud;
   Deprojector(camera).deproject(f, cloud);
   Rasteriser rasteriser(grid, camera, setup.table_height, setup.max_height);
-  HeightRaster table_only, raster, no_frame;
+  HeightRaster table_only, raster, no_frame, unmeasured;
   rasterise(rasteriser, cloud, filter, table_only, &f);  // background: the table plane
+  rasteriser.setBackground(background, std::vector<std::uint8_t>(background.size(), 0));
+  rasterise(rasteriser, cloud, filter, unmeasured, &f);
   rasteriser.setBackground(background);
   rasterise(rasteriser, cloud, filter, raster, &f);
   rasterise(rasteriser, cloud, filter, no_frame);
@@ -231,6 +235,7 @@ TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
     EXPECT_TRUE(raster.hidden[i]) << c;
     EXPECT_FALSE(raster.occluded[i]) << c;
     EXPECT_FALSE(table_only.hidden[i]) << c;  // the table plane's pixel there sees the floor
+    EXPECT_FALSE(unmeasured.hidden[i] || unmeasured.occluded[i]) << c;
   }
   // Behind the tall box (its top hides the table at x in [-0.75, -0.6], y in [0.6, 0.85]).
   const std::vector<int> behind = cellsIn(-0.73, -0.62, 0.62, 0.83);
@@ -241,6 +246,7 @@ TEST_F(Steps, RasterMarksShadowsOfTheModelledSurfaceAndOcclusion) {
     EXPECT_TRUE(raster.occluded[i]) << c;
     EXPECT_FALSE(raster.hidden[i]) << c;
     EXPECT_FALSE(no_frame.occluded[i]) << c;
+    EXPECT_TRUE(unmeasured.unseen(c) && !unmeasured.occluded[i]) << c;
   }
   // The dead patch: unseen cells whose surface pixel reads 0.
   int dead = 0;
