@@ -19,9 +19,16 @@ bool readAll(std::istringstream& line, std::vector<T>& out) {
 
 // One header line (without its keyword); returns the reason or "".
 std::string keyword(const std::string& key, std::istringstream& in, PcdHeader& h,
-                    std::vector<std::string>& fields, std::vector<long>& sizes,
-                    std::vector<long>& counts, long& points) {
+                    std::vector<std::string>& fields, std::vector<std::string>& types,
+                    std::vector<long>& sizes, std::vector<long>& counts, long& points) {
   if (key == "FIELDS") return readAll(in, fields) ? "" : "bad FIELDS";
+  if (key == "TYPE") {
+    if (!readAll(in, types)) return "bad TYPE";
+    for (const std::string& t : types) {
+      if (t != "F" && t != "I" && t != "U") return "TYPE '" + t + "' (F, I or U)";
+    }
+    return "";
+  }
   if (key == "SIZE") {
     if (!readAll(in, sizes)) return "bad SIZE";
     for (long s : sizes) {
@@ -48,7 +55,7 @@ std::string keyword(const std::string& key, std::istringstream& in, PcdHeader& h
                ? ""
                : "DATA '" + h.data + "' (ascii, binary or binary_compressed)";
   }
-  if (key == "VERSION" || key == "TYPE" || key == "VIEWPOINT") return "";
+  if (key == "VERSION" || key == "VIEWPOINT") return "";
   return "unknown header line '" + key + "'";
 }
 
@@ -75,7 +82,7 @@ std::string checkBody(const std::string& bytes, std::size_t at, const PcdHeader&
 std::string checkPcd(const std::string& bytes, PcdHeader& h) {
   h = {};
   if (bytes.empty()) return "empty file";
-  std::vector<std::string> fields;
+  std::vector<std::string> fields, types;
   std::vector<long> sizes, counts;
   long points = -1;
   std::size_t at = 0;
@@ -87,12 +94,21 @@ std::string checkPcd(const std::string& bytes, PcdHeader& h) {
     at = std::min(end + 1, bytes.size());
     std::string key;
     if (!(line >> key) || key[0] == '#') continue;
-    const std::string why = keyword(key, line, h, fields, sizes, counts, points);
+    const std::string why = keyword(key, line, h, fields, types, sizes, counts, points);
     if (!why.empty()) return why;
   }
   if (counts.empty()) counts.assign(fields.size(), 1);
   if (fields.empty() || sizes.size() != fields.size() || counts.size() != fields.size()) {
     return "FIELDS, SIZE and COUNT differ in length";
+  }
+  if (types.size() != fields.size()) return "TYPE and FIELDS differ in length";
+  // PCL reads a field by its TYPE and SIZE together and crashes on a float that is not 4 or 8
+  // bytes long.
+  for (size_t i = 0; i < types.size(); ++i) {
+    if (types[i] == "F" && sizes[i] != 4 && sizes[i] != 8) {
+      return "field '" + fields[i] + "' of TYPE F has SIZE " + std::to_string(sizes[i]) +
+             " (4 or 8)";
+    }
   }
   if (points >= 0 && points != h.width * h.height) return "POINTS is not WIDTH x HEIGHT";
   for (size_t i = 0; i < sizes.size(); ++i) h.point_bytes += sizes[i] * counts[i];

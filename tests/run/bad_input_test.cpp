@@ -88,6 +88,21 @@ TEST_F(BadInputTest, TruncatedPcd) {
   expectError({"000007.pcd", "frame 7"}, /*clouds=*/true);
 }
 
+// PCL's reader crashes on a float field that is not 4 or 8 bytes long (found by fuzz_pcd).
+TEST_F(BadInputTest, PcdFloatFieldOfOneByte) {
+  const fs::path pcd = data_ / "clouds" / "000008.pcd";
+  std::string bytes;
+  {
+    std::ifstream in(pcd, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t at = bytes.find("\nSIZE 4 4 4\n");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 12, "\nSIZE 4 1 4\n");
+  std::ofstream(pcd, std::ios::binary) << bytes;
+  expectError({"000008.pcd", "frame 8", "TYPE F has SIZE 1"}, /*clouds=*/true);
+}
+
 TEST_F(BadInputTest, ImageSizeNotMatchingCamera) {
   cv::imwrite((data_ / "depth" / "000009.png").string(),
               cv::Mat(100, 120, CV_16UC1, cv::Scalar(1000)));
