@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <opencv2/core.hpp>
@@ -254,7 +255,24 @@ void readCloud(const FrameRef& ref, int width, int height, perception::DepthFram
   }
 }
 
+// Whether the file starts as a PNG or a TIFF does. OpenCV picks its decoder by the first bytes,
+// and some of its decoders abort the process on a file they misread (GDCM's DICOM reader
+// asserts): only the two depth-image formats reach it.
+bool pngOrTiff(const fs::path& file) {
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static const unsigned char kTiffLe[4] = {'I', 'I', 42, 0}, kTiffBe[4] = {'M', 'M', 0, 42};
+  unsigned char head[8] = {};
+  std::ifstream in(file, std::ios::binary);
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const std::streamsize got = in.gcount();
+  return (got >= 8 && std::memcmp(head, kPng, 8) == 0) ||
+         (got >= 4 && (std::memcmp(head, kTiffLe, 4) == 0 || std::memcmp(head, kTiffBe, 4) == 0));
+}
+
 void readImage(const FrameRef& ref, int width, int height, perception::DepthFrame& out) {
+  if (!pngOrTiff(ref.file)) {
+    throw InputError(frameLabel(ref) + "not a PNG or TIFF image (its first bytes are neither's)");
+  }
   const cv::Mat img = cv::imread(ref.file.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
   if (img.empty()) throw InputError(frameLabel(ref) + "unreadable or truncated image");
   if (img.type() != CV_16UC1) {

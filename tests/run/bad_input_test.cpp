@@ -103,6 +103,14 @@ TEST_F(BadInputTest, PcdFloatFieldOfOneByte) {
   expectError({"000008.pcd", "frame 8", "TYPE F has SIZE 1"}, /*clouds=*/true);
 }
 
+// A file that starts almost as a PNG does: OpenCV's DICOM decoder claimed one such (found by
+// fuzz_depth_png) and aborted the process.
+TEST_F(BadInputTest, ImageThatIsNoPngOrTiff) {
+  std::ofstream(data_ / "depth" / "000009.png", std::ios::binary)
+      << std::string("\x89PNG\rDR\0\0\0\x04\0\0\0\x03\x10", 15) << std::string(64, '\xff');
+  expectError({"000009.png", "frame 9", "not a PNG or TIFF image"});
+}
+
 TEST_F(BadInputTest, ImageSizeNotMatchingCamera) {
   cv::imwrite((data_ / "depth" / "000009.png").string(),
               cv::Mat(100, 120, CV_16UC1, cv::Scalar(1000)));
