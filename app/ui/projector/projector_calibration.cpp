@@ -75,34 +75,11 @@ std::filesystem::path projectorPoseFile(const std::filesystem::path& file) {
   return p;
 }
 
-calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& file) {
-  const config::CameraFile cam = config::loadCameraFile(file);
-  if (!cam.has_image_size)
-    throw config::ConfigError(file.string(), "image_width",
-                              "missing: the projector's resolution is needed to draw for it");
-  const std::filesystem::path pose = projectorPoseFile(file);
-  if (!std::filesystem::exists(pose))
-    throw config::ConfigError(pose.string(), "T_robot_projector",
-                              "missing file: `cellguard calibrate projector --out " +
-                                  file.string() + "` writes it beside the intrinsics");
-  const config::ExtrinsicsFile ext = config::loadExtrinsicsFile(pose, "T_robot_projector");
-  if (!ext.table_homography)
-    throw config::ConfigError(pose.string(), "H_projector_table",
-                              "missing: the table homography is needed to draw on the table");
-  calib::ProjectorResult r;
-  r.intrinsics = cam.intrinsics;
-  r.T_robot_projector = ext.transform;
-  r.H_projector_table = *ext.table_homography;
-  if (ext.table_plane) r.table_plane = *ext.table_plane;
-  r.rms_px = ext.metadata.rms_reprojection_px;
-  if (!r.H_projector_table.allFinite() || std::abs(r.H_projector_table.determinant()) < 1e-12)
-    throw config::ConfigError(pose.string(), "H_projector_table", "singular or not finite");
-  return r;
-}
+namespace {
 
-void checkProjectorForCell(const std::filesystem::path& file, const config::CellConfig& cell) {
-  const std::filesystem::path pose = projectorPoseFile(file);
-  const config::ExtrinsicsFile ext = config::loadExtrinsicsFile(pose, "T_robot_projector");
+// checkProjectorForCell on a pose file already loaded.
+void checkIdentity(const std::filesystem::path& pose, const config::ExtrinsicsFile& ext,
+                   const config::CellConfig& cell) {
   const std::string& camera = ext.metadata.camera;
   if (!camera.empty()) {
     std::string names;
@@ -133,11 +110,44 @@ void checkProjectorForCell(const std::filesystem::path& file, const config::Cell
     char why[256];
     std::snprintf(why, sizeof why,
                   "the table homography maps a table at z = %.3f m tilted %.2f deg at the grid's "
-                  "centre; cell '%s' has its table at z = %.3f m (limits 0.01 m, 0.5 deg): "
+                  "centre; cell '%s' has its table at z = %.3f m (limits %.2f m, %.1f deg): "
                   "recalibrate the projector in this cell",
-                  z, tilt, cell.name.c_str(), expected);
+                  z, tilt, cell.name.c_str(), expected, kHeightTolerance, kTiltTolerance);
     throw config::ConfigError(pose.string(), "table_plane", why);
   }
+}
+
+}  // namespace
+
+calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& file,
+                                                const config::CellConfig* cell) {
+  const config::CameraFile cam = config::loadCameraFile(file);
+  if (!cam.has_image_size)
+    throw config::ConfigError(file.string(), "image_width",
+                              "missing: the projector's resolution is needed to draw for it");
+  const std::filesystem::path pose = projectorPoseFile(file);
+  if (!std::filesystem::exists(pose))
+    throw config::ConfigError(pose.string(), "T_robot_projector",
+                              "missing file: `cellguard calibrate projector --out " +
+                                  file.string() + "` writes it beside the intrinsics");
+  const config::ExtrinsicsFile ext = config::loadExtrinsicsFile(pose, "T_robot_projector");
+  if (!ext.table_homography)
+    throw config::ConfigError(pose.string(), "H_projector_table",
+                              "missing: the table homography is needed to draw on the table");
+  calib::ProjectorResult r;
+  r.intrinsics = cam.intrinsics;
+  r.T_robot_projector = ext.transform;
+  r.H_projector_table = *ext.table_homography;
+  if (ext.table_plane) r.table_plane = *ext.table_plane;
+  r.rms_px = ext.metadata.rms_reprojection_px;
+  if (!r.H_projector_table.allFinite() || std::abs(r.H_projector_table.determinant()) < 1e-12)
+    throw config::ConfigError(pose.string(), "H_projector_table", "singular or not finite");
+  if (cell) checkIdentity(pose, ext, *cell);
+  return r;
+}
+
+void checkProjectorForCell(const std::filesystem::path& file, const config::CellConfig& cell) {
+  loadProjectorCalibration(file, &cell);
 }
 
 void saveProjectorCalibration(const std::filesystem::path& file, const calib::ProjectorResult& c) {

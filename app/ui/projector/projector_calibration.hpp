@@ -52,8 +52,9 @@ ProjectorImage projectorImage(const calib::ProjectorResult& calibration);
 /// OpenCV YAML, with image_width / image_height) and its sibling FILE-stem + "_pose.yaml"
 /// (T_robot_projector and H_projector_table). Strict: a missing file, a missing image size, a
 /// missing T_robot_projector or H_projector_table key or an unknown key is a config::ConfigError
-/// naming the file and the key.
-calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& file);
+/// naming the file and the key. With `cell`, also checkProjectorForCell on the same files.
+calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& file,
+                                                const config::CellConfig* cell = nullptr);
 
 /// Refuses a projector calibration made for another cell. The pose file beside `file` names the
 /// camera whose extrinsics put the projector in the robot frame (key `camera`) and the table
@@ -61,7 +62,8 @@ calib::ProjectorResult loadProjectorCalibration(const std::filesystem::path& fil
 /// whose height at the grid's centre differs from the cell's table_height by more than 1 cm or
 /// that is tilted by more than 0.5° (the limits `cellguard calibrate check` passes a table
 /// with), is a config::ConfigError naming the pose file, the key and both values. A file
-/// without these keys (a nominal or another tool's calibration) is taken.
+/// without these keys (a nominal or another tool's calibration) is taken. Also every error of
+/// loadProjectorCalibration.
 void checkProjectorForCell(const std::filesystem::path& file, const config::CellConfig& cell);
 
 /// The pose file that belongs to an intrinsics file: "dir/projector.yaml" ->

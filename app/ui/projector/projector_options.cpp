@@ -67,8 +67,7 @@ std::vector<Eigen::Vector3d> markersOf(const calib::ProjectorResult* calibration
 std::vector<Eigen::Vector3d> registrationMarkersFor(const ProjectorArgs& a,
                                                     const config::CellConfig& cell) {
   if (a.calibration.empty()) return markersOf(nullptr, cell);
-  const calib::ProjectorResult calibration = loadProjectorCalibration(a.calibration);
-  checkProjectorForCell(a.calibration, cell);
+  const calib::ProjectorResult calibration = loadProjectorCalibration(a.calibration, &cell);
   return markersOf(&calibration, cell);
 }
 
@@ -80,8 +79,7 @@ std::unique_ptr<UiSink> makeProjectorSink(const ProjectorArgs& a, const config::
                               "--projector needs --projector-calibration FILE (the cell config "
                               "names no projector calibration); `cellguard calibrate projector "
                               "--out FILE` makes one");
-  const calib::ProjectorResult calibration = loadProjectorCalibration(a.calibration);
-  checkProjectorForCell(a.calibration, cell);
+  const calib::ProjectorResult calibration = loadProjectorCalibration(a.calibration, &cell);
   RenderOptions render;
   render.markers = markersOf(&calibration, cell);
   if (a.status_at.size() >= 2) render.status_at = {a.status_at[0], a.status_at[1]};
