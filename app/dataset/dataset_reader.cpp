@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "app/dataset/csv.hpp"
 #include "app/dataset/pcd_header.hpp"
@@ -230,9 +231,15 @@ void readCloud(const FrameRef& ref, int width, int height, perception::DepthFram
             "cloud");
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
-  if (reader.read(ref.file.string(), blob) < 0) {
-    throw InputError(frameLabel(ref) + "unreadable or truncated PCD");
+  // PCL reports most trouble by its return value, but its header parser can also throw (a
+  // vector's at() on a line it misreads).
+  int read = -1;
+  try {
+    read = reader.read(ref.file.string(), blob);
+  } catch (const std::exception& e) {
+    throw InputError(frameLabel(ref) + "unreadable PCD (PCL: " + e.what() + ")");
   }
+  if (read < 0) throw InputError(frameLabel(ref) + "unreadable or truncated PCD");
   if (blob.height <= 1) {
     throw InputError(frameLabel(ref) + "PCD is not organized (height " +
                      std::to_string(blob.height) + "); an organized camera-frame cloud is needed");

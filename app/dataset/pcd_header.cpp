@@ -59,6 +59,36 @@ std::string keyword(const std::string& key, std::istringstream& in, PcdHeader& h
   return "unknown header line '" + key + "'";
 }
 
+// PCL's reader reads on past the DATA line: it skips empty lines and comments ('#') and takes a
+// following line whose first word starts with a header keyword for a header line too, so a body
+// that begins so is read as header (a "SIZE 1" there crashes it as one in the header does).
+// Returns the reason when the body at `at` begins so, else "". (A comment changes nothing: PCL
+// still reads the body from just after the DATA line.)
+std::string bodyReadAsHeader(const std::string& bytes, std::size_t at) {
+  static const char* const kKeywords[] = {"VERSION",   "FIELDS", "COLUMNS", "SIZE",
+                                          "TYPE",      "COUNT",  "WIDTH",   "HEIGHT",
+                                          "VIEWPOINT", "POINTS", "DATA"};
+  while (at < bytes.size()) {
+    std::size_t end = bytes.find('\n', at);
+    if (end == std::string::npos) end = bytes.size();
+    const std::string text = bytes.substr(at, end - at);
+    at = end + 1;
+    if (text.empty()) continue;  // an empty line: PCL reads the next
+    std::istringstream line(text);
+    std::string word;
+    if (!(line >> word)) return "";  // blanks only: PCL stops there
+    if (word[0] == '#') continue;    // a comment: PCL reads the next
+    for (const char* k : kKeywords) {
+      if (word.rfind(k, 0) == 0) {
+        return "the data after DATA begins with '" + word.substr(0, std::strlen(k)) +
+               "', which PCL's reader would take for a header line";
+      }
+    }
+    return "";
+  }
+  return "";
+}
+
 // The body after the header: long enough for what the header declares.
 std::string checkBody(const std::string& bytes, std::size_t at, const PcdHeader& h) {
   const std::uint64_t need = static_cast<std::uint64_t>(h.width) * h.height * h.point_bytes;
@@ -112,6 +142,7 @@ std::string checkPcd(const std::string& bytes, PcdHeader& h) {
   }
   if (points >= 0 && points != h.width * h.height) return "POINTS is not WIDTH x HEIGHT";
   for (size_t i = 0; i < sizes.size(); ++i) h.point_bytes += sizes[i] * counts[i];
+  if (std::string why = bodyReadAsHeader(bytes, at); !why.empty()) return why;
   return checkBody(bytes, at, h);
 }
 

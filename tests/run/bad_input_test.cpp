@@ -103,6 +103,23 @@ TEST_F(BadInputTest, PcdFloatFieldOfOneByte) {
   expectError({"000008.pcd", "frame 8", "TYPE F has SIZE 1"}, /*clouds=*/true);
 }
 
+// A binary body that begins like a header line: PCL's reader reads on past DATA and took it for
+// one (found by fuzz_pcd: a std::out_of_range thrown out of PCL's header parser).
+TEST_F(BadInputTest, PcdBodyThatReadsAsAHeaderLine) {
+  const fs::path pcd = data_ / "clouds" / "000008.pcd";
+  std::string bytes;
+  {
+    std::ifstream in(pcd, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t at = bytes.find("\nDATA binary\n");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + 13, 8, "\nSIZE 1\n");
+  std::ofstream(pcd, std::ios::binary) << bytes;
+  expectError({"000008.pcd", "frame 8", "begins with 'SIZE', which PCL's reader would take"},
+              /*clouds=*/true);
+}
+
 // A file that starts almost as a PNG does: OpenCV's DICOM decoder claimed one such (found by
 // fuzz_depth_png) and aborted the process.
 TEST_F(BadInputTest, ImageThatIsNoPngOrTiff) {
