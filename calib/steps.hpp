@@ -86,7 +86,10 @@ void runProjectorStep(const ProjectorStep& step, std::ostream& log);
 
 struct CheckStep {
   std::string camera, extrinsics, depth;
-  std::string cell;               ///< cell config: the robot model, and the camera when not given
+  std::string cell;  ///< cell config: the robot model, and the camera when not given
+  /// The cell camera checked: its ranges, and its intrinsics and pose where `camera` or
+  /// `extrinsics` is not given; empty: the cell's first camera.
+  std::string camera_name;
   std::vector<double> joints;     ///< the robot's joint state in the depth frame [rad]; 6 or none
   std::vector<double> workspace;  ///< xmin ymin xmax ymax [m], or none
   TableCheckOptions table;

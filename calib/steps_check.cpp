@@ -10,11 +10,23 @@
 namespace cellguard::calib {
 namespace {
 
-// The camera to check: the files given, else the cell config's first camera.
+// The cell's camera named `name` (the first when empty).
+geometry::CameraConfig cellCamera(const config::CellConfig& cell, const std::string& name) {
+  const int k = name.empty() ? 0 : config::cameraIndex(cell, name);
+  if (k < 0) {
+    throw CalibrationError("--camera-name: the cell has no camera '" + name +
+                           "' (its cameras: " + config::cameraNames(cell) + ")");
+  }
+  return cell.cameras.at(static_cast<size_t>(k));
+}
+
+// The camera to check: the files given, else the cell config's camera.
 geometry::CameraConfig checkedCamera(const CheckStep& s, const config::CellConfig* cell) {
   if ((s.camera.empty() || s.extrinsics.empty()) && cell == nullptr)
     throw CalibrationError("give --camera and --extrinsics, or --cell");
-  geometry::CameraConfig cam = cell ? cell->cameras.front() : geometry::CameraConfig{};
+  if (!s.camera_name.empty() && cell == nullptr)
+    throw CalibrationError("--camera-name needs --cell");
+  geometry::CameraConfig cam = cell ? cellCamera(*cell, s.camera_name) : geometry::CameraConfig{};
   if (!s.camera.empty()) cam.intrinsics = loadIntrinsics(s.camera);
   if (!s.extrinsics.empty()) cam.T_robot_camera = config::loadExtrinsics(s.extrinsics);
   return cam;

@@ -320,6 +320,18 @@ CellConfig loadCellConfig(const std::filesystem::path& path,
   return config;
 }
 
+int cameraIndex(const CellConfig& config, const std::string& name) {
+  for (size_t k = 0; k < config.cameras.size(); ++k)
+    if (config.cameras[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+std::string cameraNames(const CellConfig& config) {
+  std::string names;
+  for (const auto& c : config.cameras) names += (names.empty() ? "'" : ", '") + c.name + "'";
+  return names;
+}
+
 std::string toYaml(const CellConfig& config) {
   CellConfig copy = config;
   YAML::Emitter out;

@@ -78,6 +78,11 @@ perception::MonitorSetup monitorSetup(const CellConfig& config);
 /// camera index that does not exist.
 perception::MonitorSetup monitorSetup(const CellConfig& config, size_t camera);
 
+/// The index into config.cameras of the camera named `name`, or -1 when the cell has none.
+int cameraIndex(const CellConfig& config, const std::string& name);
+/// The cameras' names for a message: 'a', 'b'.
+std::string cameraNames(const CellConfig& config);
+
 /// Path of a config shipped with cellguard, e.g. shippedConfig("cells/engine_assembly.yaml").
 std::filesystem::path shippedConfig(const std::string& relative);
 

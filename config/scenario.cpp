@@ -1,5 +1,6 @@
 #include "config/scenario.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -192,6 +193,8 @@ void describeProjectorTruth(Reader& v, ProjectorTruthConfig& p) {
 
 void describeCalibration(Reader& v, CalibrationConfig& c) {
   c.present = true;
+  v.field("camera", c.camera, nonEmpty(),
+          "the cell camera calibrated: moved by the offsets, its IR rendered (default: the first)");
   v.field("board_cols", c.board_cols, betweenInt(3, 40), "inner corners along the board's x");
   v.field("board_rows", c.board_rows, betweenInt(3, 40), "inner corners along the board's y");
   v.field("square", c.square, between(0.005, 0.2), "m, square side");
@@ -289,15 +292,12 @@ void checkFaults(const ScenarioConfig& s, const std::string& file) {
   const auto& cameras = s.cell.cameras;
   for (size_t i = 0; i < s.faults.size(); ++i) {
     const FaultConfig& f = s.faults[i];
-    std::string names;
     bool known = f.camera.empty();
-    for (const auto& c : cameras) {
-      names += (names.empty() ? "" : ", ") + c.name;
-      known = known || c.name == f.camera;
-    }
+    for (const auto& c : cameras) known = known || c.name == f.camera;
     if (!known)
-      throw ConfigError(file, indexed("faults", i, "camera"),
-                        "'" + f.camera + "' is not a camera of the cell (" + names + ")");
+      throw ConfigError(
+          file, indexed("faults", i, "camera"),
+          "'" + f.camera + "' is not a camera of the cell (" + cameraNames(s.cell) + ")");
     if (f.type != "invalid_depth") continue;
     const auto& r = f.region;
     for (const auto& c : cameras) {
@@ -321,6 +321,10 @@ ScenarioConfig parseNode(const YAML::Node& root, const std::string& file,
   reader.finish();
   checkNames(s, file);
   checkFaults(s, file);
+  if (calibratedCamera(s) < 0)
+    throw ConfigError(
+        file, "calibration.camera",
+        "'" + s.calibration.camera + "' is not a camera of the cell (" + cameraNames(s.cell) + ")");
   return s;
 }
 
@@ -355,9 +359,16 @@ void offsetIntrinsics(geometry::Intrinsics& k, double fx_scale, double fy_scale,
 
 }  // namespace
 
+int calibratedCamera(const ScenarioConfig& scenario) {
+  const std::string& name = scenario.calibration.camera;
+  if (!scenario.calibration.present || name.empty()) return 0;
+  return cameraIndex(scenario.cell, name);  // -1: parseNode refuses such a scenario
+}
+
 geometry::CameraConfig trueCamera(const ScenarioConfig& scenario) {
-  geometry::CameraConfig camera = scenario.cell.cameras.front();
   const CalibrationConfig& c = scenario.calibration;
+  geometry::CameraConfig camera =
+      scenario.cell.cameras.at(static_cast<size_t>(std::max(0, calibratedCamera(scenario))));
   if (!c.present) return camera;
   offsetPose(camera.T_robot_camera, c.camera_position_offset, c.camera_rotation_offset_deg);
   offsetIntrinsics(camera.intrinsics, c.fx_scale, c.fy_scale, c.cx_shift, c.cy_shift);

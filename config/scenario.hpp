@@ -145,6 +145,9 @@ struct ProjectorTruthConfig {
 /// calibration must recover (the camera as it really is, against the cell file's nominal one).
 struct CalibrationConfig {
   bool present = false;
+  /// Key `camera`: the name of the cell camera being calibrated, the one the offsets below move
+  /// and whose IR (amplitude) images the simulator renders; empty: the cell's first camera.
+  std::string camera;
   int board_cols = 9;             ///< inner corners along the board's x
   int board_rows = 6;             ///< inner corners along y
   double square = 0.04;           ///< [m]
@@ -181,9 +184,14 @@ struct ScenarioConfig {
   CalibrationConfig calibration;
 };
 
-/// The camera as it really is in a calibration scenario: the cell's first camera moved by the
-/// scenario's offsets (position in the robot frame, then rotation about the camera's own axes)
-/// with the true intrinsics. Without a calibration section, the cell's camera.
+/// The index into the cell's cameras of the calibrated camera (CalibrationConfig::camera; 0
+/// without a calibration section or without the key).
+int calibratedCamera(const ScenarioConfig& scenario);
+
+/// The camera as it really is in a calibration scenario: the calibrated camera
+/// (calibratedCamera) moved by the scenario's offsets (position in the robot frame, then
+/// rotation about the camera's own axes) with the true intrinsics. Without a calibration
+/// section, the cell's first camera.
 geometry::CameraConfig trueCamera(const ScenarioConfig& scenario);
 
 /// The projector as it really is in a calibration scenario with a `projector:` section: the

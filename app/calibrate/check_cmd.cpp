@@ -10,9 +10,12 @@ void addCheckCommand(CLI::App* parent) {
       "offset, tilt) and, with --cell and --joints, compare the depth points near the robot with "
       "its capsule model at that joint state (median and p95 distance). Prints PASS or FAIL "
       "with the limits; exits 1 on FAIL.");
-  cmd->add_option("--camera", a->camera, "camera intrinsics (default: the cell's camera 0)");
+  cmd->add_option("--camera", a->camera, "camera intrinsics (default: the cell camera's)");
   cmd->add_option("--extrinsics", a->extrinsics, "T_robot_camera file (default: the cell's)");
   cmd->add_option("--cell", a->cell, "cell config YAML: the robot model (and the camera)");
+  cmd->add_option("--camera-name", a->camera_name,
+                  "which of the cell's cameras is checked (its ranges, and its calibration "
+                  "where --camera or --extrinsics is left out); default: the first");
   cmd->add_option("--joints", a->joints, "joint state q1,...,q6 [rad] of the robot in the frame")
       ->delimiter(',')
       ->expected(6);

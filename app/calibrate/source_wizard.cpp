@@ -32,6 +32,7 @@ struct Session {
   std::istream& in;
   std::ostream& out;
   config::CellConfig cell;
+  int camera = 0;                                  // the calibrated one, in cell.cameras
   std::optional<config::ScenarioConfig> scenario;  // a sim: source's, for the board and truth
   calib::BoardChoice board;
   nlohmann::json report = nlohmann::json::object();
@@ -39,6 +40,8 @@ struct Session {
   // Open from the capture on, so that the projector step can show its check on the same screen.
   std::unique_ptr<WizardFeed> feed;
   std::unique_ptr<PatternScreen> screen;
+
+  const geometry::CameraConfig& cam() const { return cell.cameras.at(static_cast<size_t>(camera)); }
 };
 
 // --projector-size, else the simulated projector's, else 1920x1080.
@@ -119,7 +122,7 @@ std::optional<ProjectedCapture> startProjector(Session& s) {
            "the board under it, tipped different ways, for the first three), then aimed at "
            "the board wherever it is.\n";
   return std::optional<ProjectedCapture>(std::in_place, *s.screen, pattern,
-                                         calib::chessboardSpec(s.board), s.cell.cameras.front(),
+                                         calib::chessboardSpec(s.board), s.cam(),
                                          s.cell.workspace.table_height, s.o.out / "projector");
 }
 
@@ -136,8 +139,8 @@ void capture(Session& s) {
   if (preview_spec.empty() && !s.o.automatic && std::getenv("DISPLAY")) preview_spec = "window";
   std::optional<CapturePreview> preview;
   if (!preview_spec.empty() && preview_spec != "none") preview.emplace(preview_spec);
-  const auto& k = s.cell.cameras.front().intrinsics;
-  s.feed = std::make_unique<WizardFeed>(s.o.source, s.o.robots, s.cell);
+  const auto& k = s.cam().intrinsics;
+  s.feed = std::make_unique<WizardFeed>(s.o.source, s.o.robots, s.cell, s.camera);
   WizardFeed& feed = *s.feed;
   std::optional<ProjectedCapture> projected = startProjector(s);
   CaptureOptions co;
@@ -156,10 +159,8 @@ void capture(Session& s) {
     if (st == live::SourceStatus::kEnd) break;
     if (st != live::SourceStatus::kFrame) continue;
     if (first < 0.0) first = frame.timestamp;
-    if (feed.amplitude().empty()) {
-      throw calib::CalibrationError("wizard: " + feed.source().health().name +
-                                    " delivers no amplitude (IR) image to find the board in");
-    }
+    if (feed.amplitude().empty())
+      throw calib::CalibrationError("wizard: " + feed.amplitudeProblem());
     const cv::Mat picture = amplitudePicture(feed.amplitude(), k.width, k.height);
     std::string status;
     if (const auto v = capture.offer(picture, frame.timestamp, feed.joints(), status)) {
@@ -232,6 +233,7 @@ bool check(Session& s) {
   c.extrinsics = (s.o.out / "extrinsics.yaml").string();
   c.depth = (s.o.out / "check_depth.png").string();
   c.cell = s.o.cell.string();
+  c.camera_name = s.cam().name;
   c.joints = readJoints(s.o.out / "check_joints.txt");
   c.table.table_height = s.cell.workspace.table_height;
   std::ostringstream log;
@@ -250,7 +252,7 @@ geometry::JointVector checkJoints(Session& s) {
 }
 
 geometry::CameraConfig calibratedCamera(Session& s) {
-  geometry::CameraConfig c = s.cell.cameras.front();
+  geometry::CameraConfig c = s.cam();
   c.intrinsics = calib::loadIntrinsics(s.o.out / "camera.yaml");
   c.T_robot_camera = config::loadExtrinsics(s.o.out / "extrinsics.yaml");
   return c;
@@ -265,7 +267,7 @@ void showCheck(Session& s, const cv::Mat& check) {
     const live::SourceStatus st = s.feed->next(frame);
     if (st == live::SourceStatus::kEnd) break;
     if (st != live::SourceStatus::kFrame || s.feed->amplitude().empty()) continue;
-    const auto& k = s.cell.cameras.front().intrinsics;
+    const auto& k = s.cam().intrinsics;
     cv::imwrite((s.o.out / "check_projected.png").string(),
                 amplitudePicture(s.feed->amplitude(), k.width, k.height));
     s.out << "  wrote check_projected.png: the camera's view of it\n";
@@ -338,19 +340,58 @@ void truth(Session& s) {
   }
 }
 
+// The index of --camera in the cell (the first camera when not given); a simulated calibration
+// session must render that camera's IR image.
+int chooseCamera(const Session& s) {
+  const int k = s.o.camera.empty() ? 0 : config::cameraIndex(s.cell, s.o.camera);
+  if (k < 0) {
+    throw calib::CalibrationError("wizard: --camera '" + s.o.camera + "' is not a camera of " +
+                                  s.o.cell.string() +
+                                  " (its cameras: " + config::cameraNames(s.cell) + ")");
+  }
+  const std::string& name = s.cell.cameras.at(static_cast<size_t>(k)).name;
+  if (s.scenario && s.scenario->calibration.present) {
+    const auto& sim = s.scenario->cell.cameras;
+    const std::string& lit =
+        sim.at(static_cast<size_t>(config::calibratedCamera(*s.scenario))).name;
+    if (lit != name) {
+      throw calib::CalibrationError("wizard: " + s.o.source + " calibrates camera '" + lit +
+                                    "' (its calibration.camera), not '" + name +
+                                    "': give --camera " + lit + " or a scenario for that camera");
+    }
+  }
+  return k;
+}
+
+// A resumed session keeps what the steps done before reported; a folder holds one camera's.
+void resumeReport(Session& s) {
+  std::ifstream prior(s.o.out / "report.json");
+  if (prior) {
+    s.report = nlohmann::json::parse(prior, nullptr, false);
+    if (!s.report.is_object()) s.report = nlohmann::json::object();
+    const auto named = s.report.find("camera");
+    const std::string was =
+        named != s.report.end() && named->is_string() ? named->get<std::string>() : s.cam().name;
+    if (was != s.cam().name) {
+      throw calib::CalibrationError("wizard: " + s.o.out.string() +
+                                    " holds the session of camera '" + was + "', not '" +
+                                    s.cam().name + "': give another --out for this camera");
+    }
+  }
+  s.report["camera"] = s.cam().name;
+}
+
 }  // namespace
 
 bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostream& out) {
-  Session s{o, in, out, config::loadCellConfig(o.cell), simScenario(o.source), {}, {}, {}, {}, {}};
+  Session s{o,  in, out, config::loadCellConfig(o.cell), 0, simScenario(o.source), {}, {},
+            {}, {}, {}};
+  s.camera = chooseCamera(s);
   s.projector_size = projectorSize(s);
-  // A resumed session keeps what the steps done before reported.
-  if (std::ifstream prior(o.out / "report.json"); prior) {
-    s.report = nlohmann::json::parse(prior, nullptr, false);
-    if (!s.report.is_object()) s.report = nlohmann::json::object();
-  }
+  resumeReport(s);
   fs::create_directories(o.out);
-  out << "Calibration of " << s.cell.cameras.front().name << " (" << o.cell.string() << ") from "
-      << o.source << " in " << o.out.string() << (o.automatic ? " (--auto)" : "") << "\n";
+  out << "Calibration of " << s.cam().name << " (" << o.cell.string() << ") from " << o.source
+      << " in " << o.out.string() << (o.automatic ? " (--auto)" : "") << "\n";
   s.board = chooseBoard(s);
   s.report["board"] = {{"size", s.board.size}, {"square_m", s.board.square}};
   stepOnce(s, 1, "capture views", o.out / "poses.yaml", [&] { capture(s); });
@@ -359,7 +400,7 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
     a.images = (o.out / "intrinsics").string();
     a.out = (o.out / "camera.yaml").string();
     a.board = s.board;
-    a.camera_name = s.cell.cameras.front().name;
+    a.camera_name = s.cam().name;
     calib::runIntrinsicsStep(a, out);
   });
   stepOnce(s, 3, "camera in the robot frame", o.out / "extrinsics.yaml", [&] {
@@ -373,7 +414,7 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
     fs::copy_file(o.out / "camera.yaml", o.out / "camera_views.yaml",
                   fs::copy_options::overwrite_existing);
     a.refine_intrinsics = (o.out / "camera.yaml").string();
-    a.camera_name = s.cell.cameras.front().name;
+    a.camera_name = s.cam().name;
     calib::runExtrinsicsStep(a, out);
   });
   stepOnce(s, 4, "projector", o.out / "projector.yaml", [&] { projector(s); });
@@ -381,8 +422,8 @@ bool runSourceWizard(const SourceWizardOptions& o, std::istream& in, std::ostrea
   stepOnce(s, 5, "check on a depth frame", o.out / "check.txt", [&] { pass = check(s); });
   s.screen.reset();
   if (s.feed) s.feed->close();
-  std::ofstream(o.out / "cell.yaml")
-      << config::calibratedCellYaml(s.cell, 0, "camera.yaml", "extrinsics.yaml");
+  std::ofstream(o.out / "cell.yaml") << config::calibratedCellYaml(
+      s.cell, static_cast<size_t>(s.camera), "camera.yaml", "extrinsics.yaml");
   config::loadCellConfig(o.out / "cell.yaml");  // what `cellguard config` will read
   truth(s);
   s.report["passed"] = pass;

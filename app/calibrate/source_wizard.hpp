@@ -10,9 +10,11 @@
 
 namespace cellguard::app::calibrate {
 
-/// `cellguard calibrate wizard CELL --source SRC [--robot ROBOT] --out DIR [--auto]`.
+/// `cellguard calibrate wizard CELL --source SRC [--camera NAME] [--robot ROBOT] --out DIR
+/// [--auto]`.
 struct SourceWizardOptions {
-  std::filesystem::path cell;       ///< the cell file whose first camera is calibrated
+  std::filesystem::path cell;       ///< the cell file whose camera is calibrated
+  std::string camera;               ///< --camera: that camera's name; empty: the cell's first
   std::string source;               ///< a live source (live::makeSource): sim:, openni2, ros1, ...
   std::vector<std::string> robots;  ///< robot links; the one that reads joints gives the poses
   std::filesystem::path out;        ///< the session folder: every step saves here and resumes

@@ -39,7 +39,11 @@ void addWizardCommand(CLI::App* parent) {
       "cell's) and a check follow, and DIR gets the calibration files, cell.yaml "
       "(the cell using them) and report.json; run it again to resume. Without --source: the "
       "terminal walk through folders of image files (--session, --live DEVICE).");
-  cmd->add_option("CELL", a->cell, "cell config whose first camera is calibrated (with --source)");
+  cmd->add_option("CELL", a->cell, "cell config whose camera is calibrated (with --source)");
+  cmd->add_option("--camera", a->source.camera,
+                  "which of the cell's cameras to calibrate, by name (with --source; default: the "
+                  "first). A sim: or replay: source delivers it among the cell's cameras; a "
+                  "device source (openni2, ros1, ros2) must be that camera");
   cmd->add_option("--source", a->source.source,
                   "where frames come from: " + live::sourceForms() +
                       " (a sim: calibration scenario, e.g. sim:datasets/scenarios/"

@@ -109,6 +109,9 @@ class FrameSource {
     static const std::vector<std::uint16_t> none;
     return none;
   }
+  /// Whose frame amplitude() belongs to: an index into the cell's cameras as cameraCount()
+  /// counts them (0: next()'s frame; k: moreFrames()[k - 1]).
+  virtual int amplitudeCamera() const { return 0; }
 
   virtual LinkHealth health() const = 0;
 };

@@ -43,8 +43,10 @@ class SimSource : public FrameSource {
   bool timestampIsArrival() const override { return false; }
   LinkHealth health() const override;
   void record(const std::filesystem::path& dir) override;
-  /// A calibration scenario's IR image (sim::SimFrame::ir); empty otherwise.
+  /// A calibration scenario's IR image (sim::SimFrame::ir) of its calibrated camera
+  /// (amplitudeCamera()); empty otherwise.
   const std::vector<std::uint16_t>& amplitude() const override { return ir_; }
+  int amplitudeCamera() const override { return sim_->irCamera(); }
   int cameraCount() const override { return static_cast<int>(scenario_.cell.cameras.size()); }
   const perception::FrameSet& moreFrames() const override { return more_; }
 

@@ -53,8 +53,9 @@ Simulator::Simulator(const config::ScenarioConfig& scenario, const SimOptions& o
     v.rng.seed(cameraSeed(scenario.seed, k));
   }
   if (scenario_.calibration.present) {
+    ir_camera_ = config::calibratedCamera(scenario_);
     true_camera_ = std::make_unique<geometry::PinholeCamera>(config::trueCamera(scenario_));
-    views_[0].renderer = std::make_unique<Renderer>(*true_camera_);
+    views_[static_cast<size_t>(ir_camera_)].renderer = std::make_unique<Renderer>(*true_camera_);
     if (scenario_.calibration.projector.present) {
       projector_ = std::make_unique<ProjectorLight>(config::trueProjector(scenario_),
                                                     scenario_.calibration.projector.gain);

@@ -42,9 +42,13 @@ struct SimFrame {
   /// The frames of cameras 1..N-1 in the cell's order (.camera = its index, the same index and
   /// timestamp as `depth`); empty for a one-camera cell.
   std::vector<perception::DepthFrame> more_cameras;
-  /// Camera 0's amplitude (IR) image beside its depth, the same pixels (row-major); empty unless
-  /// the scenario has a calibration section (or camera 0 delivered nothing).
+  /// The calibrated camera's amplitude (IR) image beside its depth, the same pixels
+  /// (row-major); empty unless the scenario has a calibration section (or that camera delivered
+  /// nothing).
   std::vector<std::uint16_t> ir;
+  /// Whose image `ir` is: the calibrated camera (config::calibratedCamera), an index into the
+  /// cell's cameras.
+  int ir_camera = 0;
   /// Joint readings that arrived since the previous frame, in time order, at their own rate.
   std::vector<perception::RobotState> joint_readings;
   /// The latest joint reading at the frame's time (stale or invalid under joint faults).
@@ -122,11 +126,14 @@ class Simulator {
   const geometry::PinholeCamera& camera(int k) const { return *view(k).camera; }
   /// Number of cameras rendered: the cell's cameras.
   int cameraCount() const { return static_cast<int>(views_.size()); }
-  /// The camera camera 0's frames are rendered from: camera() unless a calibration scenario
-  /// moves it (config::trueCamera), the truth a calibration must recover.
+  /// The calibrated camera (irCamera()) as its frames are rendered: camera(irCamera()) unless a
+  /// calibration scenario moves it (config::trueCamera), the truth a calibration must recover.
   const geometry::PinholeCamera& renderCamera() const {
-    return true_camera_ ? *true_camera_ : camera();
+    return true_camera_ ? *true_camera_ : camera(ir_camera_);
   }
+  /// The camera a calibration scenario calibrates (config::calibratedCamera): whose frames come
+  /// from renderCamera() and carry SimFrame::ir. 0 without a calibration section.
+  int irCamera() const { return ir_camera_; }
   /// A calibration scenario's projector (config::trueProjector): what it is shown lights the
   /// following frames' IR images. Null when the scenario has none.
   ProjectorLight* projector() { return projector_.get(); }
@@ -201,6 +208,7 @@ class Simulator {
   geometry::CameraConfig camera_config_;  // camera 0: the frame rate
   std::vector<CameraView> views_;         // one per camera of the cell, in its order
   std::unique_ptr<geometry::PinholeCamera> true_camera_;  // calibration scenarios only
+  int ir_camera_ = 0;  // the calibrated camera: rendered from true_camera_, with an IR image
   geometry::WorkspaceGrid grid_;
   geometry::RobotModel model_;
   ChainTiming chain_;

@@ -1,5 +1,5 @@
 // The simulator's cameras: each camera's view of the scene, with its noise and its faults
-// (bumped, frozen, dropped, invalid depth), and the IR image of the first.
+// (bumped, frozen, dropped, invalid depth), and the IR image of the calibrated one.
 
 #include <Eigen/Geometry>
 
@@ -64,9 +64,12 @@ void Simulator::renderDepth(double t, SimFrame& frame) {
     std::vector<PrintedBoard> boards{*board_};
     const ProjectorLight* light = projector_ && projector_->lit() ? projector_.get() : nullptr;
     if (light) projector_->prepare(scene_);
-    renderIr(views_[0].render, rendererAt(0, t).camera(), scene_, boards, ir_, ir_rng_, frame.ir,
-             light);
-    if (frame.depth.depth_mm.empty()) frame.ir.clear();
+    const int k = ir_camera_;
+    renderIr(views_[static_cast<size_t>(k)].render, rendererAt(k, t).camera(), scene_, boards, ir_,
+             ir_rng_, frame.ir, light);
+    frame.ir_camera = k;
+    if ((k == 0 ? frame.depth : frame.more_cameras[static_cast<size_t>(k - 1)]).depth_mm.empty())
+      frame.ir.clear();
   }
   frame.delivered = any;
 }

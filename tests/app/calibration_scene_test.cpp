@@ -17,20 +17,26 @@
 namespace cellguard::sim {
 namespace {
 
+/// The frame of the camera the IR image belongs to (SimFrame::ir_camera).
+const perception::DepthFrame& irFrame(const SimFrame& f) {
+  return f.ir_camera == 0 ? f.depth : f.more_cameras.at(static_cast<size_t>(f.ir_camera - 1));
+}
+
 /// The IR image as the 8-bit picture OpenCV sees: scaled so that its brightest 0.5 % saturate,
 /// as amplitude images are usually shown.
 cv::Mat irPicture(const SimFrame& f) {
   std::vector<std::uint16_t> sorted = f.ir;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() * 995 / 1000, sorted.end());
   const double top = std::max<double>(1.0, sorted[sorted.size() * 995 / 1000]);
-  cv::Mat ir(f.depth.height, f.depth.width, CV_16UC1, const_cast<std::uint16_t*>(f.ir.data()));
+  const perception::DepthFrame& frame = irFrame(f);
+  cv::Mat ir(frame.height, frame.width, CV_16UC1, const_cast<std::uint16_t*>(f.ir.data()));
   cv::Mat out;
   ir.convertTo(out, CV_8UC1, 255.0 / top);
   return out;
 }
 
-config::ScenarioConfig scenario() {
-  return config::loadScenario(test::sourcePath("datasets/scenarios/calibration.yaml"));
+config::ScenarioConfig scenario(const std::string& name = "calibration") {
+  return config::loadScenario(test::sourcePath("datasets/scenarios/" + name + ".yaml"));
 }
 
 TEST(CalibrationScene, TheTrueCameraIsTheCellsMovedByTheScenariosOffsets) {
@@ -54,8 +60,11 @@ TEST(CalibrationScene, TheTrueCameraIsTheCellsMovedByTheScenariosOffsets) {
 // One frame in the middle of each of the still poses (3 s apart, the first at 2 to 3 s).
 constexpr int kPoses = 24;
 
-TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
-  const config::ScenarioConfig s = scenario();
+// The board in the IR images of the calibrated camera at each of the scenario's first kPoses
+// still poses: found where the true camera sees it, and calibrating the true intrinsics (the
+// focal lengths within the share `focal`, the principal point within `centre_px`).
+void expectTheBoardCalibratesTheTrueIntrinsics(const config::ScenarioConfig& s, double focal,
+                                               double centre_px) {
   Simulator sim(s);
   calib::IntrinsicsOptions o;
   o.board = {s.calibration.board_cols, s.calibration.board_rows, s.calibration.square};
@@ -73,7 +82,8 @@ TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
     sim.setRendering(true);
     const SimFrame f = sim.step();
     ++next;
-    ASSERT_EQ(f.ir.size(), f.depth.depth_mm.size());
+    ASSERT_EQ(f.ir_camera, config::calibratedCamera(s));
+    ASSERT_EQ(f.ir.size(), irFrame(f).depth_mm.size());
     const cv::Mat picture = irPicture(f);
     const calib::Detection d = calib::detectChessboard(picture, o.board, o.detect);
     calib::ViewCorners v;
@@ -123,13 +133,30 @@ TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
   EXPECT_NEAR(exact.intrinsics.fx / truth.fx, 1.0, 1e-5);
   EXPECT_NEAR(exact.intrinsics.cy, truth.cy, 1e-3);
   EXPECT_LT(r.rms_px, 0.5);
-  EXPECT_NEAR(r.intrinsics.fx / truth.fx, 1.0, 0.005);
-  EXPECT_NEAR(r.intrinsics.fy / truth.fy, 1.0, 0.005);
+  EXPECT_NEAR(r.intrinsics.fx / truth.fx, 1.0, focal);
+  EXPECT_NEAR(r.intrinsics.fy / truth.fy, 1.0, focal);
+  EXPECT_NEAR(r.intrinsics.cx, truth.cx, centre_px);
+  EXPECT_NEAR(r.intrinsics.cy, truth.cy, centre_px);
+}
+
+TEST(CalibrationScene, TheBoardInTheIrImagesCalibratesTheTrueIntrinsics) {
   // The principal point is the weakest figure: the arm holds the board within its reach, the
   // middle 60 % of the image, where cx and cy trade off against the distortion terms (with
   // corners 0.07 px from the truth they come within about 1 px).
-  EXPECT_NEAR(r.intrinsics.cx, truth.cx, 1.5);
-  EXPECT_NEAR(r.intrinsics.cy, truth.cy, 1.5);
+  expectTheBoardCalibratesTheTrueIntrinsics(scenario(), 0.005, 1.5);
+}
+
+TEST(CalibrationScene, TheSecondCamerasSessionShowsItTheBoardAndCalibratesItsTrueIntrinsics) {
+  const config::ScenarioConfig s = scenario("calibration_2cam");
+  ASSERT_EQ(config::calibratedCamera(s), 1);
+  Simulator sim(s);
+  EXPECT_EQ(sim.irCamera(), 1);
+  EXPECT_DOUBLE_EQ(sim.renderCamera().config().intrinsics.fx, config::trueCamera(s).intrinsics.fx);
+  EXPECT_DOUBLE_EQ(sim.camera(1).config().intrinsics.fx, s.cell.cameras[1].intrinsics.fx);
+  // From the views alone the focal lengths come out 0.4-0.5 % long: 2.5-3 m away the board
+  // covers the middle third of the image, where focal length and distance trade off. (The
+  // wizard refines them with the robot's poses; its test holds them to 0.5 %.)
+  expectTheBoardCalibratesTheTrueIntrinsics(s, 0.01, 1.5);
 }
 
 // The projector's light: with the board still under the projector, a chessboard shown and then

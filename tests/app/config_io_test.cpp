@@ -53,7 +53,7 @@ TEST(ScenarioConfigTest, FaultCameraKeyNamesACellCamera) {
       "faults: [{type: dropped_frames, start: 1, duration: 1}, "
       "{type: camera_bump, start: 2, camera: side}]\n");
   EXPECT_NE(unknown.find("bad.yaml: faults[1].camera: 'side' is not a camera of the cell "
-                         "(kinect_ceiling)"),
+                         "('kinect_ceiling')"),
             std::string::npos)
       << unknown;
   const std::string joints =
@@ -69,9 +69,33 @@ TEST(ScenarioConfigTest, FaultCameraKeyNamesACellCamera) {
             std::string::npos);
 }
 
+TEST(ScenarioConfigTest, CalibrationCameraNamesTheCellCameraThatIsCalibrated) {
+  // Without the key the first camera is calibrated; with it, the camera named.
+  EXPECT_EQ(config::calibratedCamera(test::scenario("calibration")), 0);
+  const config::ScenarioConfig two = test::scenario("calibration_2cam");
+  ASSERT_EQ(config::calibratedCamera(two), 1);
+  EXPECT_EQ(two.cell.cameras.at(1).name, "kinect_second");
+  const geometry::CameraConfig truth = config::trueCamera(two);
+  EXPECT_EQ(truth.name, "kinect_second");
+  EXPECT_NEAR(
+      (truth.T_robot_camera.translation() - two.cell.cameras.at(1).T_robot_camera.translation())
+          .norm(),
+      two.calibration.camera_position_offset.norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(truth.intrinsics.fx,
+                   two.cell.cameras.at(1).intrinsics.fx * two.calibration.fx_scale);
+  const std::string unknown = errorOf("calibration: {camera: kinect_second}\n");
+  EXPECT_NE(unknown.find("bad.yaml: calibration.camera: 'kinect_second' is not a camera of the "
+                         "cell ('kinect_ceiling')"),
+            std::string::npos)
+      << unknown;
+  EXPECT_NE(errorOf("calibration: {camera: ''}\n").find("bad.yaml: calibration.camera"),
+            std::string::npos);
+}
+
 TEST(ScenarioConfigTest, AllShippedScenariosParse) {
   for (const char* name :
-       {"engine_assembly", "intrusions", "static_object", "buttons", "empty_cell", "faults"})
+       {"engine_assembly", "intrusions", "static_object", "buttons", "empty_cell", "faults",
+        "approaches", "behind_the_arm_2cam", "calibration", "calibration_2cam"})
     EXPECT_NO_THROW(test::scenario(name)) << name;
 }
 

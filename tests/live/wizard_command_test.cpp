@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
+#include "config/cell_config.hpp"
+#include "config/extrinsics_file.hpp"
 #include "tests/live/live_support.hpp"
 #include "tests/support/data.hpp"
 
@@ -50,6 +53,80 @@ TEST(WizardCommand, AutoOnASimulatedSessionRecoversTheTrueCameraAndWritesACellTh
   int done = 0;
   for (const auto& l : lines(log)) done += l.find("already done") != std::string::npos ? 1 : 0;
   EXPECT_EQ(done, 5);
+}
+
+// The second camera of a two-camera cell, from the simulator's session for it: its frames and IR
+// images are that camera's, and the cell written has its calibration and the first camera's as
+// they were. Without a projector in the session, the projector step is skipped.
+TEST(WizardCommand, TheCameraNamedIsCalibratedFromItsOwnFramesInATwoCameraCell) {
+  const auto dir = freshDir("wizard_second_camera");
+  const std::string out = (dir / "session").string();
+  const std::string log = (dir / "log.txt").string();
+  const std::string cell2 = sourcePath("config/cells/engine_assembly_2cam.yaml").string();
+  ASSERT_EQ(
+      runCommand(kExe + " calibrate wizard " + cell2 + " --camera kinect_second --source sim:" +
+                 sourcePath("datasets/scenarios/calibration_2cam.yaml").string() +
+                 "@max --auto --out " + out + " >" + log + " 2>&1"),
+      0)
+      << lines(log).back();
+  const auto report = nlohmann::json::parse(std::ifstream(dir / "session" / "report.json"));
+  EXPECT_EQ(report["camera"], "kinect_second");
+  EXPECT_TRUE(report["check"]["passed"].get<bool>());
+  EXPECT_TRUE(report["projector"]["skipped"].get<bool>());
+  EXPECT_GE(report["capture"]["views"].get<int>(), 15);
+  // Against that camera's truth (the limits of the first camera's session; the principal point
+  // is looser: the board stays in the middle of the far camera's image).
+  const nlohmann::json& t = report["truth"];
+  EXPECT_LT(t["fx_error_rel"].get<double>(), 0.005) << t.dump();
+  EXPECT_LT(t["fy_error_rel"].get<double>(), 0.005) << t.dump();
+  EXPECT_LT(t["cx_error_px"].get<double>(), 1.5) << t.dump();
+  EXPECT_LT(t["cy_error_px"].get<double>(), 1.5) << t.dump();
+  EXPECT_LT(t["camera_position_error_m"].get<double>(), 0.005) << t.dump();
+  EXPECT_LT(t["camera_rotation_error_deg"].get<double>(), 0.2) << t.dump();
+  // The cell written: the second camera from the files, the first as it was.
+  const config::CellConfig written = config::loadCellConfig(dir / "session" / "cell.yaml");
+  const config::CellConfig nominal = config::loadCellConfig(cell2);
+  ASSERT_EQ(written.cameras.size(), 2u);
+  EXPECT_EQ(written.cameras[0].intrinsics.fx, nominal.cameras[0].intrinsics.fx);
+  EXPECT_TRUE(written.cameras[0].T_robot_camera.isApprox(nominal.cameras[0].T_robot_camera));
+  const auto& second = written.cameras[1];
+  EXPECT_EQ(second.name, "kinect_second");
+  EXPECT_NE(second.intrinsics.fx, nominal.cameras[1].intrinsics.fx);
+  EXPECT_EQ(config::loadExtrinsicsFile(dir / "session" / "extrinsics.yaml").metadata.camera,
+            "kinect_second");
+
+  // Resuming that folder for the other camera is refused.
+  EXPECT_EQ(runCommand(kExe + " calibrate wizard " + cell2 +
+                       " --camera kinect_ceiling --source sim:" + scenario() +
+                       "@max --auto --out " + out + " >" + log + " 2>&1"),
+            1);
+  EXPECT_NE(lines(log).back().find("holds the session of camera 'kinect_second'"),
+            std::string::npos)
+      << lines(log).back();
+}
+
+TEST(WizardCommand, ACameraThatTheCellOrTheSimulatedSessionLacksIsRefusedNamingIt) {
+  const auto dir = freshDir("wizard_which_camera");
+  const std::string log = (dir / "log.txt").string();
+  const std::string cell2 = sourcePath("config/cells/engine_assembly_2cam.yaml").string();
+  EXPECT_EQ(runCommand(kExe + " calibrate wizard " + cell2 +
+                       " --camera kinect_side --source sim:" + scenario() + "@max --auto --out " +
+                       (dir / "a").string() + " >" + log + " 2>&1"),
+            1);
+  EXPECT_NE(lines(log).back().find("--camera 'kinect_side' is not a camera of"), std::string::npos)
+      << lines(log).back();
+  EXPECT_NE(lines(log).back().find("'kinect_ceiling', 'kinect_second'"), std::string::npos);
+  // The session simulates the second camera only: calibrating the first from it would find no
+  // board, so it is refused before anything is captured.
+  EXPECT_EQ(
+      runCommand(kExe + " calibrate wizard " + cell2 + " --camera kinect_ceiling --source sim:" +
+                 sourcePath("datasets/scenarios/calibration_2cam.yaml").string() +
+                 "@max --auto --out " + (dir / "b").string() + " >" + log + " 2>&1"),
+      1);
+  EXPECT_NE(lines(log).back().find("calibrates camera 'kinect_second' (its calibration.camera)"),
+            std::string::npos)
+      << lines(log).back();
+  EXPECT_FALSE(std::filesystem::exists(dir / "b" / "poses.yaml"));
 }
 
 TEST(WizardCommand, ASourceWithoutAnIrImageIsRefusedSayingSo) {

@@ -81,18 +81,12 @@ namespace {
 void checkIdentity(const std::filesystem::path& pose, const config::ExtrinsicsFile& ext,
                    const config::CellConfig& cell) {
   const std::string& camera = ext.metadata.camera;
-  if (!camera.empty()) {
-    std::string names;
-    bool found = false;
-    for (const auto& c : cell.cameras) {
-      names += (names.empty() ? "'" : ", '") + c.name + "'";
-      found |= c.name == camera;
-    }
-    if (!found)
-      throw config::ConfigError(pose.string(), "camera",
-                                "calibrated through camera '" + camera + "', which cell '" +
-                                    cell.name + "' does not have (its cameras: " + names +
-                                    "): recalibrate the projector in this cell");
+  if (!camera.empty() && config::cameraIndex(cell, camera) < 0) {
+    throw config::ConfigError(pose.string(), "camera",
+                              "calibrated through camera '" + camera + "', which cell '" +
+                                  cell.name +
+                                  "' does not have (its cameras: " + config::cameraNames(cell) +
+                                  "): recalibrate the projector in this cell");
   }
   if (!ext.table_plane) return;
   // Limits of calib::TableCheckOptions' PASS: what a calibrated camera's view of the table
