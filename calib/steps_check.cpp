@@ -33,6 +33,7 @@ geometry::CameraConfig checkedCamera(const CheckStep& s, const config::CellConfi
 }
 
 std::vector<uint16_t> loadDepth(const std::string& path, const geometry::Intrinsics& k) {
+  detail::checkImageFormat(path, /*depth=*/true);
   const cv::Mat depth = cv::imread(path, cv::IMREAD_ANYDEPTH);
   if (depth.empty() || depth.type() != CV_16UC1)
     throw CalibrationError(path + ": not a 16-bit depth PNG (mm)");

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "calib/calib_error.hpp"
+#include "config/image_format.hpp"
 
 namespace cellguard::calib::detail {
 
@@ -21,7 +22,20 @@ __attribute__((format(printf, 1, 2))) inline std::string format(const char* fmt,
   return buf;
 }
 
+/// Throws CalibrationError naming the file unless it announces an image format OpenCV may be
+/// given (config::imageFormat; `depth`: PNG or TIFF only).
+inline void checkImageFormat(const std::filesystem::path& path, bool depth = false) {
+  const std::string f = config::imageFormat(path);
+  if (depth ? f != "png" && f != "tiff" : f.empty()) {
+    throw CalibrationError(
+        path.string() +
+        (depth ? ": not a PNG or TIFF image" : ": not a PNG, JPEG, TIFF, BMP or PNM image") +
+        " (by its first bytes)");
+  }
+}
+
 inline cv::Mat readImage(const std::filesystem::path& path, int flags = cv::IMREAD_GRAYSCALE) {
+  checkImageFormat(path);
   const cv::Mat img = cv::imread(path.string(), flags);
   if (img.empty()) throw CalibrationError(path.string() + ": cannot read the image");
   return img;

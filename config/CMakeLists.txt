@@ -7,6 +7,7 @@ add_library(cellguard_config
   separation_check.cpp
   scenario.cpp
   dataset_info.cpp
+  image_format.cpp
 )
 target_include_directories(cellguard_config PUBLIC ${PROJECT_SOURCE_DIR})
 # The config structs come from cellguard_config_types; geometry's code checks cameras, grids,

@@ -13,6 +13,7 @@
 #include "calib/board_pose.hpp"
 #include "calib/calib_error.hpp"
 #include "calib/table_check.hpp"
+#include "config/image_format.hpp"
 #include "geometry/grid.hpp"
 #include "geometry/zones.hpp"
 
@@ -156,6 +157,8 @@ bool ProjectedCapture::capture(WizardFeed& feed, const CapturedView& view,
 
 Eigen::Vector4d measuredTablePlane(const fs::path& depth_png, const geometry::CameraConfig& camera,
                                    double table_height) {
+  if (config::imageFormat(depth_png) != "png")
+    throw calib::CalibrationError(depth_png.string() + ": not a PNG image");
   const cv::Mat depth = cv::imread(depth_png.string(), cv::IMREAD_ANYDEPTH);
   const auto& k = camera.intrinsics;
   if (depth.empty() || depth.type() != CV_16UC1 || depth.cols != k.width || depth.rows != k.height)

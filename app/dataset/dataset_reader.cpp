@@ -16,6 +16,7 @@
 
 #include "app/dataset/csv.hpp"
 #include "app/dataset/pcd_header.hpp"
+#include "config/image_format.hpp"
 
 namespace cellguard::dataset {
 namespace fs = std::filesystem;
@@ -262,22 +263,10 @@ void readCloud(const FrameRef& ref, int width, int height, perception::DepthFram
   }
 }
 
-// Whether the file starts as a PNG or a TIFF does. OpenCV picks its decoder by the first bytes,
-// and some of its decoders abort the process on a file they misread (GDCM's DICOM reader
-// asserts): only the two depth-image formats reach it.
-bool pngOrTiff(const fs::path& file) {
-  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  static const unsigned char kTiffLe[4] = {'I', 'I', 42, 0}, kTiffBe[4] = {'M', 'M', 0, 42};
-  unsigned char head[8] = {};
-  std::ifstream in(file, std::ios::binary);
-  in.read(reinterpret_cast<char*>(head), sizeof head);
-  const std::streamsize got = in.gcount();
-  return (got >= 8 && std::memcmp(head, kPng, 8) == 0) ||
-         (got >= 4 && (std::memcmp(head, kTiffLe, 4) == 0 || std::memcmp(head, kTiffBe, 4) == 0));
-}
-
 void readImage(const FrameRef& ref, int width, int height, perception::DepthFrame& out) {
-  if (!pngOrTiff(ref.file)) {
+  // By its first bytes, whatever its name: OpenCV picks its decoder so (config/image_format.hpp).
+  const std::string format = config::imageFormat(ref.file);
+  if (format != "png" && format != "tiff") {
     throw InputError(frameLabel(ref) + "not a PNG or TIFF image (its first bytes are neither's)");
   }
   const cv::Mat img = cv::imread(ref.file.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);

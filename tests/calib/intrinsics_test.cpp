@@ -105,6 +105,20 @@ TEST(Intrinsics, UnreadableImageAndMissingFolderAreErrors) {
   { std::ofstream(dir / "broken.png") << "not a png"; }
   EXPECT_THROW(calibrateIntrinsics({dir / "broken.png"}, opencvBoard()), CalibrationError);
   EXPECT_THROW(listImages(dir / "missing"), CalibrationError);
+  // A file that starts almost as a PNG does never reaches OpenCV, whose DICOM decoder would
+  // claim it and end the process: refused by its first bytes, naming it.
+  {
+    std::ofstream(dir / "view_01.png", std::ios::binary)
+        << std::string("\x89PNG\rDR\0\0\0\x04\0\0\0\x03\x10", 15) << std::string(64, '\xff');
+  }
+  try {
+    calibrateIntrinsics({dir / "view_01.png"}, opencvBoard());
+    FAIL() << "expected CalibrationError";
+  } catch (const CalibrationError& e) {
+    EXPECT_NE(std::string(e.what()).find("view_01.png: not a PNG, JPEG, TIFF, BMP or PNM image"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Coverage, NamesRegionsWithoutCorners) {
