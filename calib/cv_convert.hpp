@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "calib/calib_error.hpp"
-#include "config/image_format.hpp"
+#include "calib/steps_io.hpp"
 #include "geometry/camera.hpp"
 
 namespace cellguard::calib::detail {
@@ -18,11 +18,7 @@ namespace cellguard::calib::detail {
 /// Reads one view of a calibration set as grey; every view must have the size of the first,
 /// which `size` holds (area 0 before the first view). Throws CalibrationError naming the file.
 inline cv::Mat readSameSizeGrey(const std::filesystem::path& path, cv::Size& size) {
-  // OpenCV only gets the formats config::imageFormat names (some of its decoders abort).
-  if (config::imageFormat(path).empty())
-    throw CalibrationError(path.string() + ": not a PNG, JPEG, TIFF, BMP or PNM image");
-  const cv::Mat img = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  if (img.empty()) throw CalibrationError(path.string() + ": cannot read the image");
+  const cv::Mat img = readImage(path);
   if (size.area() == 0) size = img.size();
   if (img.size() != size)
     throw CalibrationError(path.string() + ": image is " + std::to_string(img.cols) + "x" +

@@ -33,10 +33,8 @@ geometry::CameraConfig checkedCamera(const CheckStep& s, const config::CellConfi
 }
 
 std::vector<uint16_t> loadDepth(const std::string& path, const geometry::Intrinsics& k) {
-  detail::checkImageFormat(path, /*depth=*/true);
-  const cv::Mat depth = cv::imread(path, cv::IMREAD_ANYDEPTH);
-  if (depth.empty() || depth.type() != CV_16UC1)
-    throw CalibrationError(path + ": not a 16-bit depth PNG (mm)");
+  const cv::Mat depth = detail::readImage(path, cv::IMREAD_ANYDEPTH, /*depth=*/true);
+  if (depth.type() != CV_16UC1) throw CalibrationError(path + ": not a 16-bit depth PNG (mm)");
   if (depth.cols != k.width || depth.rows != k.height)
     throw CalibrationError(path + ": depth is " + std::to_string(depth.cols) + "x" +
                            std::to_string(depth.rows) + " but the camera is " +

@@ -22,21 +22,25 @@ __attribute__((format(printf, 1, 2))) inline std::string format(const char* fmt,
   return buf;
 }
 
-/// Throws CalibrationError naming the file unless it announces an image format OpenCV may be
-/// given (config::imageFormat; `depth`: PNG or TIFF only).
-inline void checkImageFormat(const std::filesystem::path& path, bool depth = false) {
-  const std::string f = config::imageFormat(path);
-  if (depth ? f != "png" && f != "tiff" : f.empty()) {
+/// Reads an image with OpenCV (`flags` as cv::imread's). Throws CalibrationError naming the file
+/// when it does not announce a format OpenCV may be given (config::imageFormat; `depth`: PNG or
+/// TIFF only), or OpenCV cannot read it (it throws on some damaged files, e.g. a TIFF whose
+/// header claims more pixels than it decodes).
+inline cv::Mat readImage(const std::filesystem::path& path, int flags = cv::IMREAD_GRAYSCALE,
+                         bool depth = false) {
+  const std::string format = config::imageFormat(path);
+  if (depth ? format != "png" && format != "tiff" : format.empty()) {
     throw CalibrationError(
         path.string() +
         (depth ? ": not a PNG or TIFF image" : ": not a PNG, JPEG, TIFF, BMP or PNM image") +
         " (by its first bytes)");
   }
-}
-
-inline cv::Mat readImage(const std::filesystem::path& path, int flags = cv::IMREAD_GRAYSCALE) {
-  checkImageFormat(path);
-  const cv::Mat img = cv::imread(path.string(), flags);
+  cv::Mat img;
+  try {
+    img = cv::imread(path.string(), flags);
+  } catch (const cv::Exception& e) {
+    throw CalibrationError(path.string() + ": cannot read the image (OpenCV: " + e.what() + ")");
+  }
   if (img.empty()) throw CalibrationError(path.string() + ": cannot read the image");
   return img;
 }

@@ -65,6 +65,16 @@ void fillDistortion(const Matrix& d, const std::string& file, const char* key,
   }
 }
 
+// For a file without the image size: the reason its numbers cannot make a camera, or "".
+std::string unusableNumbers(const geometry::Intrinsics& k) {
+  if (!(std::isfinite(k.fx) && k.fx > 0.0 && std::isfinite(k.fy) && k.fy > 0.0))
+    return "fx and fy must be finite and > 0";
+  if (!std::isfinite(k.cx) || !std::isfinite(k.cy)) return "cx and cy must be finite";
+  for (const double d : k.distortion)
+    if (!std::isfinite(d)) return "the distortion coefficients must be finite";
+  return "";
+}
+
 }  // namespace
 
 CameraFile loadCameraFile(const std::filesystem::path& path) {
@@ -110,10 +120,10 @@ CameraFile loadCameraFile(const std::filesystem::path& path) {
     }
     result.camera = node.as<std::string>();
   }
-  if (result.has_image_size) {
-    const std::string why = geometry::validate(result.intrinsics);
-    if (!why.empty()) throw ConfigError(file, k_key, why);
-  }
+  // Without the image size (the cell gives it), at least the numbers must be usable.
+  const std::string why = result.has_image_size ? geometry::validate(result.intrinsics)
+                                                : unusableNumbers(result.intrinsics);
+  if (!why.empty()) throw ConfigError(file, k_key, why);
   return result;
 }
 

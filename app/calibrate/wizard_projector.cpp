@@ -157,9 +157,15 @@ bool ProjectedCapture::capture(WizardFeed& feed, const CapturedView& view,
 
 Eigen::Vector4d measuredTablePlane(const fs::path& depth_png, const geometry::CameraConfig& camera,
                                    double table_height) {
-  if (config::imageFormat(depth_png) != "png")
-    throw calib::CalibrationError(depth_png.string() + ": not a PNG image");
-  const cv::Mat depth = cv::imread(depth_png.string(), cv::IMREAD_ANYDEPTH);
+  cv::Mat depth;
+  // The wizard wrote it, but the session folder is the user's: only a PNG reaches OpenCV, and
+  // OpenCV's own exceptions become the wizard's error.
+  try {
+    if (config::imageFormat(depth_png) == "png")
+      depth = cv::imread(depth_png.string(), cv::IMREAD_ANYDEPTH);
+  } catch (const cv::Exception&) {
+    depth.release();
+  }
   const auto& k = camera.intrinsics;
   if (depth.empty() || depth.type() != CV_16UC1 || depth.cols != k.width || depth.rows != k.height)
     throw calib::CalibrationError(depth_png.string() + ": not a 16-bit depth image of the camera");

@@ -269,7 +269,13 @@ void readImage(const FrameRef& ref, int width, int height, perception::DepthFram
   if (format != "png" && format != "tiff") {
     throw InputError(frameLabel(ref) + "not a PNG or TIFF image (its first bytes are neither's)");
   }
-  const cv::Mat img = cv::imread(ref.file.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  cv::Mat img;
+  try {
+    img = cv::imread(ref.file.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  } catch (const cv::Exception& e) {
+    // OpenCV throws on some damaged files (a TIFF claiming more pixels than its limit).
+    throw InputError(frameLabel(ref) + "unreadable image (OpenCV: " + e.what() + ")");
+  }
   if (img.empty()) throw InputError(frameLabel(ref) + "unreadable or truncated image");
   if (img.type() != CV_16UC1) {
     throw InputError(frameLabel(ref) + "not a 16-bit single-channel depth image (mm)");

@@ -124,6 +124,13 @@ TEST_F(CameraFileRoundTrip, BadFilesGiveClearErrors) {
   EXPECT_THAT(errorOf("camera_matrix: {rows: 3, cols: 3, data: [-5, 0, 1, 0, 5, 1, 0, 0, 1]}\n"
                       "image_width: 4\nimage_height: 4\n"),
               HasSubstr("fx"));
+  // Without the image size (a cell gives it) the numbers must still be usable (found by
+  // fuzz_camera_file: an infinite cx was taken).
+  EXPECT_THAT(errorOf("camera_matrix: {rows: 3, cols: 3, data: [366, 0, -.INF, 0, 384, 207, 0, 0, "
+                      "1]}\n"),
+              HasSubstr("camera_matrix: cx and cy must be finite"));
+  EXPECT_THAT(errorOf("camera_matrix: {rows: 3, cols: 3, data: [-5, 0, 1, 0, 5, 1, 0, 0, 1]}\n"),
+              HasSubstr("fx and fy must be finite and > 0"));
   EXPECT_THAT(errorOf("a: [\n"), HasSubstr("not valid YAML"));
   EXPECT_THROW(loadCameraFile(dir_ / "missing.yaml"), ConfigError);
 }

@@ -4,11 +4,11 @@
 #include "config/image_format.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace cellguard::config {
 namespace {
