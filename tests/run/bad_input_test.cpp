@@ -42,6 +42,22 @@ class BadInputTest : public ::testing::Test {
     return o;
   }
 
+  /// Overwrites frame 8's cloud from the first `text` on with `with` (same length: the body
+  /// keeps its size). False when the file does not hold `text`.
+  bool editCloud(const std::string& text, const std::string& with) {
+    const fs::path pcd = data_ / "clouds" / "000008.pcd";
+    std::string bytes;
+    {
+      std::ifstream in(pcd, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::size_t at = bytes.find(text);
+    if (at == std::string::npos) return false;
+    bytes.replace(at, with.size(), with);
+    std::ofstream(pcd, std::ios::binary) << bytes;
+    return true;
+  }
+
   /// Stops with a message containing every part; --keep-going records it as a fault event
   /// and still lists every frame in frames.csv.
   void expectError(const std::vector<std::string>& parts, bool clouds = false,
@@ -90,32 +106,15 @@ TEST_F(BadInputTest, TruncatedPcd) {
 
 // PCL's reader crashes on a float field that is not 4 or 8 bytes long (found by fuzz_pcd).
 TEST_F(BadInputTest, PcdFloatFieldOfOneByte) {
-  const fs::path pcd = data_ / "clouds" / "000008.pcd";
-  std::string bytes;
-  {
-    std::ifstream in(pcd, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  const std::size_t at = bytes.find("\nSIZE 4 4 4\n");
-  ASSERT_NE(at, std::string::npos);
-  bytes.replace(at, 12, "\nSIZE 4 1 4\n");
-  std::ofstream(pcd, std::ios::binary) << bytes;
+  ASSERT_TRUE(editCloud("\nSIZE 4 4 4\n", "\nSIZE 4 1 4\n"));
   expectError({"000008.pcd", "frame 8", "TYPE F has SIZE 1"}, /*clouds=*/true);
 }
 
 // A binary body that begins like a header line: PCL's reader reads on past DATA and took it for
 // one (found by fuzz_pcd: a std::out_of_range thrown out of PCL's header parser).
 TEST_F(BadInputTest, PcdBodyThatReadsAsAHeaderLine) {
-  const fs::path pcd = data_ / "clouds" / "000008.pcd";
-  std::string bytes;
-  {
-    std::ifstream in(pcd, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  const std::size_t at = bytes.find("\nDATA binary\n");
-  ASSERT_NE(at, std::string::npos);
-  bytes.replace(at + 13, 8, "\nSIZE 1\n");
-  std::ofstream(pcd, std::ios::binary) << bytes;
+  // The body's first 8 bytes become an empty line and "SIZE 1".
+  ASSERT_TRUE(editCloud("\nDATA binary\n", "\nDATA binary\n\nSIZE 1\n"));
   expectError({"000008.pcd", "frame 8", "begins with 'SIZE', which PCL's reader would take"},
               /*clouds=*/true);
 }
