@@ -120,8 +120,13 @@ std::string checkPcd(const std::string& bytes, PcdHeader& h) {
     if (at >= bytes.size()) return "the header has no DATA line";
     std::size_t end = bytes.find('\n', at);
     if (end == std::string::npos) end = bytes.size();
-    std::istringstream line(bytes.substr(at, end - at));
+    const std::string text = bytes.substr(at, end - at);
     at = std::min(end + 1, bytes.size());
+    // PCL's reader skips an empty line but stops reading the header at one of blanks only,
+    // and then reads the file with the header it has so far (found by fuzz_pcd: a SEGV).
+    if (!text.empty() && text.find_first_not_of(" \t\r\v\f") == std::string::npos)
+      return "a header line of blanks only, where PCL's reader stops reading the header";
+    std::istringstream line(text);
     std::string key;
     if (!(line >> key) || key[0] == '#') continue;
     const std::string why = keyword(key, line, h, fields, types, sizes, counts, points);

@@ -119,6 +119,13 @@ TEST_F(BadInputTest, PcdBodyThatReadsAsAHeaderLine) {
               /*clouds=*/true);
 }
 
+// A header line of blanks only: PCL's reader stops reading the header there and crashed on the
+// rest (found by fuzz_pcd: a SEGV).
+TEST_F(BadInputTest, PcdHeaderLineOfBlanksOnly) {
+  ASSERT_TRUE(editCloud("\nVERSION", "\n \nERSION"));
+  expectError({"000008.pcd", "frame 8", "a header line of blanks only"}, /*clouds=*/true);
+}
+
 // A file that starts almost as a PNG does: OpenCV's DICOM decoder claimed one such (found by
 // fuzz_depth_png) and aborted the process.
 TEST_F(BadInputTest, ImageThatIsNoPngOrTiff) {
