@@ -50,6 +50,7 @@ add_executable(cellguard
   calibrate/live_capture.cpp
   calibrate/board_capture.cpp
   calibrate/source_wizard.cpp
+  calibrate/wizard_session.cpp
   calibrate/wizard_feed.cpp
   calibrate/wizard_projector.cpp
   calibrate/projected_pattern.cpp
