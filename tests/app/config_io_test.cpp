@@ -8,6 +8,7 @@
 #include "config/dataset_info.hpp"
 #include "config/scenario.hpp"
 #include "tests/app/sim_support.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard {
 namespace {
@@ -123,8 +124,7 @@ TEST(DatasetWriterTest, WritesTheLayout) {
   auto s = test::scenario("faults");
   s.duration = 0.1;
   sim::Simulator sim(s);
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_dataset_writer_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = test::scratchFile("dataset_writer");
   sim::SimDatasetWriter writer(dir, s.cell, {true, 1});
   sim::SimFrame first;
   while (!sim.done()) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard {
 namespace {
@@ -17,12 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::sourcePath;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cellguard_coverage_cmd_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return test::scratchDir("coverage_cmd_" + name); }
 
 struct Result {
   int code = -1;

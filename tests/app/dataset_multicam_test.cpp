@@ -11,6 +11,7 @@
 #include "app/dataset/dataset_reader.hpp"
 #include "app/sim/sim_dataset_writer.hpp"
 #include "tests/app/sim_support.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard {
 namespace {
@@ -56,7 +57,7 @@ TEST(MultiCameraDataset, RoundTripsEveryCameraWithItsOwnFolderAndTimestamps) {
   config::ScenarioConfig s = test::twoCameraScenario("empty_cell");
   s.duration = 0.2;
   s.faults = {dropped(0.09, "side"), dropped(0.125, "kinect_ceiling"), dropped(0.16, "")};
-  const fs::path dir = fs::temp_directory_path() / "cellguard_multicam_dataset_test";
+  const fs::path dir = test::scratchFile("multicam_dataset");
   const std::vector<sim::SimFrame> frames = simulate(s, dir, true);
   ASSERT_EQ(frames.size(), 6u);  // frame 3: side dropped, 4: top dropped, 5: both
 
@@ -122,7 +123,7 @@ TEST(MultiCameraDataset, RoundTripsEveryCameraWithItsOwnFolderAndTimestamps) {
 TEST(MultiCameraDataset, BadRowsOfSeveralCamerasAreIssues) {
   config::ScenarioConfig s = test::twoCameraScenario("empty_cell");
   s.duration = 0.1;
-  const fs::path dir = fs::temp_directory_path() / "cellguard_multicam_rows_test";
+  const fs::path dir = test::scratchFile("multicam_rows");
   simulate(s, dir, false);
   std::ofstream(dir / "frames.csv") << "index,timestamp,timestamp_side\n0,0.0,0.0\n1,,\n"
                                     << "2,0.066667\n3,0.1,x\n";
@@ -140,8 +141,8 @@ TEST(MultiCameraDataset, OneCameraDatasetIsAsItWas) {
   config::ScenarioConfig s = test::scenario("empty_cell");
   s.duration = 0.1;
   s.faults = {dropped(0.03, "")};  // frame 1
-  const fs::path a = fs::temp_directory_path() / "cellguard_onecam_dataset_a";
-  const fs::path b = fs::temp_directory_path() / "cellguard_onecam_dataset_b";
+  const fs::path a = test::scratchFile("onecam_dataset_a");
+  const fs::path b = test::scratchFile("onecam_dataset_b");
   simulate(s, a, true);
   simulate(s, b, true, true);  // the one-camera writer, as the simulator wrote datasets before
   EXPECT_EQ(slurp(a / "frames.csv"), "index,timestamp\n0,0.000000\n2,0.066667\n");
@@ -167,8 +168,7 @@ TEST(MultiCameraDataset, WriterTakesASetPerRow) {
   config::ScenarioConfig s = test::twoCameraScenario("empty_cell");
   s.duration = 0.1;
   sim::Simulator sim(s);
-  const fs::path dir = fs::temp_directory_path() / "cellguard_multicam_writer_test";
-  fs::remove_all(dir);
+  const fs::path dir = test::scratchFile("multicam_writer");
   dataset::DatasetWriter writer(dir, s.cell);
   ASSERT_EQ(writer.cameraCount(), 2);
   sim::SimFrame f = sim.step();

@@ -22,6 +22,7 @@
 #include "geometry/zones.hpp"
 #include "tests/app/sim_support.hpp"
 #include "tests/support/random_joints.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::sim {
 namespace {
@@ -195,8 +196,7 @@ void writeTinyStl(const fs::path& file) {
 
 // Needs no data: a folder without the meshes, one with a file missing, the wrong arm.
 TEST(RobotMeshesTest, ClearErrorsForMissingFolderMeshOrModel) {
-  const fs::path dir = fs::temp_directory_path() / "cellguard_robot_meshes_test";
-  fs::remove_all(dir);
+  const fs::path dir = test::scratchFile("robot_meshes");
   const geometry::DhTable dh = geometry::dimensionsOf(geometry::UrModel::kUR5).dh;
   auto message = [&](const fs::path& folder, geometry::UrModel model) -> std::string {
     try {

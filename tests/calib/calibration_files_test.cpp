@@ -7,15 +7,15 @@
 #include "config/extrinsics_file.hpp"
 #include "config/robot_poses.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::config {
 namespace {
 
 std::filesystem::path tmp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_calib_files";
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return dir / name;
+  const auto path = test::scratchFile(name);
+  std::ofstream(path) << text;
+  return path;
 }
 
 std::string errorOf(const std::function<void()>& f) {
@@ -108,8 +108,7 @@ TEST(RobotPoses, VispFolderPairsPosesAndImagesAndRejectsMismatch) {
   ASSERT_EQ(poses.size(), 8u);
   EXPECT_EQ(poses[0].image.filename(), "franka_image-1.png");
   EXPECT_NEAR(poses[0].T_robot_gripper.translation().x(), 0.335091, 1e-9);
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_visp_mismatch";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("visp_mismatch");
   std::filesystem::copy_file(test::dataPath("visp_handeye_eye_in_hand/franka_pose_rPe_1.yaml"),
                              dir / "franka_pose_rPe_1.yaml",
                              std::filesystem::copy_options::overwrite_existing);

@@ -8,6 +8,7 @@
 
 #include "calib/calib_error.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::calib {
 namespace {
@@ -51,8 +52,7 @@ TEST(Intrinsics, ReproducesOpenCvSampleCalibration) {
 
 TEST(Intrinsics, RejectsBlankAndBlurredViewsWithReason) {
   CELLGUARD_REQUIRE_DATA("opencv_chessboard/left01.jpg");
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_calib_reject";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("calib_reject");
   const cv::Mat good = cv::imread(opencvImages()[0].string(), cv::IMREAD_GRAYSCALE);
   cv::imwrite((dir / "blank.png").string(), cv::Mat(good.size(), CV_8UC1, cv::Scalar(128)));
   cv::Mat blurred;
@@ -82,8 +82,7 @@ TEST(Intrinsics, RejectsBlankAndBlurredViewsWithReason) {
 }
 
 TEST(Intrinsics, NoBoardInAnyImageNamesTheImages) {
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_calib_noboard";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("calib_noboard");
   cv::Mat noise(240, 320, CV_8UC1);
   cv::randu(noise, 0, 255);
   cv::imwrite((dir / "a.png").string(), noise);
@@ -100,8 +99,7 @@ TEST(Intrinsics, NoBoardInAnyImageNamesTheImages) {
 }
 
 TEST(Intrinsics, UnreadableImageAndMissingFolderAreErrors) {
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_calib_unreadable";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("calib_unreadable");
   { std::ofstream(dir / "broken.png") << "not a png"; }
   EXPECT_THROW(calibrateIntrinsics({dir / "broken.png"}, opencvBoard()), CalibrationError);
   EXPECT_THROW(listImages(dir / "missing"), CalibrationError);
@@ -136,7 +134,7 @@ TEST(Coverage, OpenCvSampleCoversTheCentre) {
   CELLGUARD_REQUIRE_DATA("opencv_chessboard/left01.jpg");
   const IntrinsicsResult r = calibrateIntrinsics(opencvImages(), opencvBoard());
   EXPECT_GT(r.coverage.counts[4], 0);
-  const auto png = std::filesystem::temp_directory_path() / "cellguard_coverage.png";
+  const auto png = test::scratchFile("coverage.png");
   std::vector<std::vector<Eigen::Vector2d>> all;
   writeCoverageImage(png, all, 640, 480);
   EXPECT_EQ(cv::imread(png.string()).cols, 640);

@@ -6,6 +6,7 @@
 
 #include "calib/calib_error.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::calib {
 namespace {
@@ -26,8 +27,7 @@ TEST(VispCamera, ReadsFrankaCameraXmlAsInReference) {
 }
 
 TEST(VispCamera, PrefersTheDistortionModelAndNamesAMissingTag) {
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_visp_xml_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("visp_xml");
   const auto path = dir / "cam_camera.xml";
   std::ofstream(path) << "<root><camera><name>A</name><image_width>320</image_width>"
                          "<image_height>240</image_height><!-- <px>1</px> -->"

@@ -6,6 +6,7 @@
 
 #include "calib/calib_error.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::calib {
 namespace {
@@ -16,8 +17,7 @@ namespace fs = std::filesystem;
 // second run reports step 1 as done without asking for it again.
 TEST(Wizard, SavesEachStepAndResumesWithoutRedoingIt) {
   CELLGUARD_REQUIRE_DATA("opencv_chessboard/left01.jpg");
-  const fs::path session = fs::temp_directory_path() / "cellguard_wizard_test";
-  fs::remove_all(session);
+  const fs::path session = test::scratchFile("wizard");
   fs::create_directories(session / "intrinsics");
   for (const auto& e : fs::directory_iterator(test::dataPath("opencv_chessboard")))
     if (e.path().extension() == ".jpg") fs::copy(e.path(), session / "intrinsics");

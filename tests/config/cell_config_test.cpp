@@ -9,6 +9,7 @@
 #include "config/config_error.hpp"
 #include "config/extrinsics_file.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::config {
 namespace {
@@ -190,8 +191,7 @@ TEST(CellConfig, MissingFileIsAClearError) {
 }
 
 TEST(CellConfig, IntrinsicsFromAFileNextToTheCell) {
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_cell_config_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("cell_config");
   {
     std::ofstream(dir / "cam.yaml") << "image_width: 640\nimage_height: 480\ncamera_name: c\n"
                                        "camera_matrix: {rows: 3, cols: 3, data: [500, 0, 320, "
@@ -218,8 +218,7 @@ TEST(CellConfig, IntrinsicsFromAFileNextToTheCell) {
 // refused, naming both cameras; one written for this camera, or naming none (another tool's),
 // is taken, and loadCameraFile reads the name back.
 TEST(CellConfig, IntrinsicsFileOfAnotherCameraIsRefused) {
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_cell_intrinsics_id_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("cell_intrinsics_id");
   geometry::Intrinsics k;
   k.width = 640;
   k.height = 480;
@@ -251,8 +250,7 @@ TEST(CellConfig, IntrinsicsFileOfAnotherCameraIsRefused) {
 }
 
 TEST(CellConfig, PoseFromACalibrationsExtrinsicsFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "cellguard_cell_pose_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchDir("cell_pose");
   // A camera 2.4 m up looking down, turned 0.3 rad about the vertical: what `calibrate
   // extrinsics --out extrinsics.yaml` writes.
   const Eigen::Isometry3d T = Eigen::Translation3d(0.1, -0.2, 2.4) *

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "config/extrinsics_file.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::test {
 
@@ -26,12 +27,7 @@ live::LinkInput ScriptedLink::poll() {
   return in;
 }
 
-std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cellguard_live_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path freshDir(const std::string& name) { return scratchDir("live_" + name); }
 
 std::vector<std::string> lines(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -35,7 +35,7 @@ class ScriptedLink : public live::RobotLink {
   bool stopped_ = false;
 };
 
-/// A fresh, empty temporary folder for one test.
+/// A fresh, empty folder `name` of this process's own (test::scratchDir).
 std::filesystem::path freshDir(const std::string& name);
 
 /// Lines of a text file.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "geometry/identity.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::perception {
 namespace {
@@ -64,7 +65,7 @@ TEST(BackgroundModel, RendersTheHighestOccupiedVoxelPerColumnWithinHalfACell) {
 TEST(BackgroundModel, SavesAndLoadsBtFiles) {
   const geometry::WorkspaceGrid grid(smallGrid());
   const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid));
-  const auto path = std::filesystem::temp_directory_path() / "cellguard_background_test.bt";
+  const auto path = test::scratchFile("background.bt");
   model.save(path, kIdentity);
   EXPECT_EQ(BackgroundModel::savedIdentity(path), kIdentity);
   EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
@@ -84,7 +85,7 @@ TEST(BackgroundModel, SavesAndLoadsBtFiles) {
 TEST(BackgroundModel, ABackgroundOfAnotherCellOrCameraIsRefusedSayingWhy) {
   const geometry::WorkspaceGrid grid(smallGrid());
   const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid));
-  const auto path = std::filesystem::temp_directory_path() / "cellguard_background_identity.bt";
+  const auto path = test::scratchFile("background_identity.bt");
   geometry::CameraConfig camera;
   camera.T_robot_camera.translation() = Eigen::Vector3d(0, 0.1, 2.5);
   const std::string mine = geometry::backgroundIdentity(smallGrid(), 0.0, 1.0, camera);
@@ -221,7 +222,7 @@ TEST(BackgroundModel, BtRoundTripKeepsHeightsAndObserved) {
   const auto observed = observedMask(grid);
   const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, scene(grid), observed);
   ASSERT_EQ(model.observed(), observed);
-  const auto path = std::filesystem::temp_directory_path() / "cellguard_background_observed.bt";
+  const auto path = test::scratchFile("background_observed.bt");
   model.save(path, kIdentity);
   const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0, kIdentity);
   std::filesystem::remove(path);
@@ -251,7 +252,7 @@ TEST(BackgroundModel, BtRoundTripKeepsObservedForLowAndHighSurfaces) {
   const BackgroundModel model = BackgroundModel::fromHeights(grid, 0.0, 1.0, heights, observed);
   EXPECT_EQ(model.observed(), observed);
   expectNear(model.heights(), heights, 0.005f + 1e-6f);
-  const auto path = std::filesystem::temp_directory_path() / "cellguard_background_low_high.bt";
+  const auto path = test::scratchFile("background_low_high.bt");
   model.save(path, kIdentity);
   const BackgroundModel loaded = BackgroundModel::load(path, grid, 0.0, 1.0, kIdentity);
   std::filesystem::remove(path);

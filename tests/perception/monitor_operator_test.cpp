@@ -10,6 +10,7 @@
 
 #include "geometry/zones.hpp"
 #include "tests/perception/monitor_fixture.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::perception {
 namespace {
@@ -191,7 +192,7 @@ TEST(Operator, LearnsTheBackgroundAtStartUpAndRoundTripsItAsBt) {
   EXPECT_TRUE(r.evaluated);
   EXPECT_TRUE(r.clusters.empty());
   EXPECT_EQ(r.state, SafetyState::kHalt);  // learning does not start the robot
-  const auto path = std::filesystem::temp_directory_path() / "cellguard_monitor_test.bt";
+  const auto path = test::scratchFile("monitor.bt");
   h.monitor().saveBackground(path);
   const BackgroundModel loaded =
       BackgroundModel::load(path, grid, 0.0, 2.0, backgroundIdentity(h.setup()));

@@ -12,6 +12,7 @@
 
 #include "geometry/zones.hpp"
 #include "tests/perception/monitor_fixture.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::perception {
 namespace {
@@ -239,7 +240,7 @@ TEST(Rules, ALoadedBackgroundThatDoesNotMatchTheSceneFaults) {
   Scene with_box;
   with_box.boxes.push_back(test::handBox(-0.6, 0.7, 0.2, 0.15));
   const MonitorHarness saved(test::engineSetup(), with_box);
-  const auto path = std::filesystem::temp_directory_path() / "cellguard_rules_test.bt";
+  const auto path = test::scratchFile("rules.bt");
   saved.monitor().saveBackground(path);
   MonitorHarness h;  // renders the empty table
   const MonitorSetup& s = h.setup();

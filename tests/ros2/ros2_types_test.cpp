@@ -17,6 +17,7 @@
 #include "app/ros2/ros2_participant.hpp"
 #include "config/live_config.hpp"
 #include "tests/ros2/loopback_dds.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::ros2 {
 namespace {
@@ -100,8 +101,7 @@ class ReferenceCdr {
 class Ros2Types : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const auto dir = std::filesystem::temp_directory_path() / "cellguard_ros2_types";
-    std::filesystem::create_directories(dir);
+    const auto dir = test::scratchDir("ros2_types");
     test::useLoopbackDds(dir);
   }
 

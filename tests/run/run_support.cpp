@@ -1,46 +1,17 @@
 #include "tests/run/run_support.hpp"
 
-#include <unistd.h>
-
-#include <cstdlib>
 #include <fstream>
-#include <system_error>
 
 #include "app/sim/sim_dataset_writer.hpp"
 #include "app/sim/simulator.hpp"
 #include "config/scenario.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace cellguard::test {
 namespace fs = std::filesystem;
 
-namespace {
-
-// This process's scratch root, removed when the process ends (ctest runs each test in its own
-// process, and every run of a recorded dataset is hundreds of MB): set CELLGUARD_KEEP_TEST_FILES
-// to keep it for a look afterwards.
-struct ScratchRoot {
-  fs::path path = fs::temp_directory_path() / ("cellguard_run_" + std::to_string(::getpid()));
-  ~ScratchRoot() {
-    if (std::getenv("CELLGUARD_KEEP_TEST_FILES") != nullptr) return;
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-const fs::path& scratchRoot() {
-  static const ScratchRoot root;
-  return root.path;
-}
-
-}  // namespace
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = scratchRoot() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return scratchDir(name); }
 
 fs::path simulateDataset(const std::string& name, double seconds, const fs::path& dir,
                          bool clouds) {

@@ -6,8 +6,8 @@
 
 namespace cellguard::test {
 
-/// A fresh empty folder under the system temp dir, unique to this process and `name`; all of
-/// them are removed when the process ends (set CELLGUARD_KEEP_TEST_FILES to keep them).
+/// A fresh empty folder `name` of this process's own (test::scratchDir: removed when the process
+/// ends, kept when a test failed or CELLGUARD_KEEP_TEST_FILES is set).
 std::filesystem::path freshDir(const std::string& name);
 
 /// Simulates `seconds` of a shipped scenario (open loop) into `dir` as a dataset; `clouds`

@@ -17,6 +17,7 @@
 #include "geometry/robot_body.hpp"
 #include "geometry/zones.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 #include "tests/ui/projector/border_check.hpp"
 #include "tests/ui/projector/projector_fixture.hpp"
 
@@ -26,12 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::sourcePath;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cellguard_projector_cmd_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return test::scratchDir("projector_cmd_" + name); }
 
 int run(const std::string& command) {
   const int status = std::system(command.c_str());

@@ -12,6 +12,7 @@
 #include "config/config_error.hpp"
 #include "config/extrinsics_file.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 #include "tests/ui/projector/projector_fixture.hpp"
 
 namespace cellguard::ui::projector {
@@ -22,9 +23,7 @@ namespace fs = std::filesystem;
 class ProjectorIdentity : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "cellguard_projector_identity";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::scratchDir("projector_identity");
     cell_ = config::loadCellConfig(test::sourcePath("config/cells/engine_assembly.yaml"));
     saveProjectorCalibration(file(), testing::engineProjector());
   }

@@ -19,6 +19,7 @@
 #include "config/cell_config.hpp"
 #include "geometry/camera.hpp"
 #include "tests/support/data.hpp"
+#include "tests/support/scratch_dir.hpp"
 #include "tests/ui/projector/projector_fixture.hpp"
 
 namespace cellguard::ui::projector {
@@ -103,8 +104,7 @@ double distanceToCells(const std::vector<std::uint8_t>& m, const geometry::GridC
 }
 
 TEST(ProjectorRoundTrip, BorderSeenByTheCameraLandsOnTheDangerZoneBorder) {
-  const fs::path out = fs::temp_directory_path() / "cellguard_projector_round_trip";
-  fs::remove_all(out);
+  const fs::path out = test::scratchFile("projector_round_trip");
   auto keep = std::make_unique<KeepSink>();
   KeepSink* kept = keep.get();
   const fs::path scenario = test::sourcePath("datasets/scenarios/intrusions.yaml");

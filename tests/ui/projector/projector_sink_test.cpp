@@ -12,6 +12,7 @@
 #include "app/ui/projector/projector_calibration.hpp"
 #include "config/config_error.hpp"
 #include "config/extrinsics_file.hpp"
+#include "tests/support/scratch_dir.hpp"
 #include "tests/ui/projector/projector_fixture.hpp"
 
 namespace cellguard::ui::projector {
@@ -20,12 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cellguard_projector_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return test::scratchDir("projector_" + name); }
 
 std::vector<fs::path> pngs(const fs::path& dir) {
   std::vector<fs::path> out;
