@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 #include "perception/camera_stage.hpp"
 #include "perception/monitor_stages.hpp"
@@ -30,42 +33,124 @@ void CameraStage::rasterise(const RobotStage& robot, const SelfFilter& filter, H
   learnCoverage();
 }
 
+namespace {
+
+// Cells per block of the fusion: a block of every array stays in the L1 cache between steps.
+constexpr std::size_t kFuseBlock = 1024;
+
+// One block of the fusion (fuse's cells [c, c + n)): `out` becomes the merge of `a` and `b`, per
+// cell the higher point (b's where it is strictly higher or a has none, so that of two at one
+// height the earlier camera's stays), the robot-hidden and occluded flags or-ed. `out` may be
+// `a` (a merge in place). Each step is a loop the compiler vectorises (built for AVX2 and for
+// the baseline, chosen when the program loads; compares and selects only, so both give the same
+// results): the former per-cell branch was a coin toss wherever both cameras see a cell.
+struct Merge {
+  const HeightRaster& a;
+  const std::uint8_t* a_camera;  // per cell, or null: every cell of `a` is camera a_slot's
+  std::uint8_t a_slot;
+  const HeightRaster& b;
+  std::uint8_t b_slot;
+  HeightRaster& out;
+};
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void mergeBlock(const Merge& m, std::size_t c, std::size_t n) {
+  std::int32_t take[kFuseBlock];
+  const float* ah = m.a.height.data() + c;
+  const float* bh = m.b.height.data() + c;
+  for (std::size_t i = 0; i < n; ++i)
+    take[i] = -static_cast<std::int32_t>((bh[i] == bh[i]) & !(ah[i] >= bh[i]));
+  float* oh = m.out.height.data() + c;
+  for (std::size_t i = 0; i < n; ++i) oh[i] = take[i] != 0 ? bh[i] : ah[i];
+  const int* as = m.a.source.data() + c;
+  const int* bs = m.b.source.data() + c;
+  int* os = m.out.source.data() + c;
+  for (std::size_t i = 0; i < n; ++i) os[i] = (bs[i] & take[i]) | (as[i] & ~take[i]);
+  std::uint8_t* oc = m.out.camera.data() + c;
+  if (m.a_camera != nullptr) {
+    const std::uint8_t* ac = m.a_camera + c;
+    for (std::size_t i = 0; i < n; ++i) oc[i] = take[i] != 0 ? m.b_slot : ac[i];
+  } else {
+    for (std::size_t i = 0; i < n; ++i) oc[i] = take[i] != 0 ? m.b_slot : m.a_slot;
+  }
+  const std::uint8_t* ahid = m.a.hidden.data() + c;
+  const std::uint8_t* bhid = m.b.hidden.data() + c;
+  std::uint8_t* ohid = m.out.hidden.data() + c;
+  for (std::size_t i = 0; i < n; ++i) ohid[i] = ahid[i] | bhid[i];
+  const std::uint8_t* aocc = m.a.occluded.data() + c;
+  const std::uint8_t* bocc = m.b.occluded.data() + c;
+  std::uint8_t* oocc = m.out.occluded.data() + c;
+  for (std::size_t i = 0; i < n; ++i) oocc[i] = aocc[i] | bocc[i];
+}
+
+// A block of the fused raster after the last merge: a seen cell is neither robot-hidden nor
+// occluded (a camera's flags only say why it has no point). Returns the block's seen cells.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+int clearSeen(HeightRaster& out, std::size_t c, std::size_t n) {
+  const float* h = out.height.data() + c;
+  std::uint8_t* hidden = out.hidden.data() + c;
+  std::uint8_t* occluded = out.occluded.data() + c;
+  int known = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int seen = h[i] == h[i] ? 1 : 0;
+    known += seen;
+    hidden[i] &= static_cast<std::uint8_t>(seen ^ 1);
+    occluded[i] &= static_cast<std::uint8_t>(seen ^ 1);
+  }
+  return known;
+}
+
+}  // namespace
+
 void CameraStage::fuse(HeightRaster& out) const {
-  // Camera-major: the first camera's raster as it is, then each other one merged in. Per cell
-  // the highest point wins; an unseen cell is robot-hidden (or occluded) when any camera says so.
-  bool first = true;
+  // Per cell the highest point of any camera; an unseen cell is robot-hidden (or occluded) when
+  // any camera says so. The first two cameras' rasters are merged into `out` (no copy of the
+  // first), each further one merged into it in place; in blocks that stay in the L1 cache.
+  std::vector<std::size_t> fused;
   out.robot_points = 0;
   for (size_t k = 0; k < cameras_.size(); ++k) {
-    const Camera& c = *cameras_[k];
-    if (!c.frame) continue;
-    const HeightRaster& in = c.raster;
-    out.robot_points += in.robot_points;
-    if (first) {
-      out.height = in.height;
-      out.source = in.source;
-      out.hidden = in.hidden;
-      out.occluded = in.occluded;
-      out.camera.assign(in.height.size(), static_cast<std::uint8_t>(k));
-      first = false;
-      continue;
-    }
-    for (size_t i = 0, n = in.height.size(); i < n; ++i) {
-      const float h = in.height[i];
-      if (h == h && !(out.height[i] >= h)) {  // NaN compares false: an unseen cell takes it
-        out.height[i] = h;
-        out.source[i] = in.source[i];
-        out.camera[i] = static_cast<std::uint8_t>(k);
-      }
-      out.hidden[i] |= in.hidden[i];
-      out.occluded[i] |= in.occluded[i];
-    }
+    if (!cameras_[k]->frame) continue;
+    fused.push_back(k);
+    out.robot_points += cameras_[k]->raster.robot_points;
+  }
+  if (fused.empty()) {  // never (rasterise runs for an admitted set only); unseen is not empty
+    std::fill(out.height.begin(), out.height.end(), std::numeric_limits<float>::quiet_NaN());
+    std::fill(out.source.begin(), out.source.end(), -1);
+    out.known_cells = 0;
+    return;
+  }
+  const HeightRaster& first = cameras_[fused.front()]->raster;
+  const size_t cells = first.height.size();
+  out.height.resize(cells);
+  out.source.resize(cells);
+  out.camera.resize(cells);
+  out.hidden.resize(cells);
+  out.occluded.resize(cells);
+  if (fused.size() == 1) {
+    out.height = first.height;
+    out.source = first.source;
+    out.hidden = first.hidden;
+    out.occluded = first.occluded;
+    out.camera.assign(cells, static_cast<std::uint8_t>(fused.front()));
   }
   int known = 0;
-  for (size_t i = 0, n = out.height.size(); i < n; ++i) {
-    const int seen = out.height[i] == out.height[i] ? 1 : 0;
-    known += seen;
-    out.hidden[i] &= static_cast<std::uint8_t>(seen ^ 1);
-    out.occluded[i] &= static_cast<std::uint8_t>(seen ^ 1);
+  for (size_t c = 0; c < cells; c += kFuseBlock) {
+    const size_t n = std::min(kFuseBlock, cells - c);
+    for (size_t j = 1; j < fused.size(); ++j) {
+      const bool pair = j == 1;  // the first merge reads the first camera's raster
+      const Merge m{pair ? first : out,
+                    pair ? nullptr : out.camera.data(),
+                    static_cast<std::uint8_t>(fused.front()),
+                    cameras_[fused[j]]->raster,
+                    static_cast<std::uint8_t>(fused[j]),
+                    out};
+      mergeBlock(m, c, n);
+    }
+    known += clearSeen(out, c, n);
   }
   out.known_cells = known;
 }

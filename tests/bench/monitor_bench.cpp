@@ -133,6 +133,7 @@ void BM_CellguardFused(benchmark::State& state) {
     benchmark::DoNotOptimize(r.state);
     recordSteps(r.times, rec);
     if (i <= frames.size() && stops(r)) ++rec.stops;  // the first pass over the frames
+    if (resultDumpEnabled()) dumpResult("cellguard_fused2", set.name, k, r, *monitor);
   }
   setCounters(state, rec);
 }
