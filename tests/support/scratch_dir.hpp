@@ -19,8 +19,8 @@ namespace detail {
 /// failed (its files are then kept, and the path printed, for a look) or
 /// CELLGUARD_KEEP_TEST_FILES is set.
 struct ScratchRoot {
-  std::filesystem::path path = std::filesystem::temp_directory_path() /
-                               ("cellguard_test_" + std::to_string(::getpid()));
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("cellguard_test_" + std::to_string(::getpid()));
   ~ScratchRoot() {
     const ::testing::UnitTest* tests = ::testing::UnitTest::GetInstance();
     if (tests != nullptr && tests->failed_test_count() > 0) {
