@@ -35,6 +35,27 @@ void CameraStage::rasterise(const RobotStage& robot, const SelfFilter& filter, H
 
 namespace {
 
+// checkHealth's blind count over the cells [begin, end) of one row of the zones' box: `watch`
+// counts the Z_d cells the camera saw in its first frames (`covered`) and the model measured,
+// `blind` those of them with no depth that neither the robot nor something in front explains.
+// Branch-free, so that the compiler vectorises it.
+void countBlind(const std::uint8_t* danger, const std::uint8_t* covered,
+                const std::uint8_t* observed, const HeightRaster& in, std::size_t begin,
+                std::size_t end, int& watch, int& blind) {
+  const float* height = in.height.data();
+  const std::uint8_t* hidden = in.hidden.data();
+  const std::uint8_t* occluded = in.occluded.data();
+  int w = 0, b = 0;
+  for (std::size_t u = begin; u < end; ++u) {
+    const int watched = (danger[u] != 0) & (covered[u] != 0) & (observed[u] != 0);
+    const int none = (height[u] != height[u]) & (hidden[u] == 0) & (occluded[u] == 0);
+    w += watched;
+    b += watched & none;
+  }
+  watch += w;
+  blind += b;
+}
+
 // Cells per block of the fusion: a block of every array stays in the L1 cache between steps.
 constexpr std::size_t kFuseBlock = 1024;
 
@@ -206,12 +227,10 @@ void CameraStage::checkHealth(Camera& c, const geometry::Zones& zones, const Bac
   int watch = 0, blind = 0;
   const geometry::CellBox& box = zones.bounds;
   for (int y = box.y0; y < box.y1; ++y) {
-    for (int i = y * grid_.width() + box.x0, end = y * grid_.width() + box.x1; i < end; ++i) {
-      const size_t u = static_cast<size_t>(i);
-      if (!zones.danger.at(i) || !c.covered[u] || !observed[u]) continue;
-      ++watch;
-      blind += std::isnan(in.height[u]) && !in.hidden[u] && !in.occluded[u] ? 1 : 0;
-    }
+    const size_t row = static_cast<size_t>(y) * static_cast<size_t>(grid_.width());
+    const size_t begin = row + static_cast<size_t>(box.x0), end = row + static_cast<size_t>(box.x1);
+    countBlind(zones.danger.data().data(), c.covered.data(), observed.data(), in, begin, end, watch,
+               blind);
   }
   const double blind_share = watch > 0 ? static_cast<double>(blind) / watch : 0.0;
   if (c.blind.update(blind_share >= fs.invalid_share)) {

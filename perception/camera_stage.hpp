@@ -108,9 +108,9 @@ class CameraStage {
   geometry::WorkspaceGrid grid_;
   std::vector<std::unique_ptr<Camera>> cameras_;
   std::vector<CameraStatus> status_;
-  int coverage_sets_ = 0;
+  int coverage_sets_ = 0;           // frame sets that taught the cameras' coverage so far
   std::vector<std::uint8_t> lost_;  // uncoveredDanger's scratch, all 0 between calls
-  std::vector<int> lost_cells_;     ///< frame sets that taught the cameras' coverage so far
+  std::vector<int> lost_cells_;
 };
 
 }  // namespace cellguard::perception
