@@ -131,45 +131,49 @@ void CameraStage::fuse(HeightRaster& out) const {
   // Per cell the highest point of any camera; an unseen cell is robot-hidden (or occluded) when
   // any camera says so. The first two cameras' rasters are merged into `out` (no copy of the
   // first), each further one merged into it in place; in blocks that stay in the L1 cache.
-  std::vector<std::size_t> fused;
+  // The cameras with a frame in this set, by slot; `first` is the lowest.
+  size_t first = cameras_.size();
   out.robot_points = 0;
   for (size_t k = 0; k < cameras_.size(); ++k) {
     if (!cameras_[k]->frame) continue;
-    fused.push_back(k);
+    first = std::min(first, k);
     out.robot_points += cameras_[k]->raster.robot_points;
   }
-  if (fused.empty()) {  // never (rasterise runs for an admitted set only); unseen is not empty
+  if (first == cameras_.size()) {  // never (rasterise runs for an admitted set only)
     std::fill(out.height.begin(), out.height.end(), std::numeric_limits<float>::quiet_NaN());
     std::fill(out.source.begin(), out.source.end(), -1);
-    out.known_cells = 0;
+    std::fill(out.hidden.begin(), out.hidden.end(), 0);
+    std::fill(out.occluded.begin(), out.occluded.end(), 0);
+    out.known_cells = 0;  // unseen is not empty
     return;
   }
-  const HeightRaster& first = cameras_[fused.front()]->raster;
-  const size_t cells = first.height.size();
+  const HeightRaster& a = cameras_[first]->raster;
+  const size_t cells = a.height.size();
   out.height.resize(cells);
   out.source.resize(cells);
   out.camera.resize(cells);
   out.hidden.resize(cells);
   out.occluded.resize(cells);
-  if (fused.size() == 1) {
-    out.height = first.height;
-    out.source = first.source;
-    out.hidden = first.hidden;
-    out.occluded = first.occluded;
-    out.camera.assign(cells, static_cast<std::uint8_t>(fused.front()));
+  bool merged = false;  // whether any camera after `first` has a frame
+  for (size_t k = first + 1; k < cameras_.size(); ++k) merged |= cameras_[k]->frame != nullptr;
+  if (!merged) {
+    out.height = a.height;
+    out.source = a.source;
+    out.hidden = a.hidden;
+    out.occluded = a.occluded;
+    out.camera.assign(cells, static_cast<std::uint8_t>(first));
   }
   int known = 0;
   for (size_t c = 0; c < cells; c += kFuseBlock) {
     const size_t n = std::min(kFuseBlock, cells - c);
-    for (size_t j = 1; j < fused.size(); ++j) {
-      const bool pair = j == 1;  // the first merge reads the first camera's raster
-      const Merge m{pair ? first : out,
-                    pair ? nullptr : out.camera.data(),
-                    static_cast<std::uint8_t>(fused.front()),
-                    cameras_[fused[j]]->raster,
-                    static_cast<std::uint8_t>(fused[j]),
-                    out};
+    bool pair = true;  // the first merge reads the first camera's raster
+    for (size_t k = first + 1; k < cameras_.size(); ++k) {
+      if (!cameras_[k]->frame) continue;
+      const Merge m{
+          pair ? a : out,      pair ? nullptr : out.camera.data(), static_cast<std::uint8_t>(first),
+          cameras_[k]->raster, static_cast<std::uint8_t>(k),       out};
       mergeBlock(m, c, n);
+      pair = false;
     }
     known += clearSeen(out, c, n);
   }
