@@ -14,6 +14,11 @@
 
 namespace cellguard::perception {
 
+namespace {
+// The tag on a pixel's cell (cells are below 2^24) when its point lies in the robot body's box.
+constexpr unsigned kNearBody = 1u << 30;
+}  // namespace
+
 // The per-point work shared by both entry points (rasterise and rasterisePoints); everything it
 // touches stays in registers or in the cell arrays.
 struct Rasteriser::Pass {
@@ -70,7 +75,18 @@ struct Rasteriser::Pass {
   // The highest point per cell, and of two at one height the lower pixel index (the first in
   // the image's order): one branch-free max of keys (which of two noisy neighbours is higher is
   // a coin toss for the predictor).
-  void keep(int cell, float z, int i) { key[cell] = std::max(key[cell], cellKey(z, i)); }
+  void keep(int cell, float z, int i) { keep(cell, cellKey(z, i)); }
+  void keep(int cell, std::uint64_t cell_key) { key[cell] = std::max(key[cell], cell_key); }
+
+  // A point in the robot body's bounding box: the robot's, or kept.
+  __attribute__((noinline)) void nearBody(int i, int cell, std::uint64_t cell_key,
+                                          const Eigen::Vector3f& p) {
+    if (filter.isRobotWithinBounds(cell, p)) {
+      robotPoint(i, cell);
+    } else {
+      keep(cell, cell_key);
+    }
+  }
 
   const SelfFilter& filter;
   const int* table_cell;
@@ -137,6 +153,21 @@ int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __r
     known += seen;
   }
   return known;
+}
+
+// The keep loop's inputs for pixels [first, last] of the row starting at pixel `row`: each
+// pixel's key, and its cell tagged with kNearBody when the point lies in the robot body's box
+// (a dropped pixel's -1 stays -1). One loop the compiler vectorises, so the scalar keep loop
+// does one compare per pixel.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void tagRow(const float* __restrict z, const std::int32_t* __restrict near_body, int row,
+            int first, int last, int* __restrict cells, std::uint64_t* __restrict keys) {
+  for (int u = first; u <= last; ++u) {
+    keys[u] = cellKey(z[u], row + u);
+    cells[u] |= near_body[u] & static_cast<int>(kNearBody);
+  }
 }
 
 }  // namespace
@@ -259,20 +290,19 @@ void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) con
   const float* rz = ray_z_.data() + row;
   locateRow(pass.k, d, rx, ry, rz, candidate, first, last, row_cell_.data(), row_z_.data(),
             row_near_body_.data());
+  int* cells = row_cell_.data();
+  std::uint64_t* keys = row_key_.data();
+  tagRow(row_z_.data(), row_near_body_.data(), row, first, last, cells, keys);
   // A local copy: stores into the cell arrays could alias the members of a Pass in memory, so
   // the compiler would reload every constant once per pixel.
   Pass local = pass;
-  const int* cells = row_cell_.data();
-  const float* z = row_z_.data();
-  const std::int32_t* near_body = row_near_body_.data();
   for (int u = first; u <= last; ++u) {
     const int cell = cells[u];
-    if (cell < 0) continue;
-    if (near_body[u] && local.filter.isRobotWithinBounds(cell, pointOf(row + u, d[u]))) {
-      local.robotPoint(row + u, cell);
-      continue;
+    if (static_cast<unsigned>(cell) < kNearBody) {
+      local.keep(cell, keys[u]);
+    } else if (cell >= 0) {
+      local.nearBody(row + u, cell & ~kNearBody, keys[u], pointOf(row + u, d[u]));
     }
-    local.keep(cell, z[u], row + u);
   }
   pass.robot = local.robot;
 }

@@ -154,6 +154,7 @@ class Rasteriser {
   std::vector<float> ray_x_, ray_y_, ray_z_;
   mutable std::vector<int> row_cell_;
   mutable std::vector<float> row_z_;
+  mutable std::vector<std::uint64_t> row_key_;  // one image row: each pixel's cell key
   mutable std::vector<std::int32_t> row_near_body_;
   int image_width_ = 0;
   // Per image row, the pixels [first, last] whose ray can cross the grid at a kept height; the

@@ -105,6 +105,7 @@ Rasteriser::Rasteriser(const geometry::WorkspaceGrid& grid, const geometry::Pinh
   }
   row_cell_.assign(static_cast<size_t>(camera.width()), -1);
   row_z_.assign(static_cast<size_t>(camera.width()), 0.0f);
+  row_key_.assign(static_cast<size_t>(camera.width()), 0);
   row_near_body_.assign(static_cast<size_t>(camera.width()), 0);
   setBackground({});  // the table plane; no measured surface yet, so every point is kept
 }
