@@ -13,9 +13,11 @@
 namespace cellguard::perception {
 
 void CameraStage::rasterise(const RobotStage& robot, const SelfFilter& filter, HeightRaster& out) {
+  // Occluded is read in Z_d only: judged there only.
+  const std::uint8_t* danger = robot.zones().danger.data().data();
   if (count() == 1) {
     Camera& c = *cameras_.front();
-    c.rasteriser.rasterise(*c.frame, filter, out);
+    c.rasteriser.rasterise(*c.frame, filter, out, danger);
     return;
   }
   for (auto& c : cameras_) {
@@ -27,7 +29,7 @@ void CameraStage::rasterise(const RobotStage& robot, const SelfFilter& filter, H
       c->filter.setBody(c->body, robot.zones().robot);
       own = &c->filter;
     }
-    c->rasteriser.rasterise(*c->frame, *own, c->raster);
+    c->rasteriser.rasterise(*c->frame, *own, c->raster, danger);
   }
   fuse(out);
   learnCoverage();

@@ -107,9 +107,11 @@ void Rasteriser::begin(HeightRaster& out) const {
   robot_list_.clear();
 }
 
-void Rasteriser::finish(int robot, const DepthFrame* frame, HeightRaster& out) const {
-  out.known_cells = unpackCells(out);
-  judgeUnseen(frame, out);
+void Rasteriser::finish(int robot, const DepthFrame* frame, const std::uint8_t* judge_occluded,
+                        HeightRaster& out) const {
+  out.known_cells = unpackCells(judge_occluded, out);
+  markRobotHidden(out);
+  judgeOccluded(frame, out);
   out.robot_points = robot;
   // Cleared pixel by pixel: the robot covers a small part of the image.
   for (const int i : robot_list_) robot_pixel_[static_cast<size_t>(i)] = 0;
@@ -134,13 +136,15 @@ void unpackKeys(std::uint64_t* __restrict key, float* __restrict height, int* __
 }
 
 // Drops the highest points seen far below a measured surface (under `under`, in a cell with
-// top = 1); marks the unseen cells to judge (judged = 1). Returns the number of seen cells.
+// top = 1); marks the unseen cells to judge for occluded (judged = 1 and wanted != 0). Returns
+// the number of seen cells.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __restrict hidden,
              std::uint8_t* __restrict unseen, const std::uint8_t* __restrict top,
-             const std::uint8_t* __restrict judged, float under, std::size_t n) {
+             const std::uint8_t* __restrict judged, const std::uint8_t* __restrict wanted,
+             float under, std::size_t n) {
   int known = 0;
   for (std::size_t c = 0; c < n; ++c) {
     const float z = height[c];
@@ -149,7 +153,7 @@ int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __r
     height[c] = under_surface ? std::numeric_limits<float>::quiet_NaN() : z;
     source[c] |= -under_surface;
     hidden[c] &= static_cast<std::uint8_t>(seen ^ 1);
-    unseen[c] = static_cast<std::uint8_t>((seen ^ 1) & judged[c]);
+    unseen[c] = static_cast<std::uint8_t>((seen ^ 1) & judged[c] & (wanted[c] != 0));
     known += seen;
   }
   return known;
@@ -172,47 +176,59 @@ void tagRow(const float* __restrict z, const std::int32_t* __restrict near_body,
 
 }  // namespace
 
-int Rasteriser::unpackCells(HeightRaster& out) const {
+int Rasteriser::unpackCells(const std::uint8_t* judge_occluded, HeightRaster& out) const {
   // In blocks that stay in the L1 cache between the two steps.
   constexpr std::size_t kBlock = 1024;
+  const std::uint8_t* wanted = judge_occluded ? judge_occluded : all_cells_.data();
   int known = 0;
   for (std::size_t c = 0, n = out.height.size(); c < n; c += kBlock) {
     const std::size_t m = std::min(kBlock, n - c);
     unpackKeys(key_.data() + c, out.height.data() + c, out.source.data() + c, m);
-    // out.occluded holds the unseen marks for judgeUnseen, which replaces them.
+    // out.occluded holds the unseen marks for judgeOccluded, which replaces them.
     known += markSeen(out.height.data() + c, out.source.data() + c, out.hidden.data() + c,
-                      out.occluded.data() + c, top_.data() + c, judged_.data() + c, under_, m);
+                      out.occluded.data() + c, top_.data() + c, judged_.data() + c, wanted + c,
+                      under_, m);
   }
   return known;
 }
 
-void Rasteriser::judgeUnseen(const DepthFrame* frame, HeightRaster& out) const {
-  // The unseen cells to judge only (a few in the reference cell: most unseen cells were never
-  // seen while learning), each by the pixel that would image its background surface: the robot
-  // there makes it robot-hidden; a depth reading there, something else in front (occluded).
-  const std::uint16_t* depth = frame ? frame->depth_mm.data() : nullptr;
+void Rasteriser::markRobotHidden(HeightRaster& out) const {
+  // From the robot's pixels (a small part of the image) to the judged cells whose background
+  // surface each one images: those with no point of their own are robot-hidden.
+  const float* height = out.height.data();
   std::uint8_t* hidden = out.hidden.data();
-  std::uint8_t* occluded = out.occluded.data();  // 1 = unseen and judged, from unpackCells
+  for (const int i : robot_list_) {
+    for (int c = surface_head_[static_cast<size_t>(i)]; c >= 0;
+         c = surface_next_[static_cast<size_t>(c)]) {
+      if (std::isnan(height[c])) hidden[c] = 1;
+    }
+  }
+}
+
+void Rasteriser::judgeOccluded(const DepthFrame* frame, HeightRaster& out) const {
+  // The marked cells only (unseen, judged, wanted: from unpackCells), each by the pixel that
+  // would image its background surface: a depth reading there that is not the robot means
+  // something else is in front.
+  std::uint8_t* occluded = out.occluded.data();
+  if (!frame) {
+    std::fill(out.occluded.begin(), out.occluded.end(), 0);
+    return;
+  }
+  const std::uint16_t* depth = frame->depth_mm.data();
   const int* surface = surface_pixel_.data();
   const std::uint8_t* robot_pixel = robot_pixel_.data();
   const std::uint16_t min_mm = min_mm_, max_mm = max_mm_;
   for (size_t c = 0, n = out.occluded.size(); c < n; ++c) {
-    // Eight cells at a time past the seen ones.
+    // Eight cells at a time past the unmarked ones.
     std::uint64_t word = 0;
     if (c % 8 == 0 && c + 8 <= n && (std::memcpy(&word, occluded + c, 8), word == 0)) {
       c += 7;
       continue;
     }
     if (!occluded[c]) continue;
-    occluded[c] = 0;
     const int pixel = surface[c];
-    if (pixel < 0) continue;
-    if (robot_pixel[pixel]) {
-      hidden[c] = 1;
-    } else if (depth) {
-      const std::uint16_t d = depth[pixel];
-      occluded[c] = d != 0 && d >= min_mm && d <= max_mm;
-    }
+    const std::uint16_t d = pixel >= 0 && !robot_pixel[pixel] ? depth[pixel] : 0;
+    occluded[c] = d != 0 && d >= min_mm && d <= max_mm;
   }
 }
 
@@ -242,15 +258,15 @@ void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint
   }
 }
 
-void Rasteriser::rasterise(const DepthFrame& frame, const SelfFilter& filter,
-                           HeightRaster& out) const {
+void Rasteriser::rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out,
+                           const std::uint8_t* judge_occluded) const {
   begin(out);
   Pass pass(*this, filter, out);
   const std::uint16_t* depth = frame.depth_mm.data();
   for (size_t v = 0; v < row_span_.size(); ++v) {
     rasteriseRow(static_cast<int>(v), depth, pass);
   }
-  finish(pass.robot, &frame, out);
+  finish(pass.robot, &frame, judge_occluded, out);
 }
 
 void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) const {
@@ -325,7 +341,7 @@ void Rasteriser::rasterisePoints(const float* xyz, std::size_t stride, const Sel
       pass.add(i, Eigen::Vector3f(p[0], p[1], p[2]));
     }
   }
-  finish(pass.robot, frame, out);
+  finish(pass.robot, frame, nullptr, out);
 }
 
 }  // namespace cellguard::perception

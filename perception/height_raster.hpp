@@ -34,7 +34,8 @@ struct HeightRaster {
   // measured (Rasteriser::setBackground's observed), or everywhere before a background is set:
   // a never-seen cell's surface is assumed, so its pixel tells nothing (and every rule that
   // reads these flags excuses such a cell). Elsewhere hidden marks the robot's own points and
-  // their table shadows only, and occluded is 0.
+  // their table shadows only, and occluded is 0. Occluded is judged only where the caller asks
+  // (Rasteriser::rasterise's judge_occluded; the monitor asks for Z_d) and is 0 elsewhere.
   int robot_points = 0;  ///< points the self-filter removed this frame
   int known_cells = 0;   ///< cells with a height (not NaN)
 
@@ -76,8 +77,12 @@ class Rasteriser {
   /// Steps 1-3 in one pass, the monitor's per-frame path: deprojects each pixel of the spans
   /// (dropping invalid and mixed pixels exactly as a Deprojector with the same gap and spans
   /// would) and rasterises it at once, so the organized cloud is never written. Fills
-  /// `occluded` too. Precondition: the frame has the camera's size (Monitor checks this).
-  void rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out) const;
+  /// `occluded` too: in every judged cell, or with `judge_occluded` (one byte per cell) only
+  /// where it is non-zero, 0 elsewhere (the monitor reads occluded in Z_d only and passes Z_d:
+  /// judging each cell costs a look at its surface pixel). Robot-hidden does not depend on it.
+  /// Precondition: the frame has the camera's size (Monitor checks this).
+  void rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out,
+                 const std::uint8_t* judge_occluded = nullptr) const;
 
   /// Resets and fills `out` from organized robot-frame points [m], one per pixel of the camera
   /// (NaN = none), dropping robot points: pixel i's x, y, z are xyz[i * stride + 0, 1, 2]. Only
@@ -112,14 +117,20 @@ class Rasteriser {
   };
 
   void begin(HeightRaster& out) const;
-  void finish(int robot, const DepthFrame* frame, HeightRaster& out) const;
+  void finish(int robot, const DepthFrame* frame, const std::uint8_t* judge_occluded,
+              HeightRaster& out) const;
   /// finish(), part 1: the keys into heights and sources, under-surface points dropped; marks
-  /// the unseen cells to judge in out.occluded for part 2. Returns the number of seen cells.
-  int unpackCells(HeightRaster& out) const;
-  /// finish(), part 2: robot-hidden and occluded for the unseen cells.
-  void judgeUnseen(const DepthFrame* frame, HeightRaster& out) const;
+  /// the unseen cells to judge for occluded in out.occluded (judged, and judge_occluded != 0
+  /// unless it is null). Returns the number of seen cells.
+  int unpackCells(const std::uint8_t* judge_occluded, HeightRaster& out) const;
+  /// finish(), part 2: robot-hidden for the judged unseen cells, from the robot's pixels.
+  void markRobotHidden(HeightRaster& out) const;
+  /// finish(), part 3: occluded for the marked cells.
+  void judgeOccluded(const DepthFrame* frame, HeightRaster& out) const;
 
   int surfacePixel(int cell, float height) const;
+  /// Sets a cell's surface pixel and whether it is judged, keeping the per-pixel lists.
+  void setSurface(int cell, int pixel, bool judged);
   Reach reachOf(const Eigen::Vector3f& ray) const;
   void rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) const;
   Eigen::Vector3f pointOf(int pixel, std::uint16_t depth_mm) const;
@@ -139,6 +150,11 @@ class Rasteriser {
                                       // above stands there (points far below it are dropped)
   std::vector<std::uint8_t> judged_;  // per cell, 1 = unseen, it is judged for robot-hidden
                                       // and occluded (its background was measured)
+  // Per pixel, the judged cells whose surface pixel it is, as singly linked lists: the first
+  // cell (-1 = none), and per cell the next one. The robot's pixels mark their cells hidden.
+  std::vector<int> surface_head_;
+  std::vector<int> surface_next_;
+  std::vector<std::uint8_t> all_cells_;  // per cell, 1: judge_occluded when none is given
   // Per pixel, the Reach, as int16 for vector compares. Most pixels of the spans see the floor
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;

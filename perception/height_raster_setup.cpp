@@ -149,15 +149,18 @@ int Rasteriser::surfacePixel(int cell, float height) const {
 void Rasteriser::setBackground(const std::vector<float>& heights,
                                const std::vector<std::uint8_t>& observed) {
   const size_t n = static_cast<size_t>(grid_.size());
-  surface_pixel_.resize(n);
+  surface_pixel_.assign(n, -1);
   top_.assign(n, 0);
-  judged_.assign(n, 1);
+  judged_.assign(n, 0);
+  all_cells_.assign(n, 1);
+  surface_head_.assign(static_cast<size_t>(camera_.width()) * camera_.height(), -1);
+  surface_next_.assign(n, -1);
   for (size_t i = 0; i < n; ++i) {
     const float h = i < heights.size() ? heights[i] : table_height_;
-    surface_pixel_[i] = surfacePixel(static_cast<int>(i), h);
     const bool measured = i < heights.size() && (observed.empty() || observed[i]);
     top_[i] = measured && h >= under_ ? 1 : 0;  // NaN compares false
-    judged_[i] = heights.empty() || observed.empty() || observed[i] ? 1 : 0;
+    setSurface(static_cast<int>(i), surfacePixel(static_cast<int>(i), h),
+               heights.empty() || observed.empty() || observed[i]);
   }
 }
 
@@ -165,9 +168,25 @@ void Rasteriser::updateBackground(const std::vector<int>& cells,
                                   const std::vector<float>& heights) {
   for (size_t k = 0; k < cells.size() && k < heights.size(); ++k) {
     const size_t c = static_cast<size_t>(cells[k]);
-    surface_pixel_[c] = surfacePixel(cells[k], heights[k]);
     top_[c] = heights[k] >= under_ ? 1 : 0;
-    judged_[c] = 1;
+    setSurface(cells[k], surfacePixel(cells[k], heights[k]), true);
+  }
+}
+
+void Rasteriser::setSurface(int cell, int pixel, bool judged) {
+  const size_t c = static_cast<size_t>(cell);
+  if (judged_[c] && surface_pixel_[c] >= 0) {  // unlink from the old pixel's list
+    int* link = &surface_head_[static_cast<size_t>(surface_pixel_[c])];
+    while (*link != cell) link = &surface_next_[static_cast<size_t>(*link)];
+    *link = surface_next_[c];
+    surface_next_[c] = -1;
+  }
+  surface_pixel_[c] = pixel;
+  judged_[c] = judged ? 1 : 0;
+  if (judged && pixel >= 0) {
+    int& head = surface_head_[static_cast<size_t>(pixel)];
+    surface_next_[c] = head;
+    head = cell;
   }
 }
 

@@ -165,10 +165,11 @@ class SceneStage {
 
  private:
   void clear();
-  /// The seeds of one row's cells [begin, end) of zones.bounds (seed_row_): unseen danger, blind.
-  void seedRow(const geometry::Zones& zones, int begin, int end, const HeightRaster& current,
+  /// The seeds of row y's cells [begin, end) of zones.bounds (seed_row_): unseen danger, blind.
+  void seedRow(const geometry::Zones& zones, int y, int begin, int end, const HeightRaster& current,
                const std::uint8_t* observed);
-  bool insideDanger(const geometry::Zones& zones, int cell) const;
+  /// The cell (x, y) and its neighbours in the grid all lie in Z_d.
+  bool insideDanger(const geometry::Zones& zones, int x, int y) const;
   /// The largest connected patch of blind cells that touches a change or Z_d's outer edge.
   int largestExposedBlindPatch(const geometry::Zones& zones, const ChangeClusters& clusters);
   /// Of it, the flood over wide_blind_ (the blind cells that hold the change square).

@@ -141,7 +141,7 @@ void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model
       robot_changed += in_robot & wide_changed[i];
       seed[c - begin] = static_cast<std::uint8_t>(in_danger & (known ^ 1));
     }
-    seedRow(zones, begin, end, current, observed);
+    seedRow(zones, y, begin, end, current, observed);
   }
   CellCounts& n = counts_ = {};
   n.danger = danger_cells;
@@ -156,7 +156,7 @@ void SceneStage::scan(const geometry::Zones& zones, const BackgroundModel& model
               unseen_danger_.data(), unseen_cells_, flood_runs_);
 }
 
-void SceneStage::seedRow(const geometry::Zones& zones, int begin, int end,
+void SceneStage::seedRow(const geometry::Zones& zones, int y, int begin, int end,
                          const HeightRaster& current, const std::uint8_t* observed) {
   // Eight at a time past the cells that are no seed (most). Only seeds next to a cell outside
   // Z_d can spread the flood: every unseen cell of Z_d is a seed already.
@@ -177,15 +177,18 @@ void SceneStage::seedRow(const geometry::Zones& zones, int begin, int end,
       blind_[i] = 1;
       blind_cells_.push_back(c);
     }
-    if (!insideDanger(zones, c)) stack_.push_back(c);
+    if (!insideDanger(zones, c - y * grid_.width(), y)) stack_.push_back(c);
   }
 }
 
-bool SceneStage::insideDanger(const geometry::Zones& zones, int cell) const {
-  const int w = grid_.width(), h = grid_.height(), x = cell % w, y = cell / w;
+bool SceneStage::insideDanger(const geometry::Zones& zones, int x, int y) const {
+  // The cell's row and column are given: a division per seed costs more than the test.
+  const int w = grid_.width(), h = grid_.height();
+  const std::uint8_t* danger = zones.danger.data().data();
   for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
+    const std::uint8_t* row = danger + static_cast<size_t>(ny) * static_cast<size_t>(w);
     for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
-      if (!zones.danger.at(ny * w + nx)) return false;
+      if (!row[nx]) return false;
     }
   }
   return true;
