@@ -9,6 +9,7 @@
 
 #include "perception/camera_stage.hpp"
 #include "perception/monitor_stages.hpp"
+#include "perception/vector_clones.hpp"
 
 namespace cellguard::perception {
 
@@ -76,9 +77,7 @@ struct Merge {
   HeightRaster& out;
 };
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CELLGUARD_VECTOR_CLONES
 void mergeBlock(const Merge& m, std::size_t c, std::size_t n) {
   std::int32_t take[kFuseBlock];
   const float* ah = m.a.height.data() + c;
@@ -110,9 +109,7 @@ void mergeBlock(const Merge& m, std::size_t c, std::size_t n) {
 
 // A block of the fused raster after the last merge: a seen cell is neither robot-hidden nor
 // occluded (a camera's flags only say why it has no point). Returns the block's seen cells.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CELLGUARD_VECTOR_CLONES
 int clearSeen(HeightRaster& out, std::size_t c, std::size_t n) {
   const float* h = out.height.data() + c;
   std::uint8_t* hidden = out.hidden.data() + c;

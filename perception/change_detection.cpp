@@ -5,15 +5,21 @@
 #include <cstring>
 #include <utility>
 
+#include "perception/vector_clones.hpp"
+
 namespace cellguard::perception {
 
 namespace {
 
 // One loop per case, branch-free with quiet comparisons (a comparison that may trap on NaN
-// keeps the compiler from if-converting), so that both vectorise.
+// keeps the compiler from if-converting), so that both vectorise; built for AVX2 and for the
+// baseline, chosen when the program loads (the same float operations, so the same results).
+// Restrict: the arrays are distinct.
 template <bool kWithObserved>
-int markChangesLoop(const float* model, const float* current, float tau,
-                    const std::uint8_t* observed, std::uint8_t* changed, size_t n) {
+CELLGUARD_VECTOR_CLONES int markChangesLoop(const float* __restrict model,
+                                            const float* __restrict current, float tau,
+                                            const std::uint8_t* __restrict observed,
+                                            std::uint8_t* __restrict changed, size_t n) {
   int count = 0;
   for (size_t c = 0; c < n; ++c) {
     const float now = current[c];
@@ -90,6 +96,7 @@ std::uint64_t fromBytes(const std::uint8_t* p) {
 }
 
 // The rows are `height` rows of `width` cells, `stride` cells apart in `mask`.
+CELLGUARD_VECTOR_CLONES
 void pack(const std::uint8_t* mask, int stride, int width, int height, BitRows& m) {
   for (int y = 0; y < height; ++y) {
     const std::uint8_t* row = mask + static_cast<size_t>(y) * static_cast<size_t>(stride);
@@ -106,6 +113,7 @@ void pack(const std::uint8_t* mask, int stride, int width, int height, BitRows& 
 
 // Writes the bits back as 0/1 bytes; returns the number of set cells. `kept_rows` (when given)
 // receives the first and one past the last row with a set cell ({0, 0} for none).
+CELLGUARD_VECTOR_CLONES
 int unpack(const BitRows& m, int stride, int width, int height, std::uint8_t* mask,
            std::pair<int, int>* kept_rows) {
   static const Spread spread;
@@ -153,6 +161,7 @@ std::uint64_t bitsBefore(const BitRows& m, int row, int j, int s) {
 // Opening = erosion to the anchors (top-left cells) of the wholly set k × k squares, then
 // dilation back to their cells. Each step runs in place, in the order in which every word is
 // read before it is overwritten.
+CELLGUARD_VECTOR_CLONES
 void open(BitRows& m, int height, int k) {
   for (int y = 0; y < height; ++y) {
     for (int j = 0; j < m.words; ++j) {

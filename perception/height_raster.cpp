@@ -11,6 +11,7 @@
 #include "perception/cell_key.hpp"
 #include "perception/mixed_pixels.hpp"
 #include "perception/row_locate.hpp"
+#include "perception/vector_clones.hpp"
 
 namespace cellguard::perception {
 
@@ -122,9 +123,7 @@ namespace {
 // unpackCells' two steps over one block of cells, each a loop the compiler vectorises (built
 // for AVX2 and for the baseline, chosen when the program loads; integer and compare operations
 // only, so both give the same results). Restrict: the arrays are distinct.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CELLGUARD_VECTOR_CLONES
 void unpackKeys(std::uint64_t* __restrict key, float* __restrict height, int* __restrict source,
                 std::size_t n) {
   for (std::size_t c = 0; c < n; ++c) {
@@ -138,9 +137,7 @@ void unpackKeys(std::uint64_t* __restrict key, float* __restrict height, int* __
 // Drops the highest points seen far below a measured surface (under `under`, in a cell with
 // top = 1); marks the unseen cells to judge for occluded (judged = 1 and wanted != 0). Returns
 // the number of seen cells.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CELLGUARD_VECTOR_CLONES
 int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __restrict hidden,
              std::uint8_t* __restrict unseen, const std::uint8_t* __restrict top,
              const std::uint8_t* __restrict judged, const std::uint8_t* __restrict wanted,
@@ -163,11 +160,9 @@ int markSeen(float* __restrict height, int* __restrict source, std::uint8_t* __r
 // pixel's key, and its cell tagged with kNearBody when the point lies in the robot body's box
 // (a dropped pixel's -1 stays -1). One loop the compiler vectorises, so the scalar keep loop
 // does one compare per pixel.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void tagRow(const float* __restrict z, const std::int32_t* __restrict near_body, int row,
-            int first, int last, int* __restrict cells, std::uint64_t* __restrict keys) {
+CELLGUARD_VECTOR_CLONES
+void tagRow(const float* __restrict z, const std::int32_t* __restrict near_body, int row, int first,
+            int last, int* __restrict cells, std::uint64_t* __restrict keys) {
   for (int u = first; u <= last; ++u) {
     keys[u] = cellKey(z[u], row + u);
     cells[u] |= near_body[u] & static_cast<int>(kNearBody);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "perception/vector_clones.hpp"
+
 namespace cellguard::perception {
 
 namespace {
@@ -59,9 +61,7 @@ void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, s
 
 // Built twice, for AVX2 (sixteen 16-bit lanes) and for the baseline x86-64 (SSE2, eight), and
 // chosen when the program loads; integer operations only, so both give the same flags.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CELLGUARD_VECTOR_CLONES
 void flagMixedPixels(const std::uint16_t* depth, int width, int height, int v, std::uint16_t gap_mm,
                      int first, int last, std::uint8_t* flags) {
   if (width < 1) return;
