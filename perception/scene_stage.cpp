@@ -185,6 +185,14 @@ bool SceneStage::insideDanger(const geometry::Zones& zones, int x, int y) const 
   // The cell's row and column are given: a division per seed costs more than the test.
   const int w = grid_.width(), h = grid_.height();
   const std::uint8_t* danger = zones.danger.data().data();
+  if (x > 0 && y > 0 && x + 1 < w && y + 1 < h) {  // all eight neighbours in the grid: no branch
+    const std::uint8_t* up = danger + static_cast<size_t>(y - 1) * static_cast<size_t>(w) + x;
+    const std::uint8_t* mid = up + w;
+    const std::uint8_t* down = mid + w;
+    int all = 1;
+    for (int k = -1; k <= 1; ++k) all &= (up[k] != 0) & (mid[k] != 0) & (down[k] != 0);
+    return all != 0;
+  }
   for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny) {
     const std::uint8_t* row = danger + static_cast<size_t>(ny) * static_cast<size_t>(w);
     for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
