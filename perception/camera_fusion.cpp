@@ -15,7 +15,7 @@ namespace cellguard::perception {
 
 void CameraStage::rasterise(const RobotStage& robot, const SelfFilter& filter, HeightRaster& out) {
   // Occluded is read in Z_d only: judged there only.
-  const std::uint8_t* danger = robot.zones().danger.data().data();
+  const geometry::Mask* danger = &robot.zones().danger;
   if (count() == 1) {
     Camera& c = *cameras_.front();
     c.rasteriser.rasterise(*c.frame, filter, out, danger);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "perception/cell_key.hpp"
 #include "perception/mixed_pixels.hpp"
@@ -254,14 +256,19 @@ void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint
 }
 
 void Rasteriser::rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out,
-                           const std::uint8_t* judge_occluded) const {
+                           const geometry::Mask* judge_occluded) const {
+  if (judge_occluded && judge_occluded->size() != grid_.size()) {
+    throw std::invalid_argument("rasteriser: the mask of cells to judge has " +
+                                std::to_string(judge_occluded->size()) + " cells, the grid " +
+                                std::to_string(grid_.size()));
+  }
   begin(out);
   Pass pass(*this, filter, out);
   const std::uint16_t* depth = frame.depth_mm.data();
   for (size_t v = 0; v < row_span_.size(); ++v) {
     rasteriseRow(static_cast<int>(v), depth, pass);
   }
-  finish(pass.robot, &frame, judge_occluded, out);
+  finish(pass.robot, &frame, judge_occluded ? judge_occluded->data().data() : nullptr, out);
 }
 
 void Rasteriser::rasteriseRow(int v, const std::uint16_t* depth, Pass& pass) const {

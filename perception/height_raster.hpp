@@ -8,6 +8,7 @@
 
 #include "geometry/camera.hpp"
 #include "geometry/grid.hpp"
+#include "geometry/mask.hpp"
 #include "perception/depth_frame.hpp"
 #include "perception/monitor_config.hpp"
 #include "perception/row_spans.hpp"
@@ -77,12 +78,13 @@ class Rasteriser {
   /// Steps 1-3 in one pass, the monitor's per-frame path: deprojects each pixel of the spans
   /// (dropping invalid and mixed pixels exactly as a Deprojector with the same gap and spans
   /// would) and rasterises it at once, so the organized cloud is never written. Fills
-  /// `occluded` too: in every judged cell, or with `judge_occluded` (one byte per cell) only
-  /// where it is non-zero, 0 elsewhere (the monitor reads occluded in Z_d only and passes Z_d:
-  /// judging each cell costs a look at its surface pixel). Robot-hidden does not depend on it.
-  /// Precondition: the frame has the camera's size (Monitor checks this).
+  /// `occluded` too: in every judged cell, or with `judge_occluded` only in its cells, 0
+  /// elsewhere (the monitor reads occluded in Z_d only and passes Z_d: judging a cell costs a
+  /// look at its surface pixel). Robot-hidden does not depend on it. Preconditions: the frame
+  /// has the camera's size (Monitor checks this); a mask has the grid's size (else
+  /// std::invalid_argument).
   void rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out,
-                 const std::uint8_t* judge_occluded = nullptr) const;
+                 const geometry::Mask* judge_occluded = nullptr) const;
 
   /// Resets and fills `out` from organized robot-frame points [m], one per pixel of the camera
   /// (NaN = none), dropping robot points: pixel i's x, y, z are xyz[i * stride + 0, 1, 2]. Only

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "geometry/zones.hpp"
@@ -41,7 +42,7 @@ struct Judging : ::testing::Test {
     without_robot = renderer.render({}, 0, 0.0, 0.0);
   }
 
-  HeightRaster rasterise(const Rasteriser& rasteriser, const std::uint8_t* judge = nullptr) {
+  HeightRaster rasterise(const Rasteriser& rasteriser, const geometry::Mask* judge = nullptr) {
     const geometry::Zones zones = geometry::computeZones(grid, body, setup.zones);
     SelfFilter filter(grid, selfFilterPadding(setup.monitor.self_filter, setup.monitor.fail_safe));
     filter.setBody(body, zones.robot);
@@ -72,14 +73,14 @@ TEST_F(Judging, UnseenCellsAreJudgedByTheirBackgroundPixelAndTheMaskLimitsOcclus
   Rasteriser rasteriser(grid, camera, setup.table_height, setup.max_height);
   rasteriser.setBackground(floor);
   const HeightRaster all = rasterise(rasteriser);
-  std::vector<std::uint8_t> left(static_cast<size_t>(grid.size()), 0);
-  for (int c = 0; c < grid.size(); ++c) left[static_cast<size_t>(c)] = grid.cellAt(c).ix < 150;
-  const HeightRaster masked = rasterise(rasteriser, left.data());
+  geometry::Mask left(grid.width(), grid.height());
+  for (int c = 0; c < grid.size(); ++c) left.setAt(c, grid.cellAt(c).ix < 150);
+  const HeightRaster masked = rasterise(rasteriser, &left);
   int hidden = 0, occluded = 0, occluded_left = 0;
   for (int c = 0; c < grid.size(); ++c) {
     const size_t i = static_cast<size_t>(c);
     ASSERT_EQ(masked.hidden[i], all.hidden[i]) << c;
-    ASSERT_EQ(masked.occluded[i], left[i] ? all.occluded[i] : 0) << c;
+    ASSERT_EQ(masked.occluded[i], left.at(c) ? all.occluded[i] : 0) << c;
     const int pixel = surfacePixel(c);
     if (all.known(c) || pixel < 0) continue;
     const bool robot = seesRobot(pixel);
@@ -96,6 +97,9 @@ TEST_F(Judging, UnseenCellsAreJudgedByTheirBackgroundPixelAndTheMaskLimitsOcclus
   EXPECT_GT(occluded, 400);  // the floor behind the boxes
   EXPECT_GT(occluded_left, 50);
   EXPECT_LT(occluded_left, occluded);
+  // A mask of another grid is refused.
+  const geometry::Mask other(grid.width() - 1, grid.height());
+  EXPECT_THROW(rasterise(rasteriser, &other), std::invalid_argument);
 }
 
 // updateBackground moves a cell's judgement to its new surface pixel: a rasteriser that learnt
