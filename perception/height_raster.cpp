@@ -176,7 +176,8 @@ void tagRow(const float* __restrict z, const std::int32_t* __restrict near_body,
 int Rasteriser::unpackCells(const std::uint8_t* judge_occluded, HeightRaster& out) const {
   // In blocks that stay in the L1 cache between the two steps.
   constexpr std::size_t kBlock = 1024;
-  const std::uint8_t* wanted = judge_occluded ? judge_occluded : all_cells_.data();
+  // Without a mask every judged cell is wanted: judged_ itself serves as the mask.
+  const std::uint8_t* wanted = judge_occluded ? judge_occluded : judged_.data();
   int known = 0;
   for (std::size_t c = 0, n = out.height.size(); c < n; c += kBlock) {
     const std::size_t m = std::min(kBlock, n - c);
@@ -257,10 +258,12 @@ void Rasteriser::fillPoints(const DepthFrame& frame, const std::vector<std::uint
 
 void Rasteriser::rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out,
                            const geometry::Mask* judge_occluded) const {
-  if (judge_occluded && judge_occluded->size() != grid_.size()) {
-    throw std::invalid_argument("rasteriser: the mask of cells to judge has " +
-                                std::to_string(judge_occluded->size()) + " cells, the grid " +
-                                std::to_string(grid_.size()));
+  if (judge_occluded &&
+      (judge_occluded->width() != grid_.width() || judge_occluded->height() != grid_.height())) {
+    throw std::invalid_argument(
+        "rasteriser: the mask of cells to judge is " + std::to_string(judge_occluded->width()) +
+        " x " + std::to_string(judge_occluded->height()) + " cells, the grid " +
+        std::to_string(grid_.width()) + " x " + std::to_string(grid_.height()));
   }
   begin(out);
   Pass pass(*this, filter, out);

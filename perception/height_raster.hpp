@@ -81,7 +81,7 @@ class Rasteriser {
   /// `occluded` too: in every judged cell, or with `judge_occluded` only in its cells, 0
   /// elsewhere (the monitor reads occluded in Z_d only and passes Z_d: judging a cell costs a
   /// look at its surface pixel). Robot-hidden does not depend on it. Preconditions: the frame
-  /// has the camera's size (Monitor checks this); a mask has the grid's size (else
+  /// has the camera's size (Monitor checks this); a mask has the grid's width and height (else
   /// std::invalid_argument).
   void rasterise(const DepthFrame& frame, const SelfFilter& filter, HeightRaster& out,
                  const geometry::Mask* judge_occluded = nullptr) const;
@@ -156,7 +156,6 @@ class Rasteriser {
   // cell (-1 = none), and per cell the next one. The robot's pixels mark their cells hidden.
   std::vector<int> surface_head_;
   std::vector<int> surface_next_;
-  std::vector<std::uint8_t> all_cells_;  // per cell, 1: judge_occluded when none is given
   // Per pixel, the Reach, as int16 for vector compares. Most pixels of the spans see the floor
   // around the table: this sends them past every other test.
   std::vector<std::int16_t> reach_lo_;

@@ -152,7 +152,6 @@ void Rasteriser::setBackground(const std::vector<float>& heights,
   surface_pixel_.assign(n, -1);
   top_.assign(n, 0);
   judged_.assign(n, 0);
-  all_cells_.assign(n, 1);
   surface_head_.assign(static_cast<size_t>(camera_.width()) * camera_.height(), -1);
   surface_next_.assign(n, -1);
   for (size_t i = 0; i < n; ++i) {

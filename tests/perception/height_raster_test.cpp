@@ -97,9 +97,12 @@ TEST_F(Judging, UnseenCellsAreJudgedByTheirBackgroundPixelAndTheMaskLimitsOcclus
   EXPECT_GT(occluded, 400);  // the floor behind the boxes
   EXPECT_GT(occluded_left, 50);
   EXPECT_LT(occluded_left, occluded);
-  // A mask of another grid is refused.
+  // A mask of another grid is refused, also one with as many cells in another shape.
   const geometry::Mask other(grid.width() - 1, grid.height());
   EXPECT_THROW(rasterise(rasteriser, &other), std::invalid_argument);
+  ASSERT_EQ(grid.height() % 2, 0);
+  const geometry::Mask reshaped(grid.width() * 2, grid.height() / 2);
+  EXPECT_THROW(rasterise(rasteriser, &reshaped), std::invalid_argument);
 }
 
 // updateBackground moves a cell's judgement to its new surface pixel: a rasteriser that learnt
